@@ -1,0 +1,10 @@
+# game/: the XNA-style framework and the demo game, each part in its own folder.
+#   framework/  GameTime, GamePadState, simulated pad, playthrough scripts (yaml-cpp)
+#   level/      assimp level loading, Bullet collision world and queries
+#   player/     the Bullet-moved player capsule
+#   demo/       the demo game, camera glue, telemetry, the `gamecam` executable
+foreach(part framework level player demo)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
