@@ -3,7 +3,8 @@
 #   level/      assimp level loading, Bullet collision world and queries
 #   player/     the Bullet-moved player capsule
 #   demo/       the demo game, camera glue, telemetry, the `gamecam` executable
-foreach(part framework level player demo)
+set(GAMECAM_GAME_PARTS "framework;level;player;demo" CACHE STRING "game/ parts to build")
+foreach(part ${GAMECAM_GAME_PARTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

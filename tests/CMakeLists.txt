@@ -2,9 +2,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(GAMECAM_TEST_PARTS camera)
-if(NOT GAMECAM_CAMERA_ONLY)
-  list(APPEND GAMECAM_TEST_PARTS framework level player render demo golden)
+if(GAMECAM_CAMERA_ONLY)
+  set(GAMECAM_TEST_PARTS camera)
+else()
+  set(GAMECAM_TEST_PARTS "camera;framework;level;player;render;demo;golden" CACHE STRING "tests/ parts to build")
 endif()
 foreach(part ${GAMECAM_TEST_PARTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
