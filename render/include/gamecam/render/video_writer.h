@@ -1,0 +1,79 @@
+// MP4 (H.264) video writing: RGBA frames piped to an ffmpeg child process.
+#pragma once
+
+#include <string>
+#include <sys/types.h>
+
+#include <gamecam/render/scene_data.h>
+
+namespace gamecam::render {
+
+/// How the video is encoded.
+struct VideoSettings {
+  int width = 1280;               ///< pixels; every frame must have this size
+  int height = 720;               ///< pixels
+  double framesPerSecond = 60.0;  ///< Hz, the script's fixed frame rate (e.g. 60, 30)
+  /// The ffmpeg program: a name looked up on PATH, or a path containing a '/'.
+  std::string ffmpeg = "ffmpeg";
+  /// x264 preset. "ultrafast" encodes 720p at ~75 frames/s on one core here and leaves the
+  /// other core to llvmpipe; "veryfast" makes files ~2-3x smaller at ~1/2-1/3 the speed.
+  std::string preset = "ultrafast";
+  int crf = 20;  ///< x264 constant rate factor: 0 lossless .. 51 worst; 18-23 looks clean
+};
+
+/// Writes frames to a video file through `ffmpeg -f rawvideo -pix_fmt rgba -i - -c:v libx264
+/// -pix_fmt yuv420p` (H.264, yuv420p so every player can show it, +faststart for .mp4/.mov).
+///
+/// Frames are Image values, rows top to bottom, exactly as ffmpeg's rawvideo expects, so no
+/// flip happens here: the producer (the GL read-back, which is bottom-up) flips into Image.
+/// Odd sizes are padded by one black row/column (yuv420p needs even sizes).
+///
+/// ffmpeg writes to a temporary sibling file (see temporarySiblingPath()) that finish()
+/// renames to `path` once ffmpeg exits successfully; on failure, or when the writer is
+/// destroyed without finish(), ffmpeg is stopped and the temporary file removed, so `path`
+/// is never a half-written video. ffmpeg's stderr is captured and quoted in errors.
+/// A dead ffmpeg never raises SIGPIPE in this process: the write fails and throws.
+class VideoWriter {
+ public:
+  /// Starts ffmpeg. Throws std::invalid_argument for bad settings, std::runtime_error when
+  /// the folder of `path` is not writable or ffmpeg cannot be started (missing: the message
+  /// names the Debian package `ffmpeg`).
+  VideoWriter(std::string path, const VideoSettings& settings);
+  /// Abandons an unfinished video: stops ffmpeg, removes the temporary file.
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  /// Sends one frame (must be settings.width x settings.height). Throws std::invalid_argument
+  /// on a size mismatch, std::runtime_error when ffmpeg has failed (with its stderr).
+  void addFrame(const Image& frame);
+
+  /// Ends the stream, waits for ffmpeg and renames the file into place. Throws
+  /// std::runtime_error with ffmpeg's exit status and stderr when it failed. Idempotent.
+  void finish();
+
+  /// Frames sent so far.
+  int frameCount() const { return frames_; }
+  /// The final path of the video.
+  const std::string& path() const { return path_; }
+  /// The ffmpeg command line, for logs.
+  const std::string& commandLine() const { return commandLine_; }
+
+ private:
+  int reap();        // closes the pipe, waits for ffmpeg; its wait status, or -1
+  void stopChild();  // kills and reaps ffmpeg
+  [[noreturn]] void fail(const std::string& what, int rawStatus);  // cleans up, throws
+
+  std::string path_;
+  std::string tempPath_;
+  std::string commandLine_;
+  VideoSettings settings_;
+  pid_t pid_ = -1;
+  int pipeFd_ = -1;    // write end of ffmpeg's stdin
+  int stderrFd_ = -1;  // memfd holding ffmpeg's stderr
+  int frames_ = 0;
+  bool finished_ = false;
+  bool failed_ = false;
+};
+
+}  // namespace gamecam::render

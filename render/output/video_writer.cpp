@@ -1,0 +1,314 @@
+// VideoWriter: spawns ffmpeg with posix_spawnp (no shell) and pipes raw RGBA frames to it.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <stdexcept>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+#include <vector>
+
+#include <gamecam/render/atomic_file.h>
+#include <gamecam/render/video_writer.h>
+
+extern char** environ;
+
+namespace gamecam::render {
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+
+std::string formatRate(double fps) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", fps);
+  return buffer;
+}
+
+std::string quoteForLog(const std::string& arg) {
+  if (arg.find_first_of(" \t'\"\\$") == std::string::npos && !arg.empty()) return arg;
+  std::string quoted = "'";
+  for (char c : arg) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// Writes all bytes to a pipe with SIGPIPE blocked for this thread, so a dead reader gives
+// EPIPE instead of killing the process; a SIGPIPE raised by our write is consumed.
+// Returns 0 or the errno of the failed write.
+int writeAllNoSigpipe(int fd, const std::uint8_t* data, std::size_t size) {
+  sigset_t pipeSet, oldSet;
+  sigemptyset(&pipeSet);
+  sigaddset(&pipeSet, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipeSet, &oldSet);
+  sigset_t pending;
+  sigpending(&pending);
+  const bool wasPending = sigismember(&pending, SIGPIPE) == 1;
+
+  int result = 0;
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      result = errno;
+      break;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (result == EPIPE && !wasPending) {
+    const timespec zero{0, 0};
+    while (sigtimedwait(&pipeSet, nullptr, &zero) < 0 && errno == EINTR) {
+    }
+  }
+  pthread_sigmask(SIG_SETMASK, &oldSet, nullptr);
+  return result;
+}
+
+std::string readAll(int fd) {
+  std::string text;
+  if (fd < 0 || ::lseek(fd, 0, SEEK_SET) != 0) return text;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  return text;
+}
+
+std::string tailOf(std::string text, std::size_t maxChars) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  if (text.size() > maxChars) text = "..." + text.substr(text.size() - maxChars);
+  return text;
+}
+
+}  // namespace
+
+VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
+    : path_(std::move(path)), settings_(settings) {
+  if (path_.empty()) throw std::invalid_argument("VideoWriter: empty output path");
+  if (settings.width <= 0 || settings.height <= 0) {
+    throw std::invalid_argument("VideoWriter: bad video size " + std::to_string(settings.width) +
+                                "x" + std::to_string(settings.height));
+  }
+  if (!(settings.framesPerSecond > 0.0) || settings.framesPerSecond > 1000.0) {
+    throw std::invalid_argument("VideoWriter: frame rate must be in (0, 1000] Hz, got " +
+                                formatRate(settings.framesPerSecond));
+  }
+  if (settings.crf < 0 || settings.crf > 51) {
+    throw std::invalid_argument("VideoWriter: crf must be in 0..51, got " +
+                                std::to_string(settings.crf));
+  }
+  if (settings.ffmpeg.empty()) throw std::invalid_argument("VideoWriter: empty ffmpeg program");
+
+  // Reserve the temporary name ourselves: this reports an unwritable folder now, with a
+  // clear message, instead of through ffmpeg after the first frames.
+  tempPath_ = temporarySiblingPath(path_);
+  {
+    const int fd = ::open(tempPath_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+      const int err = errno;
+      std::string folder = path_.find('/') == std::string::npos
+                               ? std::string(".")
+                               : path_.substr(0, std::max<std::size_t>(1, path_.find_last_of('/')));
+      throw std::runtime_error(
+          "cannot write video '" + path_ + "': cannot create a file in folder '" + folder + "' (" +
+          std::strerror(err) + ")" +
+          (err == ENOENT ? "; the folder does not exist, create it first" : ""));
+    }
+    ::close(fd);
+  }
+
+  const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
+  std::vector<std::string> args = {settings.ffmpeg,
+                                   "-hide_banner",
+                                   "-nostdin",
+                                   "-nostats",
+                                   "-loglevel",
+                                   "error",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgba",
+                                   "-s",
+                                   size,
+                                   "-r",
+                                   formatRate(settings.framesPerSecond),
+                                   "-i",
+                                   "-"};
+  if (settings.width % 2 != 0 || settings.height % 2 != 0) {
+    args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
+  }
+  args.insert(args.end(), {"-c:v", "libx264", "-preset", settings.preset, "-crf",
+                           std::to_string(settings.crf), "-pix_fmt", "yuv420p"});
+  const std::string ext = lowerExtension(path_);
+  if (ext == ".mp4" || ext == ".mov" || ext == ".m4v") {
+    args.insert(args.end(), {"-movflags", "+faststart"});
+  }
+  args.insert(args.end(), {"-y", tempPath_});
+  for (const auto& a : args) commandLine_ += (commandLine_.empty() ? "" : " ") + quoteForLog(a);
+
+  int pipeFds[2];
+  if (::pipe2(pipeFds, O_CLOEXEC) != 0) {
+    const int err = errno;
+    ::unlink(tempPath_.c_str());
+    throw std::runtime_error("cannot write video '" + path_ + "': pipe() failed (" +
+                             std::strerror(err) + ")");
+  }
+  // A bigger pipe lets ffmpeg take a whole chunk of a frame per read (best effort).
+  ::fcntl(pipeFds[1], F_SETPIPE_SZ, 1 << 20);
+  stderrFd_ = ::memfd_create("gamecam-ffmpeg-stderr", MFD_CLOEXEC);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipeFds[0], 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  if (stderrFd_ >= 0) posix_spawn_file_actions_adddup2(&actions, stderrFd_, 2);
+
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int rc =
+      posix_spawnp(&pid_, settings.ffmpeg.c_str(), &actions, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  ::close(pipeFds[0]);
+  if (rc != 0) {
+    pid_ = -1;
+    ::close(pipeFds[1]);
+    if (stderrFd_ >= 0) ::close(stderrFd_);
+    stderrFd_ = -1;
+    ::unlink(tempPath_.c_str());
+    const bool onPath = settings.ffmpeg.find('/') == std::string::npos;
+    if (rc == ENOENT) {
+      throw std::runtime_error(
+          "cannot write video '" + path_ + "': " +
+          (onPath ? "'" + settings.ffmpeg + "' was not found on PATH"
+                  : "'" + settings.ffmpeg + "' does not exist") +
+          "; install the Debian package 'ffmpeg' (sudo apt-get install ffmpeg) or give the "
+          "path of an ffmpeg program");
+    }
+    throw std::runtime_error("cannot write video '" + path_ + "': cannot start '" +
+                             settings.ffmpeg + "' (" + std::strerror(rc) + ")");
+  }
+  pipeFd_ = pipeFds[1];
+}
+
+VideoWriter::~VideoWriter() {
+  if (!finished_) {
+    stopChild();
+    ::unlink(tempPath_.c_str());
+  }
+  if (stderrFd_ >= 0) ::close(stderrFd_);
+}
+
+void VideoWriter::stopChild() {
+  if (pipeFd_ >= 0) ::close(pipeFd_);
+  pipeFd_ = -1;
+  if (pid_ > 0) {
+    ::kill(pid_, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+  }
+}
+
+int VideoWriter::reap() {
+  if (pipeFd_ >= 0) ::close(pipeFd_);
+  pipeFd_ = -1;
+  if (pid_ <= 0) return -1;
+  int raw = 0;
+  pid_t r;
+  while ((r = ::waitpid(pid_, &raw, 0)) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  return r > 0 ? raw : -1;
+}
+
+void VideoWriter::fail(const std::string& what, int rawStatus) {
+  failed_ = true;
+  finished_ = true;
+  ::unlink(tempPath_.c_str());
+  std::string status = "failed";
+  if (rawStatus >= 0 && WIFEXITED(rawStatus)) {
+    status = "exited with code " + std::to_string(WEXITSTATUS(rawStatus));
+  } else if (rawStatus >= 0 && WIFSIGNALED(rawStatus)) {
+    status = std::string("was killed by signal ") + strsignal(WTERMSIG(rawStatus));
+  }
+  const std::string err = tailOf(readAll(stderrFd_), 2000);
+  std::string text = "cannot write video '" + path_ + "': " + what + "ffmpeg " + status;
+  if (!err.empty()) text += ":\n" + err;
+  if (err.find("libx264") != std::string::npos) {
+    text += "\n(this ffmpeg lacks the libx264 encoder; Debian's package 'ffmpeg' has it)";
+  }
+  throw std::runtime_error(text + "\ncommand: " + commandLine_);
+}
+
+void VideoWriter::addFrame(const Image& frame) {
+  if (finished_) {
+    throw std::runtime_error("cannot write video '" + path_ + "': " +
+                             (failed_ ? "ffmpeg already failed" : "finish() was already called"));
+  }
+  if (frame.width != settings_.width || frame.height != settings_.height ||
+      frame.rgba.size() != std::size_t(frame.width) * std::size_t(frame.height) * 4) {
+    throw std::invalid_argument("video '" + path_ + "': frame " + std::to_string(frames_) + " is " +
+                                std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                                " (" + std::to_string(frame.rgba.size()) + " bytes), expected " +
+                                std::to_string(settings_.width) + "x" +
+                                std::to_string(settings_.height) + " RGBA8");
+  }
+  const int err = writeAllNoSigpipe(pipeFd_, frame.rgba.data(), frame.rgba.size());
+  if (err != 0) {
+    fail("sending frame " + std::to_string(frames_) + " failed (" + std::strerror(err) + "); ",
+         reap());
+  }
+  ++frames_;
+}
+
+void VideoWriter::finish() {
+  if (finished_) {
+    if (failed_) throw std::runtime_error("cannot write video '" + path_ + "': ffmpeg failed");
+    return;
+  }
+  if (frames_ == 0) {
+    failed_ = true;
+    finished_ = true;
+    stopChild();
+    ::unlink(tempPath_.c_str());
+    throw std::runtime_error("cannot write video '" + path_ + "': no frames were added");
+  }
+  const int raw = reap();
+  if (raw < 0 || !WIFEXITED(raw) || WEXITSTATUS(raw) != 0) fail("", raw);
+  finished_ = true;
+  if (::rename(tempPath_.c_str(), path_.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tempPath_.c_str());
+    failed_ = true;
+    throw std::runtime_error("cannot write video '" + path_ + "': renaming '" + tempPath_ +
+                             "' failed (" + std::strerror(e) + ")");
+  }
+}
+
+}  // namespace gamecam::render
