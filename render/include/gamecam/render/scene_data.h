@@ -16,6 +16,7 @@ struct Image {
   int width = 0;                  ///< pixels
   int height = 0;                 ///< pixels
   std::vector<std::uint8_t> rgba; ///< width * height * 4 bytes
+  std::string source;  ///< a file path, or "*N" for the model's N-th embedded image
 };
 
 /// A surface's look: a base colour, optionally modulated by a texture.
@@ -42,6 +43,7 @@ struct SceneData {
   std::vector<Image> textures;
   Eigen::Vector3f boundsMin{0, 0, 0};  ///< metres, axis-aligned bounds of all meshes
   Eigen::Vector3f boundsMax{0, 0, 0};  ///< metres
+  std::string source;  ///< the file the scene was loaded from; empty when built in code
 
   std::size_t triangleCount() const {
     std::size_t n = 0;
