@@ -1,0 +1,66 @@
+// Plain value types of the camera's interface: modes, pad input, the query
+// shapes the camera publishes (ray, sphere), poses and diagnostics.
+// Units: metres, seconds, degrees.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace gamecam {
+
+/// The three control routines (thesis ch. 3.4). The camera runs one at a time;
+/// switching is smooth because the servo drives the change.
+enum class CamMode { FirstPerson, ThirdPerson, Isometric };
+constexpr int kNumModes = 3;
+
+/// What the camera reads of a game pad. Each stick axis in [-1, 1], y up.
+struct PadInput {
+  Eigen::Vector2f leftStick{0, 0};   ///< unused by the camera, kept for symmetry with a pad
+  Eigen::Vector2f rightStick{0, 0};  ///< y: third-person angle (up lowers the camera)
+  bool dpadUp = false;               ///< zoom in (TPC and IC distance shrinks)
+  bool dpadDown = false;             ///< zoom out
+  bool dpadLeft = false;
+  bool dpadRight = false;
+};
+
+/// A ray the game should cast against its geometry after update().
+struct Ray {
+  Eigen::Vector3f position{0, 0, 0};   ///< start point, metres
+  Eigen::Vector3f direction{1, 0, 0};  ///< unit length
+  float maxT = 0.0f;                   ///< metres; 0: nothing to test (first person)
+};
+
+/// The camera's bounding sphere, centred on its current position.
+struct BoundingSphere {
+  Eigen::Vector3f center{0, 0, 0};  ///< metres
+  float radius = 0.0f;              ///< metres
+};
+
+/// The 5 degrees of freedom: position, yaw (heading around +Y, 0 looks along +X,
+/// unbounded: it accumulates whole turns), pitch (positive looks up).
+struct CameraPose {
+  Eigen::Vector3f position{0, 0, 0};  ///< metres
+  float yawDeg = 0.0f;                ///< degrees, unbounded
+  float pitchDeg = 0.0f;              ///< degrees, [-89.9, 89.9]
+};
+
+/// Rates of change of the 5 degrees of freedom.
+struct CameraVelocity {
+  Eigen::Vector3f linear{0, 0, 0};  ///< m/s
+  float yawDegPerSec = 0.0f;        ///< deg/s
+  float pitchDegPerSec = 0.0f;      ///< deg/s
+};
+
+/// Counters of input the camera refused or adjusted. Bad input never aborts and
+/// never poisons the state: the last valid value is kept and the event counted.
+struct CameraDiagnostics {
+  std::uint64_t rejectedInputs = 0;  ///< non-finite or invalid values ignored (NaN, inf, dt <= 0,
+                                     ///< zero orientation, zero look direction, ...)
+  std::uint64_t clampedInputs = 0;   ///< out-of-range values clamped (stick beyond [-1, 1], ...)
+  std::uint64_t cappedUpdates = 0;   ///< updates whose elapsed time exceeded maxElapsed
+  std::uint64_t ignoredReports = 0;  ///< valid reports with nothing to act on (t >= maxT, first
+                                     ///< person, a report for the previous mode's ray)
+};
+
+}  // namespace gamecam

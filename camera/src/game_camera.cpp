@@ -1,0 +1,396 @@
+// GameCamera: the controller loop of fig. 4.2 (right): validate, pad controls,
+// desired pose, ray correction, servo + penalty forces, leap-frog sub-steps,
+// publish the query shapes, rebuild the matrices.
+#include "gamecam/game_camera.h"
+
+#include <cmath>
+
+#include "angles.h"
+#include "collision_response.h"
+#include "control_routines.h"
+#include "leapfrog.h"
+#include "pad_controls.h"
+#include "ray_correction.h"
+#include "servo.h"
+#include "view_matrices.h"
+
+namespace gamecam {
+
+using namespace detail;
+
+namespace {
+
+bool finite(float v) { return std::isfinite(v); }
+
+bool validSettings(const CameraSettings& s) {
+  const float all[] = {s.positionStiffness, s.yawStiffness,    s.pitchStiffness, s.stiffnessScale,
+                       s.dampingRatio,      s.maxSubstep,      s.maxElapsed,     s.sphereRadius,
+                       s.penaltyStiffness,  s.rayMargin,       s.icClearance,    s.tpcAngleRate,
+                       s.zoomRate,          s.tpcAngleMin,     s.tpcAngleMax,    s.tpcDistanceMin,
+                       s.tpcDistanceMax,    s.icDistanceMin,   s.icDistanceMax,  s.nearPlane,
+                       s.farPlane};
+  for (float v : all) {
+    if (!finite(v)) return false;
+  }
+  return s.positionStiffness > 0 && s.yawStiffness > 0 && s.pitchStiffness > 0 &&
+         s.stiffnessScale > 0 && s.dampingRatio >= 0 && s.maxSubstep > 0 && s.maxElapsed > 0 &&
+         s.sphereRadius >= 0 && s.penaltyStiffness >= 0 && s.rayMargin >= 0 &&
+         s.icClearance >= 0 && s.tpcAngleRate >= 0 && s.zoomRate >= 0 &&
+         s.tpcAngleMin <= s.tpcAngleMax && s.tpcAngleMin >= -89.9f && s.tpcAngleMax <= 89.9f &&
+         s.tpcDistanceMin > 0 && s.tpcDistanceMin <= s.tpcDistanceMax && s.icDistanceMin > 0 &&
+         s.icDistanceMin <= s.icDistanceMax && s.nearPlane > 0 && s.farPlane > s.nearPlane;
+}
+
+}  // namespace
+
+GameCamera::GameCamera(const CameraSettings& settings)
+    : icLookDir_(Eigen::Vector3d(-1.0, -1.0, -1.0).normalized()) {
+  setSettings(settings);
+  rebuildMatrices();
+}
+
+void GameCamera::setSettings(const CameraSettings& settings) {
+  if (!validSettings(settings)) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  settings_ = settings;
+  tpcAngle_ = clamp(tpcAngle_, settings_.tpcAngleMin, settings_.tpcAngleMax);
+  tpcDistance_ = clamp(tpcDistance_, settings_.tpcDistanceMin, settings_.tpcDistanceMax);
+  icDistance_ = clamp(icDistance_, settings_.icDistanceMin, settings_.icDistanceMax);
+  rebuildMatrices();
+}
+
+void GameCamera::initialize(float aspectRatio, float fovYDeg) {
+  if (!finite(aspectRatio) || !finite(fovYDeg) || aspectRatio <= 0 || fovYDeg <= 0 ||
+      fovYDeg >= 180) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  aspect_ = aspectRatio;
+  fovYDeg_ = fovYDeg;
+  rebuildMatrices();
+}
+
+void GameCamera::setMode(CamMode mode) {
+  const int m = static_cast<int>(mode);
+  if (m < 0 || m >= kNumModes) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  if (mode != mode_) {
+    mode_ = mode;
+    modeChanged_ = true;
+  }
+}
+
+namespace {
+// Stores a clamped copy of a finite value; counts what it refuses or clamps.
+void setClamped(double& target, float value, double lo, double hi, CameraDiagnostics& diag) {
+  if (!std::isfinite(value)) {
+    ++diag.rejectedInputs;
+    return;
+  }
+  const double c = clamp(value, lo, hi);
+  if (c != static_cast<double>(value)) ++diag.clampedInputs;
+  target = c;
+}
+}  // namespace
+
+void GameCamera::setTpcAngle(float deg) {
+  setClamped(tpcAngle_, deg, settings_.tpcAngleMin, settings_.tpcAngleMax, diagnostics_);
+}
+
+void GameCamera::setTpcDistance(float metres) {
+  setClamped(tpcDistance_, metres, settings_.tpcDistanceMin, settings_.tpcDistanceMax,
+             diagnostics_);
+}
+
+void GameCamera::setIcDistance(float metres) {
+  setClamped(icDistance_, metres, settings_.icDistanceMin, settings_.icDistanceMax, diagnostics_);
+}
+
+void GameCamera::setFpcOffset(const Eigen::Vector3f& offset) {
+  if (!offset.allFinite()) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  fpcOffset_ = offset.cast<double>();
+}
+
+void GameCamera::setIcLookDir(const Eigen::Vector3f& dir) {
+  const Eigen::Vector3d d = dir.cast<double>();
+  const double n = d.norm();
+  if (!d.allFinite() || !std::isfinite(n) || n < 1e-9) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  icLookDir_ = d / n;
+}
+
+void GameCamera::setRayCastParameter(float t) {
+  if (!finite(t)) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  rayPending_ = t > 0.0f;  // t <= 0: no hit
+  rayT_ = t;
+}
+
+void GameCamera::setCollisionParameter(const Eigen::Vector3f& avgCollisionPoint,
+                                       const Eigen::Vector3f& substepPosition) {
+  if (!avgCollisionPoint.allFinite() || !substepPosition.allFinite()) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  collisionPending_ = true;
+  collisionAvg_ = avgCollisionPoint.cast<double>();
+  collisionSubstep_ = substepPosition.cast<double>();
+}
+
+Ray GameCamera::intersectionRay() const {
+  Ray r;
+  r.position = rayPosition_.cast<float>();
+  r.direction = rayDirection_.cast<float>();
+  r.maxT = static_cast<float>(rayMaxT_);
+  return r;
+}
+
+BoundingSphere GameCamera::boundingSphere() const {
+  return BoundingSphere{position_.cast<float>(), settings_.sphereRadius};
+}
+
+CameraPose GameCamera::pose() const {
+  return CameraPose{position_.cast<float>(), static_cast<float>(yaw_),
+                    static_cast<float>(pitch_)};
+}
+
+CameraPose GameCamera::desiredPose() const {
+  return CameraPose{desired_.position.cast<float>(), static_cast<float>(desired_.yawDeg),
+                    static_cast<float>(desired_.pitchDeg)};
+}
+
+CameraVelocity GameCamera::velocity() const {
+  return CameraVelocity{velocity_.cast<float>(), static_cast<float>(yawVelocity_),
+                        static_cast<float>(pitchVelocity_)};
+}
+
+void GameCamera::snapToDesired() {
+  if (!initialized_) return;  // the first update places the camera anyway
+  position_ = desired_.position;
+  yaw_ = desired_.yawDeg;
+  pitch_ = desired_.pitchDeg;
+  velocity_.setZero();
+  yawVelocity_ = pitchVelocity_ = 0.0;
+  rebuildMatrices();
+}
+
+Eigen::Vector2d GameCamera::sanitizedRightStick(const PadInput& pad) {
+  Eigen::Vector2d stick;
+  for (int i = 0; i < 2; ++i) {
+    const float v = pad.rightStick[i];
+    if (!finite(v)) {
+      ++diagnostics_.rejectedInputs;
+      stick[i] = lastRightStick_[i];
+    } else if (v < -1.0f || v > 1.0f) {
+      ++diagnostics_.clampedInputs;
+      stick[i] = clamp(v, -1.0, 1.0);
+    } else {
+      stick[i] = v;
+    }
+  }
+  lastRightStick_ = stick;
+  return stick;
+}
+
+void GameCamera::applyPadControls(double dt, const Eigen::Vector2d& rightStick,
+                                  const PadInput& pad) {
+  const CameraSettings& s = settings_;
+  switch (mode_) {
+    case CamMode::FirstPerson:
+      break;  // the player's look arrives in the orientation
+    case CamMode::ThirdPerson:
+      tpcAngle_ = updatedTpcAngle(tpcAngle_, rightStick.y(), s.tpcAngleRate, dt, s.tpcAngleMin,
+                                  s.tpcAngleMax);
+      tpcDistance_ = updatedZoom(tpcDistance_, pad.dpadUp, pad.dpadDown, s.zoomRate, dt,
+                                 s.tpcDistanceMin, s.tpcDistanceMax);
+      break;
+    case CamMode::Isometric:
+      icDistance_ = updatedZoom(icDistance_, pad.dpadUp, pad.dpadDown, s.zoomRate, dt,
+                                s.icDistanceMin, s.icDistanceMax);
+      break;
+  }
+}
+
+GameCamera::Pose GameCamera::computeDesired(const Eigen::Vector3d& player) const {
+  DesiredPose d;
+  switch (mode_) {
+    case CamMode::FirstPerson:
+      d = firstPersonPose(player, desiredYawCont_, playerPitch_, fpcOffset_);
+      break;
+    case CamMode::ThirdPerson:
+      d = thirdPersonPose(player, desiredYawCont_, tpcAngle_, tpcDistance_);
+      break;
+    case CamMode::Isometric:
+      d = isometricPose(player, icLookDir_, icDistance_, yaw_);
+      break;
+  }
+  return Pose{d.position, d.yawDeg, d.pitchDeg};
+}
+
+void GameCamera::publish(const Eigen::Vector3d& player, const Pose& uncorrected) {
+  rayMode_ = mode_;
+  RayD r;
+  switch (mode_) {
+    case CamMode::FirstPerson:
+      r.position = uncorrected.position;
+      r.direction = lookDirection(uncorrected.yawDeg, uncorrected.pitchDeg);
+      r.maxT = 0.0;
+      break;
+    case CamMode::ThirdPerson:
+      r = thirdPersonRay(player, uncorrected.position);
+      break;
+    case CamMode::Isometric:
+      r = isometricRay(uncorrected.position, icLookDir_, settings_.icClearance);
+      break;
+  }
+  rayPosition_ = r.position;
+  rayDirection_ = r.direction;
+  rayMaxT_ = r.maxT;
+}
+
+bool GameCamera::rayReportApplies() const {
+  return rayMode_ == mode_ && mode_ != CamMode::FirstPerson && rayMaxT_ > 0.0 &&
+         rayT_ < rayMaxT_;
+}
+
+void GameCamera::rebuildMatrices() {
+  view_ = lookAlong(position_, lookDirection(yaw_, pitch_)).cast<float>();
+  projection_ = perspective(fovYDeg_, aspect_, settings_.nearPlane, settings_.farPlane).cast<float>();
+}
+
+void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosition,
+                        const Eigen::Vector3f& playerOrientation, const PadInput& pad) {
+  // 1. validate inputs
+  if (!finite(elapsedSeconds) || elapsedSeconds <= 0.0f) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  double dt = elapsedSeconds;
+  if (dt > settings_.maxElapsed) {
+    ++diagnostics_.cappedUpdates;
+    dt = settings_.maxElapsed;
+  }
+  Eigen::Vector3d player = lastPlayer_;
+  if (playerPosition.allFinite()) {
+    player = playerPosition.cast<double>();
+  } else {
+    ++diagnostics_.rejectedInputs;
+    if (!initialized_) return;  // nothing valid to start from yet
+  }
+  Eigen::Vector3d orientation = lastOrientation_;
+  const Eigen::Vector3d o = playerOrientation.cast<double>();
+  if (o.allFinite() && o.squaredNorm() > 1e-18) {
+    orientation = o;
+  } else {
+    ++diagnostics_.rejectedInputs;
+  }
+  const Eigen::Vector2d rightStick = sanitizedRightStick(pad);
+
+  // 2. pad controls and the new desired pose
+  const double playerYaw = playerYawDeg(orientation, playerYaw_);
+  playerPitch_ = playerPitchDeg(orientation);
+  if (!initialized_) {
+    playerYaw_ = desiredYawCont_ = yaw_ = playerYaw;
+  } else {
+    desiredYawCont_ += wrap180(playerYaw - playerYaw_);  // its sign is the turn direction
+    playerYaw_ = playerYaw;
+    if (modeChanged_) desiredYawCont_ = nearestEquivalent(desiredYawCont_, yaw_);
+  }
+  lastPlayer_ = player;
+  lastOrientation_ = orientation;
+  applyPadControls(dt, rightStick, pad);
+  const Pose newDesired = computeDesired(player);
+
+  if (!initialized_) {  // the first update places the camera at its desired pose
+    initialized_ = true;
+    modeChanged_ = rayPending_ = collisionPending_ = false;
+    previousDesired_ = desiredUncorrected_ = desired_ = newDesired;
+    position_ = newDesired.position;
+    yaw_ = newDesired.yawDeg;
+    pitch_ = newDesired.pitchDeg;
+    velocity_.setZero();
+    yawVelocity_ = pitchVelocity_ = 0.0;
+    publish(player, newDesired);
+    rebuildMatrices();
+    return;
+  }
+
+  // 3. the reported ray hit corrects the previous and the new desired pose alike
+  Pose from = previousDesired_;
+  if (modeChanged_) from.yawDeg = nearestEquivalent(from.yawDeg, newDesired.yawDeg);
+  Pose to = newDesired;
+  if (rayPending_) {
+    if (rayReportApplies()) {
+      const double t = rayT_;
+      if (mode_ == CamMode::ThirdPerson) {
+        const RayD published{rayPosition_, rayDirection_, rayMaxT_};
+        from.position = correctThirdPerson(published, t, settings_.rayMargin);
+        const RayD now = thirdPersonRay(player, newDesired.position);
+        if (t < now.maxT) to.position = correctThirdPerson(now, t, settings_.rayMargin);
+      } else {
+        from.position = correctIsometric(from.position, icLookDir_, rayMaxT_, t);
+        to.position = correctIsometric(newDesired.position, icLookDir_, settings_.icClearance, t);
+      }
+    } else {
+      ++diagnostics_.ignoredReports;
+    }
+    rayPending_ = false;
+  }
+  Eigen::Vector3d penalty = Eigen::Vector3d::Zero();
+  if (collisionPending_) {
+    penalty = penaltyForce(collisionAvg_, collisionSubstep_, settings_.sphereRadius,
+                           settings_.penaltyStiffness);
+    collisionPending_ = false;
+  }
+
+  // 4. servo forces and leap-frog over equal sub-steps, the target moving from the
+  //    previous to the new desired pose (sampled at each sub-step's start time)
+  const int n = substepCount(dt, settings_.maxSubstep);
+  const double h = dt / n;
+  const double scale = settings_.stiffnessScale;
+  const double kPos = settings_.positionStiffness * scale;
+  const double kYaw = settings_.yawStiffness * scale;
+  const double kPitch = settings_.pitchStiffness * scale;
+  const bool exact = settings_.exactForceImpulse;
+  const double cPos = frictionFor(kPos, settings_.dampingRatio);
+  const double cYaw = frictionFor(kYaw, settings_.dampingRatio);
+  const double cPitch = frictionFor(kPitch, settings_.dampingRatio);
+  const double decayPos = std::exp(-cPos * h), gPos = forceImpulse(cPos, h, exact);
+  const double decayYaw = std::exp(-cYaw * h), gYaw = forceImpulse(cYaw, h, exact);
+  const double decayPitch = std::exp(-cPitch * h), gPitch = forceImpulse(cPitch, h, exact);
+  for (int i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    const Eigen::Vector3d targetPos = from.position + (to.position - from.position) * s;
+    const double targetYaw = from.yawDeg + (to.yawDeg - from.yawDeg) * s;
+    const double targetPitch = from.pitchDeg + (to.pitchDeg - from.pitchDeg) * s;
+    const Eigen::Vector3d force = positionForce(kPos, targetPos, position_) + penalty;
+    leapfrogStep(position_, velocity_, force, decayPos, gPos, h);
+    leapfrogStep(yaw_, yawVelocity_, yawForce(kYaw, targetYaw, yaw_), decayYaw, gYaw, h);
+    leapfrogStep(pitch_, pitchVelocity_, pitchForce(kPitch, targetPitch, pitch_), decayPitch,
+                 gPitch, h);
+    if (pitch_ > kPitchLimitDeg || pitch_ < -kPitchLimitDeg) {
+      pitch_ = clamp(pitch_, -kPitchLimitDeg, kPitchLimitDeg);
+      pitchVelocity_ = 0.0;
+    }
+  }
+
+  // 5. publish the query shapes from the uncorrected desired pose; matrices
+  previousDesired_ = desiredUncorrected_ = newDesired;
+  desired_ = to;
+  modeChanged_ = false;
+  publish(player, newDesired);
+  rebuildMatrices();
+}
+
+}  // namespace gamecam

@@ -1,0 +1,52 @@
+// Cost of GameCamera::update() in each mode with a ray and a sphere report per
+// frame, next to a baseline measured in the same run: building one look-at
+// view matrix with Eigen. Run: build/tests/camera/bench_camera
+#include <benchmark/benchmark.h>
+
+#include <gamecam/game_camera.h>
+
+#include "control_routines.h"
+#include "view_matrices.h"
+
+namespace {
+
+void BM_BaselineLookAtMatrix(benchmark::State& state) {
+  Eigen::Vector3d eye(1, 2, 3);
+  for (auto _ : state) {
+    eye.x() += 1e-6;
+    Eigen::Matrix4f m =
+        gamecam::detail::lookAlong(eye, gamecam::detail::lookDirection(30.0, -20.0)).cast<float>();
+    benchmark::DoNotOptimize(m);
+  }
+}
+BENCHMARK(BM_BaselineLookAtMatrix);
+
+void BM_Update(benchmark::State& state) {
+  const auto mode = static_cast<gamecam::CamMode>(state.range(0));
+  const float dt = 1.0f / static_cast<float>(state.range(1));
+  gamecam::GameCamera camera;
+  camera.setMode(mode);
+  gamecam::PadInput pad;
+  pad.rightStick = {0.0f, 0.1f};
+  Eigen::Vector3f player(0, 1, 0);
+  float yaw = 0.0f;
+  for (auto _ : state) {
+    player.x() += 0.05f;
+    yaw += 0.01f;
+    camera.update(dt, player, {std::cos(yaw), 0.0f, std::sin(yaw)}, pad);
+    const gamecam::Ray r = camera.intersectionRay();
+    if (r.maxT > 0) camera.setRayCastParameter(0.8f * r.maxT);
+    const gamecam::BoundingSphere s = camera.boundingSphere();
+    camera.setCollisionParameter(s.center + Eigen::Vector3f(0, -0.2f, 0), s.center);
+    benchmark::DoNotOptimize(camera.viewMatrix());
+  }
+  state.SetLabel(mode == gamecam::CamMode::FirstPerson   ? "first person"
+                 : mode == gamecam::CamMode::ThirdPerson ? "third person"
+                                                         : "isometric");
+}
+// Modes 0..2 at 60 Hz (4 sub-steps of 1/240 s) and at 240 Hz (1 sub-step).
+BENCHMARK(BM_Update)->ArgsProduct({{0, 1, 2}, {60, 240}});
+
+}  // namespace
+
+BENCHMARK_MAIN();
