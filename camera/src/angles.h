@@ -12,6 +12,7 @@ constexpr double kRadToDeg = 180.0 / kPi;
 
 /// An angle difference wrapped to [-180, 180), degrees.
 inline double wrap180(double deg) {
+  if (deg >= -180.0 && deg < 180.0) return deg;  // the common case, no fmod
   double a = std::fmod(deg + 180.0, 360.0);
   if (a < 0.0) a += 360.0;
   return a - 180.0;
@@ -23,7 +24,9 @@ inline double nearestEquivalent(double deg, double reference) {
 }
 
 /// An error with whole turns dropped but the sign kept: |result| < 360.
-inline double dropWholeTurns(double deg) { return std::fmod(deg, 360.0); }
+inline double dropWholeTurns(double deg) {
+  return (deg > -360.0 && deg < 360.0) ? deg : std::fmod(deg, 360.0);
+}
 
 inline double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 

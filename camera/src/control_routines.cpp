@@ -12,13 +12,13 @@ constexpr double kHorizontalEpsilon = 1e-6;
 }
 
 double playerYawDeg(const Eigen::Vector3d& o, double previousYawDeg) {
-  const double horizontal = std::hypot(o.x(), o.z());
+  const double horizontal = std::sqrt(o.x() * o.x() + o.z() * o.z());
   if (horizontal <= kHorizontalEpsilon * o.norm()) return previousYawDeg;
   return std::atan2(o.z(), o.x()) * kRadToDeg;
 }
 
 double playerPitchDeg(const Eigen::Vector3d& o) {
-  const double p = std::atan2(o.y(), std::hypot(o.x(), o.z())) * kRadToDeg;
+  const double p = std::atan2(o.y(), std::sqrt(o.x() * o.x() + o.z() * o.z())) * kRadToDeg;
   return clamp(p, -kPitchLimitDeg, kPitchLimitDeg);
 }
 
@@ -62,7 +62,7 @@ DesiredPose isometricPose(const Eigen::Vector3d& player, const Eigen::Vector3d& 
                           double distance, double currentYawDeg) {
   DesiredPose d;
   d.position = player - distance * lookDir;
-  const double horizontal = std::hypot(lookDir.x(), lookDir.z());
+  const double horizontal = std::sqrt(lookDir.x() * lookDir.x() + lookDir.z() * lookDir.z());
   d.yawDeg = horizontal > kHorizontalEpsilon
                  ? nearestEquivalent(std::atan2(lookDir.z(), lookDir.x()) * kRadToDeg,
                                      currentYawDeg)

@@ -46,7 +46,8 @@ bool validSettings(const CameraSettings& s) {
 GameCamera::GameCamera(const CameraSettings& settings)
     : icLookDir_(Eigen::Vector3d(-1.0, -1.0, -1.0).normalized()) {
   setSettings(settings);
-  rebuildMatrices();
+  rebuildView();
+  rebuildProjection();
 }
 
 void GameCamera::setSettings(const CameraSettings& settings) {
@@ -58,7 +59,8 @@ void GameCamera::setSettings(const CameraSettings& settings) {
   tpcAngle_ = clamp(tpcAngle_, settings_.tpcAngleMin, settings_.tpcAngleMax);
   tpcDistance_ = clamp(tpcDistance_, settings_.tpcDistanceMin, settings_.tpcDistanceMax);
   icDistance_ = clamp(icDistance_, settings_.icDistanceMin, settings_.icDistanceMax);
-  rebuildMatrices();
+  step_.h = -1.0;  // recompute the integrator coefficients
+  rebuildProjection();
 }
 
 void GameCamera::initialize(float aspectRatio, float fovYDeg) {
@@ -69,7 +71,7 @@ void GameCamera::initialize(float aspectRatio, float fovYDeg) {
   }
   aspect_ = aspectRatio;
   fovYDeg_ = fovYDeg;
-  rebuildMatrices();
+  rebuildProjection();
 }
 
 void GameCamera::setMode(CamMode mode) {
@@ -182,7 +184,7 @@ void GameCamera::snapToDesired() {
   pitch_ = desired_.pitchDeg;
   velocity_.setZero();
   yawVelocity_ = pitchVelocity_ = 0.0;
-  rebuildMatrices();
+  rebuildView();
 }
 
 Eigen::Vector2d GameCamera::sanitizedRightStick(const PadInput& pad) {
@@ -264,9 +266,31 @@ bool GameCamera::rayReportApplies() const {
          rayT_ < rayMaxT_;
 }
 
-void GameCamera::rebuildMatrices() {
+void GameCamera::rebuildView() {
   view_ = lookAlong(position_, lookDirection(yaw_, pitch_)).cast<float>();
+}
+
+void GameCamera::rebuildProjection() {
   projection_ = perspective(fovYDeg_, aspect_, settings_.nearPlane, settings_.farPlane).cast<float>();
+}
+
+void GameCamera::updateStepCoefficients(double h) {
+  if (h == step_.h) return;
+  const CameraSettings& s = settings_;
+  const bool exact = s.exactForceImpulse;
+  step_.h = h;
+  step_.kPos = double(s.positionStiffness) * s.stiffnessScale;
+  step_.kYaw = double(s.yawStiffness) * s.stiffnessScale;
+  step_.kPitch = double(s.pitchStiffness) * s.stiffnessScale;
+  const double cPos = frictionFor(step_.kPos, s.dampingRatio);
+  const double cYaw = frictionFor(step_.kYaw, s.dampingRatio);
+  const double cPitch = frictionFor(step_.kPitch, s.dampingRatio);
+  step_.decayPos = std::exp(-cPos * h);
+  step_.decayYaw = std::exp(-cYaw * h);
+  step_.decayPitch = std::exp(-cPitch * h);
+  step_.gPos = forceImpulse(cPos, h, exact);
+  step_.gYaw = forceImpulse(cYaw, h, exact);
+  step_.gPitch = forceImpulse(cPitch, h, exact);
 }
 
 void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosition,
@@ -322,7 +346,7 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     velocity_.setZero();
     yawVelocity_ = pitchVelocity_ = 0.0;
     publish(player, newDesired);
-    rebuildMatrices();
+    rebuildView();
     return;
   }
 
@@ -358,27 +382,18 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   //    previous to the new desired pose (sampled at each sub-step's start time)
   const int n = substepCount(dt, settings_.maxSubstep);
   const double h = dt / n;
-  const double scale = settings_.stiffnessScale;
-  const double kPos = settings_.positionStiffness * scale;
-  const double kYaw = settings_.yawStiffness * scale;
-  const double kPitch = settings_.pitchStiffness * scale;
-  const bool exact = settings_.exactForceImpulse;
-  const double cPos = frictionFor(kPos, settings_.dampingRatio);
-  const double cYaw = frictionFor(kYaw, settings_.dampingRatio);
-  const double cPitch = frictionFor(kPitch, settings_.dampingRatio);
-  const double decayPos = std::exp(-cPos * h), gPos = forceImpulse(cPos, h, exact);
-  const double decayYaw = std::exp(-cYaw * h), gYaw = forceImpulse(cYaw, h, exact);
-  const double decayPitch = std::exp(-cPitch * h), gPitch = forceImpulse(cPitch, h, exact);
+  updateStepCoefficients(h);
+  const StepCoefficients& c = step_;
   for (int i = 0; i < n; ++i) {
     const double s = static_cast<double>(i) / n;
     const Eigen::Vector3d targetPos = from.position + (to.position - from.position) * s;
     const double targetYaw = from.yawDeg + (to.yawDeg - from.yawDeg) * s;
     const double targetPitch = from.pitchDeg + (to.pitchDeg - from.pitchDeg) * s;
-    const Eigen::Vector3d force = positionForce(kPos, targetPos, position_) + penalty;
-    leapfrogStep(position_, velocity_, force, decayPos, gPos, h);
-    leapfrogStep(yaw_, yawVelocity_, yawForce(kYaw, targetYaw, yaw_), decayYaw, gYaw, h);
-    leapfrogStep(pitch_, pitchVelocity_, pitchForce(kPitch, targetPitch, pitch_), decayPitch,
-                 gPitch, h);
+    const Eigen::Vector3d force = positionForce(c.kPos, targetPos, position_) + penalty;
+    leapfrogStep(position_, velocity_, force, c.decayPos, c.gPos, h);
+    leapfrogStep(yaw_, yawVelocity_, yawForce(c.kYaw, targetYaw, yaw_), c.decayYaw, c.gYaw, h);
+    leapfrogStep(pitch_, pitchVelocity_, pitchForce(c.kPitch, targetPitch, pitch_),
+                 c.decayPitch, c.gPitch, h);
     if (pitch_ > kPitchLimitDeg || pitch_ < -kPitchLimitDeg) {
       pitch_ = clamp(pitch_, -kPitchLimitDeg, kPitchLimitDeg);
       pitchVelocity_ = 0.0;
@@ -390,7 +405,7 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   desired_ = to;
   modeChanged_ = false;
   publish(player, newDesired);
-  rebuildMatrices();
+  rebuildView();
 }
 
 }  // namespace gamecam

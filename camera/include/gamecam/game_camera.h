@@ -109,7 +109,9 @@ class GameCamera {
   Eigen::Vector2d sanitizedRightStick(const PadInput& pad);
   Pose computeDesired(const Eigen::Vector3d& player) const;
   void publish(const Eigen::Vector3d& player, const Pose& uncorrected);
-  void rebuildMatrices();
+  void rebuildView();
+  void rebuildProjection();
+  void updateStepCoefficients(double h);
   bool rayReportApplies() const;
 
   CameraSettings settings_;
@@ -158,6 +160,14 @@ class GameCamera {
   bool collisionPending_ = false;
   Eigen::Vector3d collisionAvg_{0, 0, 0};
   Eigen::Vector3d collisionSubstep_{0, 0, 0};
+
+  // integrator coefficients for the last sub-step length (recomputed when it changes)
+  struct StepCoefficients {
+    double h = -1.0;
+    double kPos = 0, kYaw = 0, kPitch = 0;
+    double decayPos = 0, decayYaw = 0, decayPitch = 0;
+    double gPos = 0, gYaw = 0, gPitch = 0;
+  } step_;
 
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection_ = Eigen::Matrix4f::Identity();
