@@ -1,5 +1,8 @@
 // bench_output: PNG writes per second (zlib level 1 vs stb's own deflate) and H.264 encode
 // frames per second through ffmpeg, at 1280x720 on a synthetic game-like frame.
+// PNG figures are per CPU second of this thread (encoding is single-threaded; on a shared
+// machine wall time mostly measures the neighbours); video figures are wall time, because
+// the work happens in the ffmpeg child process.
 #include <benchmark/benchmark.h>
 
 #include <gamecam/render/png_io.h>
@@ -34,9 +37,9 @@ void BM_PngWrite720p_ZlibLevel6(benchmark::State& state) { pngWrite(state, {PngD
 void BM_PngWrite720p_StbDeflate(benchmark::State& state) {
   pngWrite(state, {PngDeflate::StbBuiltin, 1});
 }
-BENCHMARK(BM_PngWrite720p_ZlibLevel1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_PngWrite720p_ZlibLevel6)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_PngWrite720p_StbDeflate)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PngWrite720p_ZlibLevel1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PngWrite720p_ZlibLevel6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PngWrite720p_StbDeflate)->Unit(benchmark::kMillisecond);
 
 void BM_PngRead720p(benchmark::State& state) {
   testing::ScratchFolder folder;
@@ -45,7 +48,7 @@ void BM_PngRead720p(benchmark::State& state) {
   state.counters["frames/s"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PngRead720p)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PngRead720p)->Unit(benchmark::kMillisecond);
 
 // Encode throughput including ffmpeg start-up and the final flush: 240 distinct frames
 // (4 s at 60 Hz) per iteration, produced beforehand so only piping and encoding are timed.

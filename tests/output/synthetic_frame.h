@@ -11,6 +11,26 @@
 
 namespace gamecam::render::testing {
 
+/// Smooth value noise in [0, 1] (bilinear between hashed lattice values): texture-like detail.
+inline double valueNoise(double x, double y) {
+  auto hash = [](long ix, long iy) {
+    std::uint32_t h = static_cast<std::uint32_t>(ix * 374761393L + iy * 668265263L);
+    h = (h ^ (h >> 13)) * 1274126177u;
+    return ((h ^ (h >> 16)) & 0xffff) / 65535.0;
+  };
+  const double fx = std::floor(x), fy = std::floor(y);
+  const long ix = static_cast<long>(fx), iy = static_cast<long>(fy);
+  const double tx = x - fx, ty = y - fy;
+  const double a = hash(ix, iy), b = hash(ix + 1, iy), c = hash(ix, iy + 1),
+               d = hash(ix + 1, iy + 1);
+  return (a * (1 - tx) + b * tx) * (1 - ty) + (c * (1 - tx) + d * tx) * ty;
+}
+
+/// Two octaves of valueNoise(), like a grass or stone texture seen at a distance.
+inline double textureNoise(double x, double y) {
+  return 0.65 * valueNoise(x, y) + 0.35 * valueNoise(x * 4.1 + 17.0, y * 4.1 + 3.0);
+}
+
 /// Draws the frame at `time` seconds of a slow forward walk (time changes the grid phase and
 /// moves the boxes sideways), so successive frames differ like a video's.
 inline Image makeSyntheticFrame(int width, int height, double time = 0.0) {
@@ -49,7 +69,8 @@ inline Image makeSyntheticFrame(int width, int height, double time = 0.0) {
       const double fx = wx - std::floor(wx);
       const double fz = wz - std::floor(wz);
       const bool line = fx < lineWidth || fz < lineWidth;
-      double r = 96 + 20 * std::sin(wx * 0.3), g = 120 + 15 * std::cos(wz * 0.2), b = 80;
+      const double grass = textureNoise(wx * 6.0, wz * 6.0);  // texels ~1/6 m
+      double r = 80 + 40 * grass, g = 105 + 45 * grass, b = 65 + 25 * grass;
       if (line) r = g = b = 45;
       put(x, y, r * (1 - fog) + 190 * fog, g * (1 - fog) + 210 * fog, b * (1 - fog) + 230 * fog);
     }
@@ -76,7 +97,7 @@ inline Image makeSyntheticFrame(int width, int height, double time = 0.0) {
     for (int y = std::max(0, y0); y < std::min(height, y1); ++y) {
       const double shade = 0.75 + 0.25 * (y - y0) / double(std::max(1, y1 - y0));
       for (int x = std::max(0, x0); x < std::min(width, xs); ++x) {
-        double k = x < x1 ? shade : shade * 0.55;
+        double k = (x < x1 ? shade : shade * 0.55) * (0.88 + 0.12 * textureNoise(x * 0.4, y * 0.4));
         if (box.bricks && x < x1) {
           const int row = (y - y0) / 8;
           const int col = (x - x0 + (row % 2) * 8) / 16;
