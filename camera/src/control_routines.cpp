@@ -63,12 +63,12 @@ DesiredPose isometricPose(const Eigen::Vector3d& player, const Eigen::Vector3d& 
   DesiredPose d;
   d.position = player - distance * lookDir;
   const double horizontal = std::sqrt(lookDir.x() * lookDir.x() + lookDir.z() * lookDir.z());
-  d.yawDeg = horizontal > kHorizontalEpsilon
-                 ? nearestEquivalent(std::atan2(lookDir.z(), lookDir.x()) * kRadToDeg,
-                                     currentYawDeg)
-                 : currentYawDeg;
-  d.pitchDeg = clamp(std::asin(clamp(lookDir.y(), -1.0, 1.0)) * kRadToDeg, -kPitchLimitDeg,
-                     kPitchLimitDeg);
+  d.yawDeg =
+      horizontal > kHorizontalEpsilon
+          ? nearestEquivalent(std::atan2(lookDir.z(), lookDir.x()) * kRadToDeg, currentYawDeg)
+          : currentYawDeg;
+  d.pitchDeg =
+      clamp(std::asin(clamp(lookDir.y(), -1.0, 1.0)) * kRadToDeg, -kPitchLimitDeg, kPitchLimitDeg);
   return d;
 }
 

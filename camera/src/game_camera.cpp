@@ -23,21 +23,21 @@ namespace {
 bool finite(float v) { return std::isfinite(v); }
 
 bool validSettings(const CameraSettings& s) {
-  const float all[] = {s.positionStiffness, s.yawStiffness,    s.pitchStiffness, s.stiffnessScale,
-                       s.dampingRatio,      s.maxSubstep,      s.maxElapsed,     s.sphereRadius,
-                       s.penaltyStiffness,  s.rayMargin,       s.icClearance,    s.tpcAngleRate,
-                       s.zoomRate,          s.tpcAngleMin,     s.tpcAngleMax,    s.tpcDistanceMin,
-                       s.tpcDistanceMax,    s.icDistanceMin,   s.icDistanceMax,  s.nearPlane,
+  const float all[] = {s.positionStiffness, s.yawStiffness,  s.pitchStiffness, s.stiffnessScale,
+                       s.dampingRatio,      s.maxSubstep,    s.maxElapsed,     s.sphereRadius,
+                       s.penaltyStiffness,  s.rayMargin,     s.icClearance,    s.tpcAngleRate,
+                       s.zoomRate,          s.tpcAngleMin,   s.tpcAngleMax,    s.tpcDistanceMin,
+                       s.tpcDistanceMax,    s.icDistanceMin, s.icDistanceMax,  s.nearPlane,
                        s.farPlane};
   for (float v : all) {
     if (!finite(v)) return false;
   }
   return s.positionStiffness > 0 && s.yawStiffness > 0 && s.pitchStiffness > 0 &&
          s.stiffnessScale > 0 && s.dampingRatio >= 0 && s.maxSubstep > 0 && s.maxElapsed > 0 &&
-         s.sphereRadius >= 0 && s.penaltyStiffness >= 0 && s.rayMargin >= 0 &&
-         s.icClearance >= 0 && s.tpcAngleRate >= 0 && s.zoomRate >= 0 &&
-         s.tpcAngleMin <= s.tpcAngleMax && s.tpcAngleMin >= -89.9f && s.tpcAngleMax <= 89.9f &&
-         s.tpcDistanceMin > 0 && s.tpcDistanceMin <= s.tpcDistanceMax && s.icDistanceMin > 0 &&
+         s.sphereRadius >= 0 && s.penaltyStiffness >= 0 && s.rayMargin >= 0 && s.icClearance >= 0 &&
+         s.tpcAngleRate >= 0 && s.zoomRate >= 0 && s.tpcAngleMin <= s.tpcAngleMax &&
+         s.tpcAngleMin >= -89.9f && s.tpcAngleMax <= 89.9f && s.tpcDistanceMin > 0 &&
+         s.tpcDistanceMin <= s.tpcDistanceMax && s.icDistanceMin > 0 &&
          s.icDistanceMin <= s.icDistanceMax && s.nearPlane > 0 && s.farPlane > s.nearPlane;
 }
 
@@ -163,8 +163,7 @@ BoundingSphere GameCamera::boundingSphere() const {
 }
 
 CameraPose GameCamera::pose() const {
-  return CameraPose{position_.cast<float>(), static_cast<float>(yaw_),
-                    static_cast<float>(pitch_)};
+  return CameraPose{position_.cast<float>(), static_cast<float>(yaw_), static_cast<float>(pitch_)};
 }
 
 CameraPose GameCamera::desiredPose() const {
@@ -262,8 +261,7 @@ void GameCamera::publish(const Eigen::Vector3d& player, const Pose& uncorrected)
 }
 
 bool GameCamera::rayReportApplies() const {
-  return rayMode_ == mode_ && mode_ != CamMode::FirstPerson && rayMaxT_ > 0.0 &&
-         rayT_ < rayMaxT_;
+  return rayMode_ == mode_ && mode_ != CamMode::FirstPerson && rayMaxT_ > 0.0 && rayT_ < rayMaxT_;
 }
 
 void GameCamera::rebuildView() {
@@ -271,7 +269,8 @@ void GameCamera::rebuildView() {
 }
 
 void GameCamera::rebuildProjection() {
-  projection_ = perspective(fovYDeg_, aspect_, settings_.nearPlane, settings_.farPlane).cast<float>();
+  projection_ =
+      perspective(fovYDeg_, aspect_, settings_.nearPlane, settings_.farPlane).cast<float>();
 }
 
 void GameCamera::updateStepCoefficients(double h) {
@@ -392,8 +391,8 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     const Eigen::Vector3d force = positionForce(c.kPos, targetPos, position_) + penalty;
     leapfrogStep(position_, velocity_, force, c.decayPos, c.gPos, h);
     leapfrogStep(yaw_, yawVelocity_, yawForce(c.kYaw, targetYaw, yaw_), c.decayYaw, c.gYaw, h);
-    leapfrogStep(pitch_, pitchVelocity_, pitchForce(c.kPitch, targetPitch, pitch_),
-                 c.decayPitch, c.gPitch, h);
+    leapfrogStep(pitch_, pitchVelocity_, pitchForce(c.kPitch, targetPitch, pitch_), c.decayPitch,
+                 c.gPitch, h);
     if (pitch_ > kPitchLimitDeg || pitch_ < -kPitchLimitDeg) {
       pitch_ = clamp(pitch_, -kPitchLimitDeg, kPitchLimitDeg);
       pitchVelocity_ = 0.0;

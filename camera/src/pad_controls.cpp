@@ -10,8 +10,8 @@ double updatedTpcAngle(double angleDeg, double stickY, double rateDegPerSec, dou
   return clamp(angleDeg - stickY * rateDegPerSec * dt, lo, hi);
 }
 
-double updatedZoom(double distance, bool dpadUp, bool dpadDown, double rateMetresPerSec,
-                   double dt, double lo, double hi) {
+double updatedZoom(double distance, bool dpadUp, bool dpadDown, double rateMetresPerSec, double dt,
+                   double lo, double hi) {
   double d = distance;
   if (dpadDown) d += rateMetresPerSec * dt;
   if (dpadUp) d -= rateMetresPerSec * dt;

@@ -5,11 +5,11 @@
 namespace gamecam::detail {
 
 /// alpha -= stickY * rate * dt, clamped to [lo, hi]. Degrees.
-double updatedTpcAngle(double angleDeg, double stickY, double rateDegPerSec, double dt,
-                       double lo, double hi);
+double updatedTpcAngle(double angleDeg, double stickY, double rateDegPerSec, double dt, double lo,
+                       double hi);
 /// D-pad down: d += rate * dt; up: d -= rate * dt; both held cancel; clamped to
 /// [lo, hi]. Metres.
-double updatedZoom(double distance, bool dpadUp, bool dpadDown, double rateMetresPerSec,
-                   double dt, double lo, double hi);
+double updatedZoom(double distance, bool dpadUp, bool dpadDown, double rateMetresPerSec, double dt,
+                   double lo, double hi);
 
 }  // namespace gamecam::detail

@@ -15,8 +15,7 @@ struct RayD {
 /// Third person: from the player to the desired position (eqs. 4.1-4.3).
 RayD thirdPersonRay(const Eigen::Vector3d& player, const Eigen::Vector3d& desired);
 /// Isometric: from the desired position along L for the clearance (eqs. 4.5-4.7).
-RayD isometricRay(const Eigen::Vector3d& desired, const Eigen::Vector3d& lookDir,
-                  double clearance);
+RayD isometricRay(const Eigen::Vector3d& desired, const Eigen::Vector3d& lookDir, double clearance);
 
 /// Eq. 4.4 with a margin: P_ray + D_ray * max(0, t - margin).
 Eigen::Vector3d correctThirdPerson(const RayD& ray, double t, double margin);

@@ -55,8 +55,8 @@ TEST(BadInput, NonFinitePlayerPositionIsIgnoredAndCounted) {
 }
 
 TEST(BadInput, NonFiniteOrZeroOrientationKeepsTheLastOne) {
-  for (const Eigen::Vector3f& bad : {Eigen::Vector3f(kNaN, 0, 0), Eigen::Vector3f(0, kInf, 0),
-                                     Eigen::Vector3f(0, 0, 0)}) {
+  for (const Eigen::Vector3f& bad :
+       {Eigen::Vector3f(kNaN, 0, 0), Eigen::Vector3f(0, kInf, 0), Eigen::Vector3f(0, 0, 0)}) {
     GameCamera camera = started();
     camera.update(1.0f / 60, {1, 1, 1}, bad, PadInput{});
     expectFinite(camera);

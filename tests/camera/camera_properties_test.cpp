@@ -81,7 +81,7 @@ void expectNoJumps(GameCamera& camera, float dt, int frames, const Eigen::Vector
 
 TEST(ModeSwitch, MovesTheCameraContinuouslyBetweenAllModes) {
   const float dt = 1.0f / 60;
-  const CamMode order[] = {CamMode::ThirdPerson, CamMode::Isometric, CamMode::FirstPerson,
+  const CamMode order[] = {CamMode::ThirdPerson, CamMode::Isometric,   CamMode::FirstPerson,
                            CamMode::ThirdPerson, CamMode::FirstPerson, CamMode::Isometric,
                            CamMode::ThirdPerson};
   GameCamera camera;
@@ -146,7 +146,8 @@ TEST(SeamCrossings, YawStaysContinuousAcrossHundredsOfCrossings) {
     const float vBefore = std::abs(camera.velocity().yawDegPerSec);
     camera.update(dt, {0, 0, 0}, headingVector(wrapped), PadInput{});
     const float step = std::abs(camera.pose().yawDeg - before);
-    ASSERT_LE(step, std::max(vBefore, std::abs(camera.velocity().yawDegPerSec)) * dt * 1.1f + 1e-3f);
+    ASSERT_LE(step,
+              std::max(vBefore, std::abs(camera.velocity().yawDegPerSec)) * dt * 1.1f + 1e-3f);
     ASSERT_NEAR(camera.pose().yawDeg, start, 30.0f) << "frame " << i;  // never a 360 jump
   }
   EXPECT_GE(crossings, 500);

@@ -28,13 +28,13 @@ void expectPose(const DesiredPose& d, const Eigen::Vector3d& p, double yaw, doub
 
 // cos 30 = 0.8660254037844386, so 8 * cos 30 = 6.928203230275509 and 8 * sin 30 = 4.
 TEST(ThirdPersonRoutine, KeepsDistanceAndAngleBehindPlayerAtHeadingZero) {
-  expectPose(detail::thirdPersonPose(kPlayer, 0.0, 30.0, 8.0),
-             {1.0 - 6.928203230275509, 6.0, 3.0}, 0.0, -30.0);
+  expectPose(detail::thirdPersonPose(kPlayer, 0.0, 30.0, 8.0), {1.0 - 6.928203230275509, 6.0, 3.0},
+             0.0, -30.0);
 }
 
 TEST(ThirdPersonRoutine, RotatesTheOffsetWithTheHeading) {
-  expectPose(detail::thirdPersonPose(kPlayer, 90.0, 30.0, 8.0),
-             {1.0, 6.0, 3.0 - 6.928203230275509}, 90.0, -30.0);
+  expectPose(detail::thirdPersonPose(kPlayer, 90.0, 30.0, 8.0), {1.0, 6.0, 3.0 - 6.928203230275509},
+             90.0, -30.0);
   expectPose(detail::thirdPersonPose(kPlayer, -90.0, 30.0, 8.0),
              {1.0, 6.0, 3.0 + 6.928203230275509}, -90.0, -30.0);
   expectPose(detail::thirdPersonPose(kPlayer, 45.0, 0.0, 2.0),
@@ -58,15 +58,15 @@ TEST(ThirdPersonRoutine, LooksExactlyAtThePlayer) {
 
 TEST(FirstPersonRoutine, AddsTheOffsetRotatedByThePlayersHeading) {
   // Default offset (0, 1.5, 0) is vertical: the heading does not matter.
-  expectPose(detail::firstPersonPose(kPlayer, 90.0, 0.0, {0.0, 1.5, 0.0}), {1.0, 3.5, 3.0},
-             90.0, 0.0);
+  expectPose(detail::firstPersonPose(kPlayer, 90.0, 0.0, {0.0, 1.5, 0.0}), {1.0, 3.5, 3.0}, 90.0,
+             0.0);
   // 1 m forward at heading 90 is +Z; 1 m right at heading 90 is -X.
-  expectPose(detail::firstPersonPose(kPlayer, 90.0, 10.0, {1.0, 0.0, 0.0}), {1.0, 2.0, 4.0},
-             90.0, 10.0);
-  expectPose(detail::firstPersonPose(kPlayer, 90.0, 0.0, {0.0, 0.0, 1.0}), {0.0, 2.0, 3.0},
-             90.0, 0.0);
-  expectPose(detail::firstPersonPose(kPlayer, 180.0, 0.0, {1.0, 0.5, 0.0}), {0.0, 2.5, 3.0},
-             180.0, 0.0);
+  expectPose(detail::firstPersonPose(kPlayer, 90.0, 10.0, {1.0, 0.0, 0.0}), {1.0, 2.0, 4.0}, 90.0,
+             10.0);
+  expectPose(detail::firstPersonPose(kPlayer, 90.0, 0.0, {0.0, 0.0, 1.0}), {0.0, 2.0, 3.0}, 90.0,
+             0.0);
+  expectPose(detail::firstPersonPose(kPlayer, 180.0, 0.0, {1.0, 0.5, 0.0}), {0.0, 2.5, 3.0}, 180.0,
+             0.0);
 }
 
 TEST(FirstPersonRoutine, TakesYawAndPitchFromTheOrientation) {
@@ -86,8 +86,8 @@ TEST(FirstPersonRoutine, TakesYawAndPitchFromTheOrientation) {
 TEST(IsometricRoutine, LooksAlongTheLookDirectionAtThePlayer) {
   const Eigen::Vector3d l = Eigen::Vector3d(-1.0, -1.0, -1.0).normalized();
   expectPose(detail::isometricPose(kPlayer, l, 60.0, 0.0),
-             {1.0 + 34.64101615137754, 2.0 + 34.64101615137754, 3.0 + 34.64101615137754},
-             -135.0, -35.26438968275465);
+             {1.0 + 34.64101615137754, 2.0 + 34.64101615137754, 3.0 + 34.64101615137754}, -135.0,
+             -35.26438968275465);
 }
 
 TEST(IsometricRoutine, TakesTheYawNearestToTheCurrentCameraYaw) {

@@ -63,7 +63,8 @@ TEST(LeapfrogStep, ExactImpulseMakesTheSteadyLagIndependentOfTheStep) {
 TEST(LeapfrogStep, FrictionAloneDecaysTheVelocityExponentially) {
   Eigen::Vector3d x(0, 0, 0), v(2, 0, -4);
   const double h = 0.01, decay = std::exp(-5.0 * h);
-  for (int i = 0; i < 100; ++i) detail::leapfrogStep(x, v, Eigen::Vector3d::Zero().eval(), decay, h, h);
+  for (int i = 0; i < 100; ++i)
+    detail::leapfrogStep(x, v, Eigen::Vector3d::Zero().eval(), decay, h, h);
   EXPECT_NEAR(v.x(), 2.0 * std::exp(-5.0), 1e-12);
   EXPECT_NEAR(v.z(), -4.0 * std::exp(-5.0), 1e-12);
 }

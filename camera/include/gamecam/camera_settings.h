@@ -28,29 +28,29 @@ struct CameraSettings {
                                      ///< invariant lag); false: the literal v = v exp(-c h) + F h
 
   // --- geometry interface (thesis ch. 4) ---
-  float sphereRadius = 0.3f;     ///< r_bound, m: bounding sphere around the camera; typical
-                                 ///< 0.15 .. 1 (must enclose the near plane: >= ~0.14 m here)
+  float sphereRadius = 0.3f;        ///< r_bound, m: bounding sphere around the camera; typical
+                                    ///< 0.15 .. 1 (must enclose the near plane: >= ~0.14 m here)
   float penaltyStiffness = 200.0f;  ///< k_penalty, m/s^2: acceleration at full penetration
                                     ///< (eq. 4.13); typical 50 .. 1000
-  float rayMargin = 0.3f;        ///< m: a third-person ray hit puts the camera this far in front
-                                 ///< of the surface (eq. 4.4 + margin); default = sphereRadius,
-                                 ///< 0 reproduces the thesis; typical 0 .. 1
-  float icClearance = 5.0f;      ///< d_offset, m: clearance the isometric camera keeps along its
-                                 ///< look direction (eqs. 4.5-4.8); typical 1 .. 20
+  float rayMargin = 0.3f;           ///< m: a third-person ray hit puts the camera this far in front
+                                    ///< of the surface (eq. 4.4 + margin); default = sphereRadius,
+                                    ///< 0 reproduces the thesis; typical 0 .. 1
+  float icClearance = 5.0f;         ///< d_offset, m: clearance the isometric camera keeps along its
+                                    ///< look direction (eqs. 4.5-4.8); typical 1 .. 20
 
   // --- pad controls (appendix A.2.5), per second, never per frame ---
-  float tpcAngleRate = 78.0f;  ///< deg/s at full right-stick y (the thesis's 1.3 deg/frame at
-                               ///< 60 Hz); typical 30 .. 180
-  float zoomRate = 25.0f;      ///< m/s while the D-pad is held (thesis); typical 5 .. 50
-  float tpcAngleMin = -85.0f;  ///< deg, lowest third-person angle (thesis: -85)
-  float tpcAngleMax = 85.0f;   ///< deg, highest third-person angle (thesis: 85)
+  float tpcAngleRate = 78.0f;     ///< deg/s at full right-stick y (the thesis's 1.3 deg/frame at
+                                  ///< 60 Hz); typical 30 .. 180
+  float zoomRate = 25.0f;         ///< m/s while the D-pad is held (thesis); typical 5 .. 50
+  float tpcAngleMin = -85.0f;     ///< deg, lowest third-person angle (thesis: -85)
+  float tpcAngleMax = 85.0f;      ///< deg, highest third-person angle (thesis: 85)
   float tpcDistanceMin = 1.0f;    ///< m; typical 0.5 .. 3
   float tpcDistanceMax = 100.0f;  ///< m; typical 20 .. 200
   float icDistanceMin = 5.0f;     ///< m; typical 2 .. 20
   float icDistanceMax = 250.0f;   ///< m; typical 100 .. 500
 
   // --- projection ---
-  float nearPlane = 0.1f;   ///< m; typical 0.05 .. 0.5
+  float nearPlane = 0.1f;    ///< m; typical 0.05 .. 0.5
   float farPlane = 1000.0f;  ///< m; typical 100 .. 10000
 };
 

@@ -140,7 +140,7 @@ class GameCamera {
   bool initialized_ = false;
   Eigen::Vector3d lastPlayer_{0, 0, 0};
   Eigen::Vector3d lastOrientation_{1, 0, 0};
-  double playerYaw_ = 0.0;       // wrapped yaw of the last valid orientation
+  double playerYaw_ = 0.0;  // wrapped yaw of the last valid orientation
   double playerPitch_ = 0.0;
   double desiredYawCont_ = 0.0;  // continuous desired yaw for first/third person
   Eigen::Vector2d lastRightStick_{0, 0};
