@@ -1,6 +1,8 @@
 # camera/: the reusable game camera. Depends on Eigen only; installable as a
 # CMake package: find_package(gamecam) -> gamecam::camera.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 add_library(gamecam_camera
   src/collision_response.cpp
@@ -30,8 +32,6 @@ add_executable(hello_camera examples/hello_camera.cpp)
 target_link_libraries(hello_camera PRIVATE gamecam::camera)
 gamecam_warnings(hello_camera)
 
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
 install(TARGETS gamecam_camera EXPORT gamecamTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

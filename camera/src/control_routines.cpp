@@ -1,6 +1,7 @@
 // Layer 1 of the controller: the three control routines.
 #include "control_routines.h"
 
+#include <cassert>
 #include <cmath>
 
 #include "angles.h"
@@ -60,6 +61,7 @@ DesiredPose thirdPersonPose(const Eigen::Vector3d& player, double yawDeg, double
 
 DesiredPose isometricPose(const Eigen::Vector3d& player, const Eigen::Vector3d& lookDir,
                           double distance, double currentYawDeg) {
+  assert(std::abs(lookDir.norm() - 1.0) < 1e-6 && "isometricPose needs a unit look direction");
   DesiredPose d;
   d.position = player - distance * lookDir;
   const double horizontal = std::sqrt(lookDir.x() * lookDir.x() + lookDir.z() * lookDir.z());

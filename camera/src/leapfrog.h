@@ -8,6 +8,7 @@
 // 5 m/s. With the exact impulse the lag is V c / k for every h.
 #pragma once
 
+#include <cassert>
 #include <cmath>
 
 namespace gamecam::detail {
@@ -30,6 +31,7 @@ inline double forceImpulse(double friction, double h, bool exact) {
 
 /// The number of equal sub-steps no longer than maxSubstep covering dt.
 inline int substepCount(double dt, double maxSubstep) {
+  assert(dt > 0.0 && maxSubstep > 0.0 && "substepCount needs positive times");
   const double n = std::ceil(dt / maxSubstep - 1e-9);
   return n < 1.0 ? 1 : static_cast<int>(n);
 }

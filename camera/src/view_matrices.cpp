@@ -1,6 +1,7 @@
 // View and projection matrices.
 #include "view_matrices.h"
 
+#include <cassert>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -11,6 +12,7 @@ namespace gamecam::detail {
 
 Eigen::Matrix4d lookAlong(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward) {
   const Eigen::Vector3d f = forward.normalized();
+  assert(std::abs(f.y()) < 1.0 - 1e-12 && "lookAlong needs a forward not parallel to +Y");
   const Eigen::Vector3d s = f.cross(Eigen::Vector3d::UnitY()).normalized();
   const Eigen::Vector3d u = s.cross(f);
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
