@@ -1,0 +1,16 @@
+// The player glyph's meshes: a capsule and its facing marker (private).
+#pragma once
+
+#include "vertex_formats.h"
+
+namespace gamecam::render::detail {
+
+/// A capsule standing on the origin along +Y: `radius` and `height` (feet to top,
+/// clamped to >= 2 x radius) in metres; `segments` around, `rings` per hemisphere.
+TriangleMesh capsuleMesh(float radius, float height, int segments = 24, int rings = 6);
+
+/// In the capsule's frame (forward +X): a nose cone sticking out at eye height
+/// (the top hemisphere's centre) and a flat arrow on the ground ahead.
+TriangleMesh facingMarkerMesh(float radius, float height, int segments = 16);
+
+}  // namespace gamecam::render::detail

@@ -1,0 +1,171 @@
+// GpuScene: SceneData validation, per-material merging and upload.
+#include "gpu_scene.h"
+
+#include <cstddef>
+#include <cstring>
+
+#include <gamecam/render/renderer.h>
+
+#include "vertex_formats.h"
+
+namespace gamecam::render::detail {
+namespace {
+
+std::string meshLabel(const SceneData& scene, std::size_t i) {
+  return "SceneData mesh #" + std::to_string(i) + " '" + scene.meshes[i].name + "'";
+}
+
+GLuint uploadTexture(const Image& image) {
+  // Rows are stored top first; uv (0, 0) is the image's bottom-left corner (OpenGL's
+  // and assimp's default convention), so the bottom row goes first.
+  const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 4;
+  std::vector<std::uint8_t> flipped(image.rgba.size());
+  for (int y = 0; y < image.height; ++y) {
+    std::memcpy(flipped.data() + rowBytes * static_cast<std::size_t>(y),
+                image.rgba.data() + rowBytes * static_cast<std::size_t>(image.height - 1 - y),
+                rowBytes);
+  }
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, image.width, image.height, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, flipped.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return tex;
+}
+
+}  // namespace
+
+void validateScene(const SceneData& scene) {
+  for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+    const Image& img = scene.textures[t];
+    const std::size_t expected = static_cast<std::size_t>(img.width > 0 ? img.width : 0) *
+                                 static_cast<std::size_t>(img.height > 0 ? img.height : 0) * 4;
+    if (img.width <= 0 || img.height <= 0 || img.rgba.size() != expected) {
+      throw SceneDataError("SceneData texture #" + std::to_string(t) + " is " +
+                           std::to_string(img.width) + "x" + std::to_string(img.height) + " with " +
+                           std::to_string(img.rgba.size()) + " bytes; expected " +
+                           std::to_string(expected) + " RGBA8 bytes and a positive size");
+    }
+  }
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    const Material& mat = scene.materials[m];
+    if (mat.textureIndex < -1 || mat.textureIndex >= static_cast<int>(scene.textures.size())) {
+      throw SceneDataError("SceneData material #" + std::to_string(m) + " '" + mat.name +
+                           "': textureIndex " + std::to_string(mat.textureIndex) +
+                           " is out of range (" + std::to_string(scene.textures.size()) +
+                           " textures; -1 means none)");
+    }
+    if (!mat.baseColor.allFinite()) {
+      throw SceneDataError("SceneData material #" + std::to_string(m) + " '" + mat.name +
+                           "': baseColor is not finite");
+    }
+  }
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    const MeshData& mesh = scene.meshes[i];
+    const std::size_t n = mesh.positions.size();
+    if (mesh.materialIndex < 0 || mesh.materialIndex >= static_cast<int>(scene.materials.size())) {
+      throw SceneDataError(meshLabel(scene, i) + ": materialIndex " +
+                           std::to_string(mesh.materialIndex) + " is out of range (" +
+                           std::to_string(scene.materials.size()) + " materials)");
+    }
+    if (mesh.normals.size() != n) {
+      throw SceneDataError(meshLabel(scene, i) + ": " + std::to_string(mesh.normals.size()) +
+                           " normals for " + std::to_string(n) + " positions");
+    }
+    if (!mesh.uvs.empty() && mesh.uvs.size() != n) {
+      throw SceneDataError(meshLabel(scene, i) + ": " + std::to_string(mesh.uvs.size()) +
+                           " uvs for " + std::to_string(n) + " positions (use none or one each)");
+    }
+    if (mesh.indices.size() % 3 != 0) {
+      throw SceneDataError(meshLabel(scene, i) + ": " + std::to_string(mesh.indices.size()) +
+                           " indices is not a multiple of 3");
+    }
+    for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
+      if (mesh.indices[k] >= n) {
+        throw SceneDataError(meshLabel(scene, i) + ": indices[" + std::to_string(k) +
+                             "] = " + std::to_string(mesh.indices[k]) + " but there are " +
+                             std::to_string(n) + " positions");
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!mesh.positions[k].allFinite() || !mesh.normals[k].allFinite()) {
+        throw SceneDataError(meshLabel(scene, i) + ": position or normal #" + std::to_string(k) +
+                             " is not finite");
+      }
+    }
+  }
+}
+
+void GpuScene::upload(const SceneData& scene) {
+  validateScene(scene);
+  clear();
+  for (const Image& img : scene.textures) textures_.push_back(uploadTexture(img));
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    std::vector<SurfaceVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    for (const MeshData& mesh : scene.meshes) {
+      if (mesh.materialIndex != static_cast<int>(m) || mesh.indices.empty()) continue;
+      const auto base = static_cast<std::uint32_t>(vertices.size());
+      for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+        const Eigen::Vector3f& p = mesh.positions[k];
+        const Eigen::Vector3f& nrm = mesh.normals[k];
+        const Eigen::Vector2f uv = mesh.uvs.empty() ? Eigen::Vector2f::Zero() : mesh.uvs[k];
+        vertices.push_back({{p.x(), p.y(), p.z()}, {nrm.x(), nrm.y(), nrm.z()}, {uv.x(), uv.y()}});
+      }
+      for (std::uint32_t idx : mesh.indices) indices.push_back(base + idx);
+    }
+    if (indices.empty()) continue;
+    MaterialBatch b;
+    b.baseColor = scene.materials[m].baseColor;
+    b.textureIndex = scene.materials[m].textureIndex;
+    b.indexCount = static_cast<GLsizei>(indices.size());
+    glGenVertexArrays(1, &b.vao);
+    glGenBuffers(1, &b.vbo);
+    glGenBuffers(1, &b.ibo);
+    glBindVertexArray(b.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(SurfaceVertex)),
+                 vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
+    const GLsizei stride = sizeof(SurfaceVertex);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(SurfaceVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(SurfaceVertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(SurfaceVertex, uv)));
+    glBindVertexArray(0);
+    triangles_ += indices.size() / 3;
+    batches_.push_back(b);
+  }
+}
+
+void GpuScene::clear() {
+  for (MaterialBatch& b : batches_) {
+    glDeleteVertexArrays(1, &b.vao);
+    glDeleteBuffers(1, &b.vbo);
+    glDeleteBuffers(1, &b.ibo);
+  }
+  batches_.clear();
+  if (!textures_.empty()) {
+    glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+  }
+  textures_.clear();
+  triangles_ = 0;
+}
+
+}  // namespace gamecam::render::detail

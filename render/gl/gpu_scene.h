@@ -1,0 +1,51 @@
+// The uploaded level: one static VAO/VBO/IBO per material and the textures
+// (private to gamecam_render).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+#include <glad/gl.h>
+
+#include <gamecam/render/scene_data.h>
+
+namespace gamecam::render::detail {
+
+/// Every mesh of one material, merged into one indexed draw.
+struct MaterialBatch {
+  GLuint vao = 0;
+  GLuint vbo = 0;
+  GLuint ibo = 0;
+  GLsizei indexCount = 0;
+  Eigen::Vector4f baseColor{1.0f, 1.0f, 1.0f, 1.0f};  ///< linear RGBA
+  int textureIndex = -1;                              ///< into GpuScene's textures, -1: none
+};
+
+/// Throws SceneDataError naming the first inconsistency in `scene`.
+void validateScene(const SceneData& scene);
+
+/// A SceneData on the GPU. Needs its context current; free before the context goes.
+class GpuScene {
+ public:
+  GpuScene() = default;
+  ~GpuScene() { clear(); }
+  GpuScene(const GpuScene&) = delete;
+  GpuScene& operator=(const GpuScene&) = delete;
+
+  /// Validates and uploads; replaces what was there.
+  void upload(const SceneData& scene);
+  void clear();
+
+  const std::vector<MaterialBatch>& batches() const { return batches_; }
+  /// GL texture names, by SceneData texture index.
+  const std::vector<GLuint>& textures() const { return textures_; }
+  std::size_t triangles() const { return triangles_; }
+
+ private:
+  std::vector<MaterialBatch> batches_;
+  std::vector<GLuint> textures_;
+  std::size_t triangles_ = 0;
+};
+
+}  // namespace gamecam::render::detail

@@ -1,0 +1,34 @@
+// HUD geometry: stb_easy_font text and rectangles as screen-space triangles
+// (private; plain CPU code).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <gamecam/render/overlay.h>
+
+#include "vertex_formats.h"
+
+namespace gamecam::render::detail {
+
+/// Font units from the top of a line to the top of the next (stb_easy_font).
+constexpr int kFontLineUnits = 12;
+/// Font units from a line's top to the bottom of its descenders.
+constexpr int kFontInkUnits = 9;
+
+/// Appends two triangles covering `rect`.
+void appendRect(const PixelRect& rect, const Eigen::Vector4f& color,
+                std::vector<ScreenVertex>& out);
+
+/// Appends `text` with its top-left corner at pixel (x, y), `scale` pixels per
+/// font unit. Returns the number of glyph quads.
+std::size_t appendText(const std::string& text, int x, int y, int scale,
+                       const Eigen::Vector4f& color, std::vector<ScreenVertex>& out);
+
+/// The width of `text` in font units (stb_easy_font_width, printable ASCII).
+int textWidthUnits(const std::string& text);
+
+/// Appends the backdrop and lines of `hud` laid out by layoutHud(). Returns quads.
+std::size_t appendHud(const Hud& hud, int width, int height, std::vector<ScreenVertex>& out);
+
+}  // namespace gamecam::render::detail

@@ -1,0 +1,491 @@
+// Renderer: draws a Frame - the level per material, the player glyph, the ground
+// grid and the sky for the main view; the director's picture-in-picture with its
+// debug primitives; the HUD over everything.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include <gamecam/render/renderer.h>
+
+#include "capsule_mesh.h"
+#include "debug_geometry.h"
+#include "gl_loader.h"
+#include "gpu_scene.h"
+#include "hud_text.h"
+#include "shader_program.h"
+#include "shaders.h"
+#include "stream_buffer.h"
+#include "vertex_formats.h"
+
+namespace gamecam::render {
+namespace {
+
+using detail::ShaderProgram;
+using detail::StreamBuffer;
+
+/// A small static indexed mesh (player glyph, ground quad).
+struct StaticMesh {
+  GLuint vao = 0, vbo = 0, ibo = 0;
+  GLsizei indexCount = 0;
+
+  void upload(const detail::TriangleMesh& m) {
+    release();
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glGenBuffers(1, &ibo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(m.vertices.size() * sizeof(detail::SurfaceVertex)),
+                 m.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
+                 m.indices.data(), GL_STATIC_DRAW);
+    const GLsizei stride = sizeof(detail::SurfaceVertex);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(detail::SurfaceVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(detail::SurfaceVertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(detail::SurfaceVertex, uv)));
+    glBindVertexArray(0);
+    indexCount = static_cast<GLsizei>(m.indices.size());
+  }
+
+  void release() {
+    if (vao) glDeleteVertexArrays(1, &vao);
+    if (vbo) glDeleteBuffers(1, &vbo);
+    if (ibo) glDeleteBuffers(1, &ibo);
+    vao = vbo = ibo = 0;
+    indexCount = 0;
+  }
+};
+
+detail::TriangleMesh unitGroundQuad() {
+  detail::TriangleMesh m;
+  for (float z : {-1.0f, 1.0f}) {
+    for (float x : {-1.0f, 1.0f}) m.vertices.push_back({{x, 0.0f, z}, {0, 1, 0}, {0, 0}});
+  }
+  m.indices = {0, 2, 3, 0, 3, 1};
+  return m;
+}
+
+void requireFinite(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("Frame: ") + what + " is not finite");
+}
+
+/// Surface program uniform locations.
+struct SurfaceUniforms {
+  GLint viewProj, model, baseColor, texture, eye, toSun, sunColor, ambient, fogColor, fog, grid,
+      alphaScale;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  ShaderProgram surface, sky, line, screen;
+  SurfaceUniforms su{};
+  GLint skyInvViewProjRot = -1, skyZenith = -1, skyHorizon = -1, skyNadir = -1;
+  GLint lineViewProj = -1, lineViewportSize = -1, lineHalfWidth = -1, lineAlphaScale = -1;
+  GLint screenSize = -1;
+
+  detail::GpuScene scene;
+  GLuint whiteTexture = 0;
+  GLuint emptyVao = 0;
+  StaticMesh capsule, marker, ground;
+  float capsuleRadius = -1.0f, capsuleHeight = -1.0f;
+  StreamBuffer lines, boxes, overlay;
+
+  std::vector<detail::LineVertex> lineScratch;
+  std::vector<detail::ColoredSurfaceVertex> boxScratch;
+  std::vector<detail::ScreenVertex> screenScratch;
+  RenderStats stats;
+
+  int width = 0, height = 0;
+
+  Impl(int w, int h) : width(w), height(h) {
+    using namespace detail::shaders;
+    surface = ShaderProgram("surface", kSurfaceVertex, nullptr, kSurfaceFragment);
+    sky = ShaderProgram("sky", kSkyVertex, nullptr, kSkyFragment);
+    line = ShaderProgram("debug line", kLineVertex, kLineGeometry, kLineFragment);
+    screen = ShaderProgram("screen", kScreenVertex, nullptr, kScreenFragment);
+
+    su = {
+        surface.uniform("uViewProj"), surface.uniform("uModel"),   surface.uniform("uBaseColor"),
+        surface.uniform("uTexture"),  surface.uniform("uEye"),     surface.uniform("uToSun"),
+        surface.uniform("uSunColor"), surface.uniform("uAmbient"), surface.uniform("uFogColor"),
+        surface.uniform("uFog"),      surface.uniform("uGrid"),    surface.uniform("uAlphaScale")};
+    surface.use();
+    glUniform1i(su.texture, 0);
+    skyInvViewProjRot = sky.uniform("uInvViewProjRotation");
+    skyZenith = sky.uniform("uZenith");
+    skyHorizon = sky.uniform("uHorizon");
+    skyNadir = sky.uniform("uNadir");
+    lineViewProj = line.uniform("uViewProj");
+    lineViewportSize = line.uniform("uViewportSize");
+    lineHalfWidth = line.uniform("uHalfWidth");
+    lineAlphaScale = line.uniform("uAlphaScale");
+    screenSize = screen.uniform("uScreenSize");
+    glUseProgram(0);
+
+    const std::uint8_t white[4] = {255, 255, 255, 255};
+    glGenTextures(1, &whiteTexture);
+    glBindTexture(GL_TEXTURE_2D, whiteTexture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenVertexArrays(1, &emptyVao);
+
+    ground.upload(unitGroundQuad());
+    const GLsizei lineStride = sizeof(detail::LineVertex);
+    lines.attribute(0, 3, lineStride, offsetof(detail::LineVertex, position));
+    lines.attribute(3, 4, lineStride, offsetof(detail::LineVertex, color));
+    const GLsizei boxStride = sizeof(detail::ColoredSurfaceVertex);
+    boxes.attribute(0, 3, boxStride, offsetof(detail::ColoredSurfaceVertex, position));
+    boxes.attribute(1, 3, boxStride, offsetof(detail::ColoredSurfaceVertex, normal));
+    boxes.attribute(2, 2, boxStride, offsetof(detail::ColoredSurfaceVertex, uv));
+    boxes.attribute(3, 4, boxStride, offsetof(detail::ColoredSurfaceVertex, color));
+    const GLsizei screenStride = sizeof(detail::ScreenVertex);
+    overlay.attribute(0, 2, screenStride, offsetof(detail::ScreenVertex, pixel));
+    overlay.attribute(3, 4, screenStride, offsetof(detail::ScreenVertex, color));
+  }
+
+  ~Impl() {
+    scene.clear();
+    capsule.release();
+    marker.release();
+    ground.release();
+    glDeleteTextures(1, &whiteTexture);
+    glDeleteVertexArrays(1, &emptyVao);
+  }
+
+  /// Top-left-origin pixel rectangle -> GL viewport / scissor (bottom-left origin).
+  void setViewport(const PixelRect& r) const {
+    glViewport(r.x, height - r.y - r.height, r.width, r.height);
+  }
+  void setScissor(const PixelRect& r) const {
+    glScissor(r.x, height - r.y - r.height, r.width, r.height);
+  }
+
+  void drawCall(GLenum mode, GLsizei count, bool indexed, std::size_t trianglesPerCount) {
+    if (count <= 0) return;
+    if (indexed) {
+      glDrawElements(mode, count, GL_UNSIGNED_INT, nullptr);
+    } else {
+      glDrawArrays(mode, 0, count);
+    }
+    ++stats.drawCalls;
+    stats.triangles += static_cast<std::size_t>(count) / trianglesPerCount;
+  }
+
+  void setSurfaceEnvironment(const Eigen::Matrix4f& viewProj, const Eigen::Vector3f& eye,
+                             const Environment& env) {
+    surface.use();
+    glUniformMatrix4fv(su.viewProj, 1, GL_FALSE, viewProj.data());
+    glUniform3fv(su.eye, 1, eye.data());
+    Eigen::Vector3f toSun = -env.light.sunDirection;
+    toSun = toSun.norm() > 0.0f ? toSun.normalized() : Eigen::Vector3f::UnitY();
+    glUniform3fv(su.toSun, 1, toSun.data());
+    glUniform3fv(su.sunColor, 1, env.light.sunColor.data());
+    glUniform3fv(su.ambient, 1, env.light.ambientColor.data());
+    glUniform3fv(su.fogColor, 1, env.sky.horizonColor.data());
+    const bool fog = env.fog.end > env.fog.start;
+    glUniform2f(su.fog, env.fog.start, fog ? 1.0f / (env.fog.end - env.fog.start) : 0.0f);
+    glUniform1f(su.alphaScale, 1.0f);
+    glVertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
+    glActiveTexture(GL_TEXTURE0);
+  }
+
+  void setModel(const Eigen::Matrix4f& model) {
+    glUniformMatrix4fv(su.model, 1, GL_FALSE, model.data());
+  }
+
+  void setGrid(const Grid& g, bool on) {
+    if (!on || !g.enabled || !(g.spacing > 0.0f)) {
+      glUniform4f(su.grid, 1.0f, 1.0f, 0.0f, 0.0f);
+      return;
+    }
+    const float major =
+        g.majorEvery > 0 ? 1.0f / (g.spacing * static_cast<float>(g.majorEvery)) : 1.0f;
+    glUniform4f(su.grid, 1.0f / g.spacing, major, g.minorStrength,
+                g.majorEvery > 0 ? g.majorStrength : 0.0f);
+  }
+
+  void setColor(const Eigen::Vector3f& rgb) {
+    glUniform4f(su.baseColor, rgb[0], rgb[1], rgb[2], 1.0f);
+  }
+
+  void drawPlayer(const PlayerGlyph& p) {
+    const float radius = p.radius, height = std::max(p.height, 2.0f * p.radius);
+    if (radius != capsuleRadius || height != capsuleHeight) {
+      capsule.upload(detail::capsuleMesh(radius, height));
+      marker.upload(detail::facingMarkerMesh(radius, height));
+      capsuleRadius = radius;
+      capsuleHeight = height;
+    }
+    const float yaw = p.yawDeg * 3.14159265358979323846f / 180.0f;
+    const float c = std::cos(yaw), s = std::sin(yaw);
+    // Local +X (forward) -> (cos yaw, 0, sin yaw).
+    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+    model(0, 0) = c;
+    model(0, 2) = -s;
+    model(2, 0) = s;
+    model(2, 2) = c;
+    model.topRightCorner<3, 1>() = p.feetPosition;
+    setModel(model);
+    glBindTexture(GL_TEXTURE_2D, whiteTexture);
+    setColor(p.bodyColor);
+    glBindVertexArray(capsule.vao);
+    drawCall(GL_TRIANGLES, capsule.indexCount, true, 3);
+    setColor(p.markerColor);
+    glBindVertexArray(marker.vao);
+    drawCall(GL_TRIANGLES, marker.indexCount, true, 3);
+  }
+
+  /// The 3D scene of one view into `rect`: level, player, ground, sky.
+  void drawScene(const View& v, const PixelRect& rect, const Frame& frame, bool showPlayer) {
+    const Environment& env = frame.environment;
+    setViewport(rect);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+
+    const Eigen::Matrix4f viewProj = v.projection * v.view;
+    const Eigen::Matrix4f toWorld = v.view.inverse();
+    const Eigen::Vector3f eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
+    setSurfaceEnvironment(viewProj, eye, env);
+    setModel(Eigen::Matrix4f::Identity());
+    setGrid(env.grid, env.grid.onLevel);
+    for (const detail::MaterialBatch& b : scene.batches()) {
+      glUniform4fv(su.baseColor, 1, b.baseColor.data());
+      glBindTexture(GL_TEXTURE_2D, b.textureIndex >= 0
+                                       ? scene.textures()[static_cast<std::size_t>(b.textureIndex)]
+                                       : whiteTexture);
+      glBindVertexArray(b.vao);
+      drawCall(GL_TRIANGLES, b.indexCount, true, 3);
+    }
+    if (showPlayer) {
+      setGrid(env.grid, false);
+      drawPlayer(frame.player);
+    }
+    if (env.ground.enabled && env.ground.radius > 0.0f) {
+      Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+      model.topLeftCorner<3, 3>() *= env.ground.radius;
+      model.topRightCorner<3, 1>() = Eigen::Vector3f(eye.x(), env.ground.height, eye.z());
+      setModel(model);
+      setGrid(env.grid, true);
+      setColor(env.ground.color);
+      glBindTexture(GL_TEXTURE_2D, whiteTexture);
+      // Coplanar level floors win over the ground.
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.0f, 4.0f);
+      glBindVertexArray(ground.vao);
+      drawCall(GL_TRIANGLES, ground.indexCount, true, 3);
+      glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    // Sky last, on the far plane: shaded only where nothing else is.
+    Eigen::Matrix4f rotation = Eigen::Matrix4f::Identity();
+    rotation.topLeftCorner<3, 3>() = v.view.topLeftCorner<3, 3>();
+    const Eigen::Matrix4f invViewProjRot = (v.projection * rotation).inverse();
+    sky.use();
+    glUniformMatrix4fv(skyInvViewProjRot, 1, GL_FALSE, invViewProjRot.data());
+    glUniform3fv(skyZenith, 1, env.sky.zenithColor.data());
+    glUniform3fv(skyHorizon, 1, env.sky.horizonColor.data());
+    glUniform3fv(skyNadir, 1, env.sky.nadirColor.data());
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(emptyVao);
+    drawCall(GL_TRIANGLES, 3, false, 3);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+  }
+
+  /// Debug primitives in the director's view; hidden parts faded.
+  void drawDebug(const View& v, const PixelRect& rect, const Frame& frame) {
+    const DebugPrimitives& debug = frame.director.debug;
+    lineScratch.clear();
+    boxScratch.clear();
+    stats.debugSegments = detail::appendDebugSegments(debug, lineScratch);
+    detail::appendSolidBoxes(debug, boxScratch);
+    if (lineScratch.empty() && boxScratch.empty()) return;
+
+    const Eigen::Matrix4f viewProj = v.projection * v.view;
+    const Eigen::Matrix4f toWorld = v.view.inverse();
+    const Eigen::Vector3f eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
+    if (!boxScratch.empty()) {
+      boxes.upload(boxScratch.data(), boxScratch.size() * sizeof(detail::ColoredSurfaceVertex));
+    }
+    if (!lineScratch.empty()) {
+      lines.upload(lineScratch.data(), lineScratch.size() * sizeof(detail::LineVertex));
+    }
+    setViewport(rect);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const float hidden = std::clamp(debug.hiddenAlpha, 0.0f, 1.0f);
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool hiddenPass = pass == 0;
+      if (hiddenPass && hidden <= 0.0f) continue;
+      const float alphaScale = hiddenPass ? hidden : 1.0f;
+      glDepthFunc(hiddenPass ? GL_GREATER : GL_LEQUAL);
+      if (!boxScratch.empty()) {
+        setSurfaceEnvironment(viewProj, eye, frame.environment);
+        setModel(Eigen::Matrix4f::Identity());
+        setGrid(frame.environment.grid, false);
+        glUniform4f(su.baseColor, 1.0f, 1.0f, 1.0f, 1.0f);
+        glUniform1f(su.alphaScale, alphaScale);
+        glBindTexture(GL_TEXTURE_2D, whiteTexture);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        boxes.bind();
+        drawCall(GL_TRIANGLES, static_cast<GLsizei>(boxScratch.size()), false, 3);
+        glDisable(GL_CULL_FACE);
+      }
+      if (!lineScratch.empty()) {
+        line.use();
+        glUniformMatrix4fv(lineViewProj, 1, GL_FALSE, viewProj.data());
+        glUniform2f(lineViewportSize, static_cast<float>(rect.width),
+                    static_cast<float>(rect.height));
+        glUniform1f(lineHalfWidth, 0.5f * std::max(debug.lineWidth, 1.0f));
+        glUniform1f(lineAlphaScale, alphaScale);
+        lines.bind();
+        drawCall(GL_LINES, static_cast<GLsizei>(lineScratch.size()), false, 1);
+      }
+    }
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  /// Screen-space triangles in screenScratch over the whole framebuffer.
+  void drawScreen() {
+    if (screenScratch.empty()) return;
+    setViewport({0, 0, width, height});
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    screen.use();
+    glUniform2f(screenSize, static_cast<float>(width), static_cast<float>(height));
+    overlay.upload(screenScratch.data(), screenScratch.size() * sizeof(detail::ScreenVertex));
+    overlay.bind();
+    drawCall(GL_TRIANGLES, static_cast<GLsizei>(screenScratch.size()), false, 3);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  void draw(const Frame& frame) {
+    stats = {};
+    const PixelRect full{0, 0, width, height};
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    setViewport(full);
+    const Eigen::Vector3f& clear = frame.environment.sky.horizonColor;
+    glClearColor(clear[0], clear[1], clear[2], 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+    const PlayerGlyph& player = frame.player;
+    const PixelRect mainRect = frame.main.viewport.empty() ? full : frame.main.viewport;
+    drawScene(frame.main, mainRect, frame, player.visible && player.inMainView);
+
+    const DirectorView& director = frame.director;
+    if (director.enabled) {
+      const PixelRect rect = directorViewport(director, width, height);
+      const int border = std::max(0, director.borderWidth);
+      const PixelRect outer{rect.x - border, rect.y - border, rect.width + 2 * border,
+                            rect.height + 2 * border};
+      glEnable(GL_SCISSOR_TEST);
+      setScissor(outer);
+      const Eigen::Vector4f& bc = director.borderColor;
+      glClearColor(bc[0], bc[1], bc[2], 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      setScissor(rect);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      drawScene(director.view, rect, frame, player.visible && director.showPlayer);
+      drawDebug(director.view, rect, frame);
+      if (!director.title.empty()) {
+        screenScratch.clear();
+        const int s = std::max(1, layoutHud(frame.hud, width, height).scale / 2);
+        const PixelRect box{rect.x, rect.y, detail::textWidthUnits(director.title) * s + 3 * s,
+                            (detail::kFontInkUnits + 3) * s};
+        detail::appendRect(box, Eigen::Vector4f(0.0f, 0.0f, 0.0f, 0.55f), screenScratch);
+        stats.hudQuads += detail::appendText(director.title, rect.x + 2 * s, rect.y + 2 * s, s, bc,
+                                             screenScratch);
+        drawScreen();
+      }
+      glDisable(GL_SCISSOR_TEST);
+    }
+
+    screenScratch.clear();
+    stats.hudQuads += detail::appendHud(frame.hud, width, height, screenScratch);
+    drawScreen();
+    glBindVertexArray(0);
+    glUseProgram(0);
+  }
+};
+
+Renderer::Renderer(Backend& backend) : backend_(backend) {
+  backend_.makeCurrent();
+  impl_ = std::make_unique<Impl>(backend.width(), backend.height());
+  if (glGetError() != GL_NO_ERROR) throw BackendError("GL error while creating the renderer");
+}
+
+Renderer::~Renderer() {
+  try {
+    backend_.makeCurrent();
+  } catch (const BackendError&) {
+    // The backend is gone already and its context took every GL object along.
+    impl_.release();
+    return;
+  }
+  impl_.reset();
+}
+
+void Renderer::upload(const SceneData& scene) {
+  detail::validateScene(scene);
+  backend_.makeCurrent();
+  impl_->scene.upload(scene);
+}
+
+void Renderer::draw(const Frame& frame) {
+  requireFinite(frame.main.view.allFinite(), "main.view");
+  requireFinite(frame.main.projection.allFinite(), "main.projection");
+  if (frame.player.visible) {
+    requireFinite(frame.player.feetPosition.allFinite() && std::isfinite(frame.player.yawDeg) &&
+                      std::isfinite(frame.player.radius) && std::isfinite(frame.player.height),
+                  "player");
+    if (!(frame.player.radius > 0.0f)) {
+      throw std::invalid_argument("Frame: player.radius must be > 0 metres");
+    }
+  }
+  if (frame.director.enabled) {
+    requireFinite(frame.director.view.view.allFinite(), "director.view.view");
+    requireFinite(frame.director.view.projection.allFinite(), "director.view.projection");
+  }
+  backend_.makeCurrent();
+  impl_->draw(frame);
+}
+
+void Renderer::render(const Frame& frame, Image& out) {
+  draw(frame);
+  backend_.readPixels(out);
+}
+
+std::size_t Renderer::sceneTriangles() const { return impl_->scene.triangles(); }
+
+const RenderStats& Renderer::stats() const { return impl_->stats; }
+
+}  // namespace gamecam::render

@@ -1,0 +1,174 @@
+// GLSL sources. Everything is deterministic: no time, no noise, no derivatives
+// outside uniform control flow.
+#include "shaders.h"
+
+namespace gamecam::render::detail::shaders {
+
+const char* const kSurfaceVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+layout(location = 3) in vec4 aColor;
+uniform mat4 uViewProj;
+uniform mat4 uModel;  // rotation, uniform scale, translation
+out vec3 vWorld;
+out vec3 vNormal;
+out vec2 vUv;
+out vec4 vColor;
+void main() {
+  vec4 world = uModel * vec4(aPosition, 1.0);
+  vWorld = world.xyz;
+  vNormal = mat3(uModel) * aNormal;
+  vUv = aUv;
+  vColor = aColor;
+  gl_Position = uViewProj * world;
+}
+)";
+
+const char* const kSurfaceFragment = R"(#version 330 core
+in vec3 vWorld;
+in vec3 vNormal;
+in vec2 vUv;
+in vec4 vColor;
+uniform vec4 uBaseColor;
+uniform sampler2D uTexture;
+uniform vec3 uEye;
+uniform vec3 uToSun;     // unit, towards the light
+uniform vec3 uSunColor;
+uniform vec3 uAmbient;
+uniform vec3 uFogColor;
+uniform vec2 uFog;       // start (m), 1 / (end - start) (0: no fog)
+uniform vec4 uGrid;      // 1 / minor spacing, 1 / major spacing, minor, major strength
+uniform float uAlphaScale;
+out vec4 oColor;
+
+// 1 on a grid line about one pixel wide, 0 between; fades where lines crowd.
+float gridLine(vec2 coord) {
+  vec2 w = fwidth(coord);
+  vec2 g = abs(fract(coord - 0.5) - 0.5) / max(w, vec2(1e-6));
+  float line = 1.0 - min(min(g.x, g.y), 1.0);
+  return line * (1.0 - smoothstep(0.2, 0.5, max(w.x, w.y)));
+}
+
+void main() {
+  vec3 n = normalize(vNormal);
+  vec3 toEye = uEye - vWorld;
+  n = dot(n, toEye) < 0.0 ? -n : n;  // two-sided, whatever the winding
+  vec4 base = uBaseColor * vColor * texture(uTexture, vUv);
+  vec3 color = base.rgb * (uAmbient + uSunColor * max(dot(n, uToSun), 0.0));
+
+  vec3 a = abs(n);
+  float onY = step(max(a.x, a.z), a.y);
+  float onX = (1.0 - onY) * step(a.z, a.x);
+  vec2 p = onY * vWorld.xz + onX * vWorld.zy + (1.0 - onY - onX) * vWorld.xy;
+  float line = max(gridLine(p * uGrid.x) * uGrid.z, gridLine(p * uGrid.y) * uGrid.w);
+  color *= 1.0 - line;
+
+  float fog = clamp((length(toEye) - uFog.x) * uFog.y, 0.0, 1.0);
+  oColor = vec4(mix(color, uFogColor, fog), base.a * uAlphaScale);
+}
+)";
+
+const char* const kSkyVertex = R"(#version 330 core
+const vec2 kCorners[3] = vec2[3](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
+out vec2 vNdc;
+void main() {
+  vNdc = kCorners[gl_VertexID];
+  gl_Position = vec4(vNdc, 1.0, 1.0);  // on the far plane: only where nothing was drawn
+}
+)";
+
+const char* const kSkyFragment = R"(#version 330 core
+in vec2 vNdc;
+uniform mat4 uInvViewProjRotation;  // inverse(projection * rotation part of view)
+uniform vec3 uZenith;
+uniform vec3 uHorizon;
+uniform vec3 uNadir;
+out vec4 oColor;
+void main() {
+  vec4 far = uInvViewProjRotation * vec4(vNdc, 1.0, 1.0);
+  vec3 dir = normalize(far.xyz / far.w);
+  float up = clamp(dir.y, -1.0, 1.0);
+  vec3 c = up >= 0.0 ? mix(uHorizon, uZenith, sqrt(up)) : mix(uHorizon, uNadir, sqrt(-up));
+  oColor = vec4(c, 1.0);
+}
+)";
+
+const char* const kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 3) in vec4 aColor;
+uniform mat4 uViewProj;
+out vec4 vColor;
+void main() {
+  vColor = aColor;
+  gl_Position = uViewProj * vec4(aPosition, 1.0);
+}
+)";
+
+const char* const kLineGeometry = R"(#version 330 core
+layout(lines) in;
+layout(triangle_strip, max_vertices = 4) out;
+in vec4 vColor[];
+out vec4 gColor;
+uniform vec2 uViewportSize;  // pixels
+uniform float uHalfWidth;    // pixels
+void main() {
+  vec4 a = gl_in[0].gl_Position;
+  vec4 b = gl_in[1].gl_Position;
+  vec4 ca = vColor[0];
+  vec4 cb = vColor[1];
+  // Clip against the near plane (z = -w) before dividing by w.
+  float da = a.z + a.w;
+  float db = b.z + b.w;
+  if (da < 0.0 && db < 0.0) return;
+  if (da < 0.0) {
+    float t = da / (da - db);
+    a = mix(a, b, t);
+    ca = mix(ca, cb, t);
+  } else if (db < 0.0) {
+    float t = db / (db - da);
+    b = mix(b, a, t);
+    cb = mix(cb, ca, t);
+  }
+  vec2 halfSize = 0.5 * uViewportSize;
+  vec2 sa = a.xy / a.w * halfSize;
+  vec2 sb = b.xy / b.w * halfSize;
+  vec2 d = sb - sa;
+  float len = length(d);
+  vec2 dir = len > 1e-4 ? d / len : vec2(1.0, 0.0);
+  vec2 side = vec2(-dir.y, dir.x) * uHalfWidth / halfSize;
+  vec2 cap = dir * uHalfWidth / halfSize;
+  gColor = ca; gl_Position = vec4((a.xy / a.w - cap + side) * a.w, a.z, a.w); EmitVertex();
+  gColor = ca; gl_Position = vec4((a.xy / a.w - cap - side) * a.w, a.z, a.w); EmitVertex();
+  gColor = cb; gl_Position = vec4((b.xy / b.w + cap + side) * b.w, b.z, b.w); EmitVertex();
+  gColor = cb; gl_Position = vec4((b.xy / b.w + cap - side) * b.w, b.z, b.w); EmitVertex();
+  EndPrimitive();
+}
+)";
+
+const char* const kLineFragment = R"(#version 330 core
+in vec4 gColor;
+uniform float uAlphaScale;
+out vec4 oColor;
+void main() { oColor = vec4(gColor.rgb, gColor.a * uAlphaScale); }
+)";
+
+const char* const kScreenVertex = R"(#version 330 core
+layout(location = 0) in vec2 aPixel;
+layout(location = 3) in vec4 aColor;
+uniform vec2 uScreenSize;  // pixels
+out vec4 vColor;
+void main() {
+  vColor = aColor;
+  gl_Position = vec4(aPixel.x / uScreenSize.x * 2.0 - 1.0, 1.0 - aPixel.y / uScreenSize.y * 2.0,
+                     0.0, 1.0);
+}
+)";
+
+const char* const kScreenFragment = R"(#version 330 core
+in vec4 vColor;
+out vec4 oColor;
+void main() { oColor = vColor; }
+)";
+
+}  // namespace gamecam::render::detail::shaders

@@ -1,0 +1,26 @@
+// GLSL 3.30 core sources of every program the renderer uses (private).
+#pragma once
+
+namespace gamecam::render::detail::shaders {
+
+/// Lit surfaces: level meshes, the ground, the player, solid debug boxes.
+/// Attributes: 0 position, 1 normal, 2 uv, 3 colour (generic value when absent).
+extern const char* const kSurfaceVertex;
+extern const char* const kSurfaceFragment;
+
+/// The sky gradient: one full-screen triangle at the far plane (no attributes).
+extern const char* const kSkyVertex;
+extern const char* const kSkyFragment;
+
+/// Debug lines widened to screen-space quads by a geometry shader.
+/// Attributes: 0 position, 3 colour.
+extern const char* const kLineVertex;
+extern const char* const kLineGeometry;
+extern const char* const kLineFragment;
+
+/// Screen-space coloured triangles in pixels (HUD backdrop and text).
+/// Attributes: 0 pixel position, 3 colour.
+extern const char* const kScreenVertex;
+extern const char* const kScreenFragment;
+
+}  // namespace gamecam::render::detail::shaders

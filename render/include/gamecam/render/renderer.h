@@ -1,0 +1,70 @@
+// The scene renderer: uploads a level's SceneData once, then draws Frames the
+// game hands over (scene, player, sky, grid, HUD, director's view) into a Backend.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+
+#include <gamecam/render/backend.h>
+#include <gamecam/render/frame.h>
+#include <gamecam/render/scene_data.h>
+
+namespace gamecam::render {
+
+/// Thrown by Renderer::upload() for inconsistent SceneData; the message names
+/// the mesh (index and name), the field and the bad value.
+class SceneDataError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Counts of the last draw(), for benchmarks and tests.
+struct RenderStats {
+  std::size_t drawCalls = 0;      ///< glDraw* calls
+  std::size_t triangles = 0;      ///< triangles submitted (all views, overlay included)
+  std::size_t hudQuads = 0;       ///< stb_easy_font quads
+  std::size_t debugSegments = 0;  ///< debug line segments
+};
+
+/// Draws Frames into `backend`'s framebuffer. Deterministic: the same SceneData
+/// and Frame give bit-identical pixels on every run, process and backend (with
+/// Mesa's llvmpipe): no time-based effects, every pixel written every frame.
+///
+/// Keeps GL objects in the backend's context: destroy the Renderer before the
+/// Backend. One thread.
+class Renderer {
+ public:
+  /// Compiles the shaders in `backend`'s context. Throws BackendError if they fail.
+  explicit Renderer(Backend& backend);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Validates `scene` and uploads it: one static vertex and index buffer per
+  /// material (meshes sharing a material are merged), textures with mipmaps
+  /// (sRGB). Replaces any previous scene. Throws SceneDataError.
+  void upload(const SceneData& scene);
+
+  /// Draws `frame` into the backend's framebuffer (read it with
+  /// Backend::readPixels()). Throws std::invalid_argument for a bad Frame.
+  void draw(const Frame& frame);
+
+  /// draw(frame), then backend.readPixels(out).
+  void render(const Frame& frame, Image& out);
+
+  /// Triangles of the uploaded scene.
+  std::size_t sceneTriangles() const;
+
+  /// What the last draw() submitted.
+  const RenderStats& stats() const;
+
+  Backend& backend() { return backend_; }
+
+ private:
+  struct Impl;
+  Backend& backend_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gamecam::render

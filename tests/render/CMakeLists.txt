@@ -1,0 +1,24 @@
+# tests/render: the GL backends, scene renderer and overlay on real Mesa contexts
+# (no mocks), the render_probe child process and the bench_render benchmark.
+if(NOT TARGET gamecam_render)
+  return()
+endif()
+
+# Scenes, frames and helpers shared by the tests, the probe and the benchmark.
+add_library(render_test_support STATIC test_scenes.cpp child_process.cpp)
+target_link_libraries(render_test_support PUBLIC gamecam_render)
+target_compile_definitions(render_test_support PRIVATE
+  GAMECAM_RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gamecam_warnings(render_test_support)
+
+add_executable(render_probe render_probe.cpp)
+target_link_libraries(render_probe PRIVATE render_test_support)
+gamecam_warnings(render_probe)
+
+add_executable(render_tests
+  backend_test.cpp)
+target_link_libraries(render_tests PRIVATE render_test_support gamecam_output GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE GAMECAM_RENDER_PROBE="$<TARGET_FILE:render_probe>")
+add_dependencies(render_tests render_probe)
+gamecam_warnings(render_tests)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
