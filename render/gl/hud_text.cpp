@@ -3,6 +3,7 @@
 #include "hud_text.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #pragma GCC diagnostic push
@@ -28,8 +29,19 @@ std::vector<char> printable(const std::string& text) {
 
 namespace detail {
 
-void appendRect(const PixelRect& r, const Eigen::Vector4f& color, std::vector<ScreenVertex>& out) {
+Eigen::Vector4f displayColor(const Eigen::Vector4f& linear) {
+  Eigen::Vector4f out = linear;
+  for (int c = 0; c < 3; ++c) {
+    const float v = std::clamp(linear[c], 0.0f, 1.0f);
+    out[c] = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+  }
+  out[3] = std::clamp(linear[3], 0.0f, 1.0f);
+  return out;
+}
+
+void appendRect(const PixelRect& r, const Eigen::Vector4f& linear, std::vector<ScreenVertex>& out) {
   if (r.empty()) return;
+  const Eigen::Vector4f color = displayColor(linear);
   const float x0 = static_cast<float>(r.x), y0 = static_cast<float>(r.y);
   const float x1 = static_cast<float>(r.x + r.width), y1 = static_cast<float>(r.y + r.height);
   const float c[4] = {color[0], color[1], color[2], color[3]};
@@ -43,7 +55,8 @@ int textWidthUnits(const std::string& text) {
 }
 
 std::size_t appendText(const std::string& text, int x, int y, int scale,
-                       const Eigen::Vector4f& color, std::vector<ScreenVertex>& out) {
+                       const Eigen::Vector4f& linear, std::vector<ScreenVertex>& out) {
+  const Eigen::Vector4f color = displayColor(linear);
   std::vector<char> s = printable(text);
   // ~270 bytes per character according to stb_easy_font.h; 16 bytes per vertex.
   std::vector<float> buffer((s.size() + 1) * 300 / sizeof(float));

@@ -16,7 +16,12 @@ constexpr int kFontLineUnits = 12;
 /// Font units from a line's top to the bottom of its descenders.
 constexpr int kFontInkUnits = 9;
 
-/// Appends two triangles covering `rect`.
+/// Screen-space geometry is blended in display (sRGB) space, so a 60 % black
+/// backdrop darkens the way it looks: colours are encoded on the CPU here and the
+/// pass runs with GL_FRAMEBUFFER_SRGB off. Returns sRGB-encoded RGB, alpha as is.
+Eigen::Vector4f displayColor(const Eigen::Vector4f& linear);
+
+/// Appends two triangles covering `rect` (colour linear RGBA).
 void appendRect(const PixelRect& rect, const Eigen::Vector4f& color,
                 std::vector<ScreenVertex>& out);
 

@@ -332,7 +332,7 @@ struct Renderer::Impl {
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
     const float hidden = std::clamp(debug.hiddenAlpha, 0.0f, 1.0f);
     for (int pass = 0; pass < 2; ++pass) {
       const bool hiddenPass = pass == 0;
@@ -368,13 +368,15 @@ struct Renderer::Impl {
     glDisable(GL_BLEND);
   }
 
-  /// Screen-space triangles in screenScratch over the whole framebuffer.
+  /// Screen-space triangles in screenScratch over the whole framebuffer, blended in
+  /// display space (their colours are sRGB-encoded already).
   void drawScreen() {
     if (screenScratch.empty()) return;
     setViewport({0, 0, width, height});
+    glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
     screen.use();
     glUniform2f(screenSize, static_cast<float>(width), static_cast<float>(height));
     overlay.upload(screenScratch.data(), screenScratch.size() * sizeof(detail::ScreenVertex));
@@ -382,6 +384,7 @@ struct Renderer::Impl {
     drawCall(GL_TRIANGLES, static_cast<GLsizei>(screenScratch.size()), false, 3);
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_FRAMEBUFFER_SRGB);
   }
 
   void draw(const Frame& frame) {

@@ -125,7 +125,7 @@ Frame richFrame(int width, int height) {
   f.main.view = lookAt(camera, focus);
   f.main.projection = perspective(50.0f, aspect, 0.1f, 500.0f);
   f.player.feetPosition = player;
-  f.player.yawDeg = -60.0f;  // facing +X and -Z: away from the camera, to the right
+  f.player.yawDeg = 15.0f;  // facing +X, a little towards the camera: the nose shows
   f.environment.fog.start = 10.0f;
   f.environment.fog.end = 120.0f;
 

@@ -32,7 +32,9 @@ struct Hud {
   int margin = -1;
   /// Gap between the backdrop's edge and the text, pixels; -1: 2 x scale.
   int padding = -1;
-  Eigen::Vector4f backdropColor{0.0f, 0.0f, 0.0f, 0.6f};  ///< linear RGBA, alpha blended
+  /// Linear RGBA; HUD colours are blended in display (sRGB) space, so alpha 0.6
+  /// darkens what is behind to 40 % of its on-screen brightness.
+  Eigen::Vector4f backdropColor{0.0f, 0.0f, 0.0f, 0.6f};
 };
 
 /// Where a Hud lands in a framebuffer (see layoutHud()).
