@@ -1,0 +1,25 @@
+// CameraMode names as scripts spell them.
+#include <gamecam/game/camera_mode.h>
+
+namespace gamecam::game {
+
+std::string_view CameraModeName(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::FirstPerson:
+      return "first_person";
+    case CameraMode::ThirdPerson:
+      return "third_person";
+    case CameraMode::Isometric:
+      return "isometric";
+  }
+  return "third_person";
+}
+
+std::optional<CameraMode> ParseCameraMode(std::string_view name) {
+  for (CameraMode m : {CameraMode::FirstPerson, CameraMode::ThirdPerson, CameraMode::Isometric}) {
+    if (CameraModeName(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
+}  // namespace gamecam::game

@@ -1,0 +1,4 @@
+level: level.glb
+duration: 5
+timeline:
+- - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - x

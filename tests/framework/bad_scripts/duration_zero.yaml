@@ -1,0 +1,3 @@
+level: level.glb
+duration: 0
+timeline: []

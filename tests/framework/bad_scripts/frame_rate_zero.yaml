@@ -1,0 +1,4 @@
+level: level.glb
+frame_rate: 0
+duration: 5
+timeline: []

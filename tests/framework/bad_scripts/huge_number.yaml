@@ -1,0 +1,3 @@
+level: level.glb
+duration: 1e999
+timeline: []

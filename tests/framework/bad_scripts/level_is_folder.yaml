@@ -1,0 +1,3 @@
+level: .
+duration: 5
+timeline: []

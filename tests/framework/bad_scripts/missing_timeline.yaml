@@ -1,0 +1,2 @@
+level: level.glb
+duration: 5

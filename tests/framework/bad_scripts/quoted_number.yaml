@@ -1,0 +1,3 @@
+level: level.glb
+duration: "5"
+timeline: []

@@ -1,0 +1,5 @@
+level: level.glb
+duration: 5
+timeline:
+  - {at: 1, screenshot: view}
+  - {at: 2, screenshot: view}

@@ -1,0 +1,5 @@
+level: level.glb
+duration: 5
+camera:
+  tpc_angle: 95
+timeline: []

@@ -1,0 +1,5 @@
+level: level.glb
+duration: 5
+timeline: []
+---
+level: other.glb

@@ -1,0 +1,5 @@
+level: level.glb
+duration: 5
+camera:
+  avoidance: spehre
+timeline: []

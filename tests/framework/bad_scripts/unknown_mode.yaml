@@ -1,0 +1,4 @@
+level: level.glb
+duration: 5
+timeline:
+  - {at: 1, mode: top_down}

@@ -1,0 +1,3 @@
+level: level.glb
+durration: 5
+timeline: []

@@ -1,0 +1,4 @@
+level: level.glb
+level_up_axis: x
+duration: 5
+timeline: []
