@@ -248,22 +248,25 @@ std::unique_ptr<Backend> createBackend(const std::string& which, int width, int 
   }
 
   std::string hints;
-  if (triedEgl) hints += detail::diagnoseEgl();
-  if (triedOsmesa) hints += detail::diagnoseOsmesa();
+  auto addHints = [&hints](const std::string& lines) {
+    std::size_t start = 0;
+    while (start < lines.size()) {
+      const std::size_t end = lines.find('\n', start);
+      const std::string line = lines.substr(start, end - start + 1);
+      if (hints.find(line) == std::string::npos) hints += line;
+      start = end == std::string::npos ? lines.size() : end + 1;
+    }
+  };
+  if (triedEgl) addHints(detail::diagnoseEgl());
+  if (triedOsmesa) addHints(detail::diagnoseOsmesa());
   std::string msg = "no OpenGL backend could start (--backend " + which + ", " +
                     std::to_string(width) + "x" + std::to_string(height) + "):\n" + failures;
-  if (!hints.empty()) {
-    msg += "likely cause:\n" + hints;
-  }
-  msg += "fix: ";
-  if (triedEgl) {
-    msg +=
-        "EGL needs libegl-mesa0 and libgl1-mesa-dri (apt-get install libegl-mesa0 "
-        "libgl1-mesa-dri)";
-  }
+  msg += hints.empty() ? "likely cause: not found in the environment\n" : "likely cause:\n" + hints;
+  msg += "needs: ";
+  if (triedEgl) msg += "EGL: Debian packages libegl-mesa0 and libgl1-mesa-dri";
   if (triedEgl && triedOsmesa) msg += "; ";
-  if (triedOsmesa) msg += "OSMesa needs libosmesa6 (apt-get install libosmesa6)";
-  if (triedEgl && which != "auto") msg += "; or try --backend auto";
+  if (triedOsmesa) msg += "OSMesa: libosmesa6 (and libosmesa6-dev when building)";
+  if (which != "auto") msg += "; or try --backend auto";
   throw BackendError(msg);
 }
 
