@@ -1,4 +1,4 @@
-# Tests (and the bench_output benchmark) of render/output.
+# Tests of render/output, and bench_output (PNG, video and comparator speed).
 add_executable(output_tests
   png_io_test.cpp
   video_writer_test.cpp
@@ -11,6 +11,6 @@ gtest_discover_tests(output_tests DISCOVERY_TIMEOUT 30)
 if(GAMECAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_output bench_output.cpp)
-  target_link_libraries(bench_output PRIVATE gamecam_output benchmark::benchmark)
+  target_link_libraries(bench_output PRIVATE gamecam_output gamecam_compare benchmark::benchmark)
   gamecam_warnings(bench_output)
 endif()

@@ -5,6 +5,8 @@
 // the work happens in the ffmpeg child process.
 #include <benchmark/benchmark.h>
 
+#include <gamecam/render/diff_image.h>
+#include <gamecam/render/image_compare.h>
 #include <gamecam/render/png_io.h>
 #include <gamecam/render/video_writer.h>
 
@@ -81,6 +83,28 @@ BENCHMARK(BM_VideoEncode720p_Ultrafast)
     ->UseRealTime()
     ->Iterations(3);
 BENCHMARK(BM_VideoEncode720p_Veryfast)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+// The comparator on a golden test's path: identical frames (the common case) and frames that
+// differ everywhere a little (the full figures and window search).
+void BM_Compare720p_Identical(benchmark::State& state) {
+  const Image copy = frame720p();
+  for (auto _ : state) benchmark::DoNotOptimize(compareImages(copy, frame720p()));
+  state.counters["frames/s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+void BM_Compare720p_Different(benchmark::State& state) {
+  const Image other = testing::makeSyntheticFrame(1280, 720, 0.52);
+  for (auto _ : state) benchmark::DoNotOptimize(compareImages(other, frame720p()));
+  state.counters["frames/s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+void BM_DiffImage720p(benchmark::State& state) {
+  const Image other = testing::makeSyntheticFrame(1280, 720, 0.52);
+  for (auto _ : state) benchmark::DoNotOptimize(makeDiffImage(other, frame720p()));
+}
+BENCHMARK(BM_Compare720p_Identical)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Compare720p_Different)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DiffImage720p)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace gamecam::render
