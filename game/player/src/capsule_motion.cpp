@@ -1,0 +1,185 @@
+// CapsuleMotion: ground pass, step-up pass, snap-down and airborne motion of the player's capsule.
+#include "capsule_motion.h"
+
+#include <cmath>
+
+#include "slide_move.h"
+
+namespace gamecam::game::detail {
+namespace {
+
+const btVector3 kUp(0, 1, 0);
+constexpr btScalar kRimOffset = btScalar(0.01);  // m: how far past a rim supports() looks
+constexpr btScalar kDegToRad = btScalar(SIMD_PI / 180.0);
+constexpr btScalar kStepTolerance = btScalar(5e-4);        // m: a step this much over stepHeight
+constexpr btScalar kFlatGroundTolerance = btScalar(1e-3);  // m: Bullet's sweep tolerance
+constexpr btScalar kFlatNormalY = btScalar(0.9999);        // a floor within 0.8 deg of level
+
+btVector3 horizontal(const btVector3& v) { return btVector3(v.x(), 0, v.z()); }
+
+btVector3 clipToPlane(const btVector3& v, const btVector3& n) {
+  const btScalar into = v.dot(n);
+  return into < 0 ? v - n * into : v;
+}
+
+}  // namespace
+
+CapsuleMotion::CapsuleMotion(const btCollisionWorld& world, const PlayerSettings& settings)
+    : sweep_(world, settings.radius, settings.height, settings.skinWidth, settings.collisionGroup,
+             settings.collisionMask),
+      settings_(settings),
+      cosMaxSlope_(std::cos(settings.maxSlopeDeg * kDegToRad)),
+      tanMaxSlope_(std::tan(settings.maxSlopeDeg * kDegToRad)) {}
+
+void CapsuleMotion::place(const btVector3& feet) {
+  feet_ = feet;
+  velocity_.setZero();
+  onGround_ = false;
+  SweepHit up, down;
+  const btScalar raised = clearance(sweep_, feet, kUp, settings_.stepHeight, &up);
+  const btVector3 top = feet + kUp * raised;
+  const btScalar drop = clearance(sweep_, top, -kUp, raised + settings_.stepHeight, &down);
+  if (!down.hit) return;
+  const btVector3 landing = top - kUp * drop;
+  if (!supports(down, landing)) return;
+  feet_ = landing;
+  onGround_ = true;
+}
+
+void CapsuleMotion::step(btScalar h, const btVector3& wishVelocity, bool jump) {
+  if (onGround_ && jump) {
+    onGround_ = false;
+    velocity_ = horizontal(wishVelocity) + kUp * settings_.jumpSpeed;
+  }
+  if (onGround_) {
+    stepGround(h, wishVelocity);
+  } else {
+    stepAir(h, wishVelocity);
+  }
+}
+
+void CapsuleMotion::stepGround(btScalar h, const btVector3& wishVelocity) {
+  velocity_ = horizontal(wishVelocity);
+  const btVector3 motion = velocity_ * h;
+  // Standing: the feet stay exactly where they are. The level is static, so the ground found
+  // when the player stopped is still there.
+  if (motion.length2() < btScalar(1e-14)) return;
+  btVector3 next;
+  if (walk(motion, &next)) {
+    feet_ = next;
+    return;
+  }
+  snapDown(next, settings_.snapDistance);
+}
+
+bool CapsuleMotion::walk(const btVector3& motion, btVector3* feet) const {
+  const btVector3 start = feet_;
+  const SlideResult ground = slideMove(sweep_, start, motion, SlideMode::Ground, cosMaxSlope_);
+  *feet = ground.feet;
+  if (!ground.blockedByWall || settings_.stepHeight <= 0) return false;
+  // Only an obstacle touched at most stepHeight above the floor can be a step. (The feet hover
+  // a skin above the floor.)
+  const btScalar floorY = start.y() - settings_.skinWidth;
+  if (ground.lowestWallContactY - floorY > settings_.stepHeight + kStepTolerance) return false;
+  const btScalar length = motion.length();
+  const btVector3 direction = motion / length;
+  const btScalar progress = (ground.feet - start).dot(direction);
+  if (progress > length * btScalar(0.999)) return false;
+  btVector3 stepped;
+  if (!stepUp(start, motion, &stepped)) return false;
+  if ((stepped - start).dot(direction) <= progress + length * btScalar(0.02)) return false;
+  *feet = stepped;
+  return true;
+}
+
+bool CapsuleMotion::stepUp(const btVector3& start, const btVector3& motion, btVector3* feet) const {
+  const btScalar skin = settings_.skinWidth;
+  const btScalar lift = settings_.stepHeight;
+  SweepHit up, down;
+  const btScalar raised = clearance(sweep_, start, kUp, lift, &up);
+  if (raised < 2 * skin) return false;  // a ceiling right above: no room to step
+  const btVector3 top = start + kUp * raised;
+  const SlideResult ahead = slideMove(sweep_, top, motion, SlideMode::Flat, cosMaxSlope_);
+  const btScalar drop = clearance(sweep_, ahead.feet, -kUp, raised + skin, &down);
+  if (!down.hit) return false;  // nothing to stand on at the step's height
+  // The feet hover `skin` above the floor they start from: the step's top, measured from that
+  // floor, must not exceed stepHeight.
+  const btScalar stepRise = down.point.y() - (start.y() - skin);
+  if (stepRise > lift + kStepTolerance) return false;
+  const btVector3 landing = ahead.feet - kUp * drop;
+  if (!supports(down, landing)) return false;
+  *feet = landing;
+  return true;
+}
+
+void CapsuleMotion::snapDown(const btVector3& feet, btScalar distance) {
+  feet_ = feet;
+  if (restsOnFlatGround(feet)) {
+    onGround_ = true;
+    return;
+  }
+  if (distance > 0) {
+    SweepHit hit;
+    const btScalar drop = clearance(sweep_, feet, -kUp, distance, &hit);
+    if (hit.hit && supports(hit, feet - kUp * drop)) {
+      feet_ = feet - kUp * drop;
+      onGround_ = true;
+      return;
+    }
+  }
+  onGround_ = false;  // walked off a ledge or onto a slope too steep: fall (or slide) from here
+}
+
+void CapsuleMotion::stepAir(btScalar h, const btVector3& wishVelocity) {
+  const btVector3 before = horizontal(velocity_);
+  btVector3 steer = horizontal(wishVelocity) - before;
+  const btScalar maxChange = settings_.airAcceleration * h;
+  const btScalar change = steer.length();
+  if (change > maxChange) steer *= maxChange / change;
+  const btVector3 after = before + steer;
+  const btScalar riseBefore = velocity_.y();
+  const btScalar riseAfter = btMax(riseBefore - settings_.gravity * h, -settings_.maxFallSpeed);
+  // Mean velocity over the step: exact for constant acceleration, so a jump's arc does not
+  // depend on the step length.
+  const btVector3 motion = (before + after) * (h / 2) + kUp * ((riseBefore + riseAfter) * (h / 2));
+  const SlideResult air = slideMove(sweep_, feet_, motion, SlideMode::Air, cosMaxSlope_);
+  feet_ = air.feet;
+  btVector3 velocity = after + kUp * riseAfter;
+  for (int i = 0; i < air.numPlanes; ++i) velocity = clipToPlane(velocity, air.planes[i]);
+  velocity_ = velocity;
+  if (velocity_.y() > 0) return;
+  SweepHit hit;
+  const btScalar drop = clearance(sweep_, feet_, -kUp, settings_.skinWidth, &hit);
+  if (!hit.hit || !supports(hit, feet_ - kUp * drop)) return;
+  feet_ -= kUp * drop;
+  velocity_.setY(0);
+  onGround_ = true;
+}
+
+bool CapsuleMotion::restsOnFlatGround(const btVector3& feet) const {
+  // The sweep that brought the capsule here kept it a skin away from everything, so if a level
+  // floor lies a skin under the feet a downward sweep could not move it: a ray tells as much.
+  const btScalar skin = settings_.skinWidth;
+  const RayHit floor = sweep_.ray(feet, feet - kUp * (skin + kFlatGroundTolerance));
+  return floor.hit && floor.normal.y() >= kFlatNormalY &&
+         feet.y() - floor.point.y() >= skin - kFlatGroundTolerance;
+}
+
+bool CapsuleMotion::supports(const SweepHit& hit, const btVector3& feetAtContact) const {
+  if (hit.normal.y() >= cosMaxSlope_) return true;
+  if (hit.normal.y() <= 0) return false;
+  // A steep contact normal under the rounded bottom is either a steep face (no support) or the
+  // rim of a walkable face, e.g. a step's edge: look just past the contact, away from the
+  // capsule's axis, for a walkable face at the contact's height.
+  const btVector3 bottomCenter = feetAtContact + kUp * settings_.radius;
+  btVector3 away = horizontal(hit.point - bottomCenter);
+  const btScalar awayLength = away.length();
+  if (awayLength < btScalar(1e-4)) return false;
+  away /= awayLength;
+  const btVector3 probe = hit.point + away * kRimOffset;
+  const btScalar tolerance = kRimOffset * tanMaxSlope_ + btScalar(1e-3);
+  const RayHit face = sweep_.ray(probe + kUp * tolerance, probe - kUp * tolerance);
+  return face.hit && face.normal.y() >= cosMaxSlope_;
+}
+
+}  // namespace gamecam::game::detail

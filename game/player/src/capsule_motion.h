@@ -1,0 +1,55 @@
+// CapsuleMotion: one fixed step of the kinematic capsule (walk, step up, snap down, fall, land).
+#pragma once
+
+#include <gamecam/game/player_settings.h>
+
+#include "capsule_sweep.h"
+
+namespace gamecam::game::detail {
+
+/// The player's body: feet position, velocity and ground contact, advanced one internal step at
+/// a time against the world. Knows nothing of input, yaw or frame rate.
+class CapsuleMotion {
+ public:
+  /// `settings` must be valid (PlayerController checks them). `world` must outlive this.
+  CapsuleMotion(const btCollisionWorld& world, const PlayerSettings& settings);
+
+  /// Puts the feet at `feet`, stops all motion, then settles: lifts the capsule out of a floor it
+  /// touches or sinks into by less than stepHeight and stands it on walkable ground found within
+  /// stepHeight below; otherwise it is left where it was, airborne.
+  void place(const btVector3& feet);
+
+  /// Advances `h` seconds. `wishVelocity`: the horizontal velocity the stick asks for, m/s.
+  /// `jump`: start a jump now if standing.
+  void step(btScalar h, const btVector3& wishVelocity, bool jump);
+
+  const btVector3& feet() const { return feet_; }  ///< m
+  bool onGround() const { return onGround_; }
+
+ private:
+  void stepGround(btScalar h, const btVector3& wishVelocity);
+  void stepAir(btScalar h, const btVector3& wishVelocity);
+  /// Walks by the horizontal `motion` from the current feet; true when the result already
+  /// stands on ground (a step up landed), false when it still needs snapDown().
+  bool walk(const btVector3& motion, btVector3* feet) const;
+  /// Tries the motion raised by up to stepHeight, then lowered onto the step; false if no step.
+  bool stepUp(const btVector3& start, const btVector3& motion, btVector3* feet) const;
+  /// Follows the ground down from `feet` by up to `distance`; sets feet_ and onGround_.
+  void snapDown(const btVector3& feet, btScalar distance);
+  /// Whether `feet` already rest a skin above a level floor (checked with a ray: the cheap answer
+  /// for walking on flat ground; a downward sweep gives the same within Bullet's tolerance).
+  bool restsOnFlatGround(const btVector3& feet) const;
+  /// Whether a downward sweep's contact can carry the player: a walkable contact normal, or the
+  /// rim of a walkable face (a step's or ledge's edge under the rounded bottom).
+  bool supports(const SweepHit& hit, const btVector3& feetAtContact) const;
+
+  CapsuleSweep sweep_;
+  PlayerSettings settings_;
+  btScalar cosMaxSlope_;
+  btScalar tanMaxSlope_;
+  btVector3 feet_{0, 0, 0};
+  btVector3 velocity_{0, 0, 0};  // internal: horizontal steering and vertical speed, m/s
+  bool onGround_ = false;
+};
+
+}  // namespace gamecam::game::detail
