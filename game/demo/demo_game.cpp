@@ -1,0 +1,265 @@
+// The demo game: pad -> player -> camera -> queries -> ground truth -> telemetry.
+#include "demo_game.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <gamecam/game/avoidance.h>
+#include <gamecam/game/gamepad.h>
+#include <gamecam/game/simulated_pad.h>
+#include <gamecam/render/atomic_file.h>
+#include <gamecam/render/progress_line.h>
+
+#include "ground_truth.h"
+#include "level_assets.h"
+
+namespace gamecam::game {
+
+namespace {
+
+CamMode toCamMode(CameraMode m) {
+  switch (m) {
+    case CameraMode::FirstPerson:
+      return CamMode::FirstPerson;
+    case CameraMode::ThirdPerson:
+      return CamMode::ThirdPerson;
+    case CameraMode::Isometric:
+      return CamMode::Isometric;
+  }
+  return CamMode::ThirdPerson;
+}
+
+// Y cycles first person -> third person -> isometric -> first person.
+CamMode nextMode(CamMode m) {
+  switch (m) {
+    case CamMode::FirstPerson:
+      return CamMode::ThirdPerson;
+    case CamMode::ThirdPerson:
+      return CamMode::Isometric;
+    case CamMode::Isometric:
+      return CamMode::FirstPerson;
+  }
+  return CamMode::ThirdPerson;
+}
+
+/// The demo's first-person eye: 0.45 m above the focus point (1.2 m above the feet),
+/// i.e. 1.65 m above the ground. Scripts may override it with camera.fpc_offset.
+const Eigen::Vector3f kDemoFpcOffset(0.0f, 0.45f, 0.0f);
+
+}  // namespace
+
+const char* modeName(CamMode mode) {
+  switch (mode) {
+    case CamMode::FirstPerson:
+      return "first_person";
+    case CamMode::ThirdPerson:
+      return "third_person";
+    case CamMode::Isometric:
+      return "isometric";
+  }
+  return "third_person";
+}
+
+DemoGame::DemoGame(const Script& script, const PlayOptions& options)
+    : script_(script), options_(options), events_(script) {
+  SetFrameRate(script.frameRate);
+}
+
+DemoGame::~DemoGame() { GamePad::SetSource(nullptr); }
+
+void DemoGame::Initialize() {
+  const ScriptCamera& c = script_.camera;
+  const Eigen::Vector2i res = options_.size.value_or(script_.resolution);
+  camera_.initialize(float(res.x()) / float(res.y()), 50.0f);
+  camera_.setFpcOffset(kDemoFpcOffset);
+  if (c.mode) camera_.setMode(toCamMode(*c.mode));
+  if (c.tpcAngle) camera_.setTpcAngle(*c.tpcAngle);
+  if (c.tpcDistance) camera_.setTpcDistance(*c.tpcDistance);
+  if (c.icDistance) camera_.setIcDistance(*c.icDistance);
+  if (c.icLookDir) camera_.setIcLookDir(*c.icLookDir);
+  if (c.fpcOffset) camera_.setFpcOffset(*c.fpcOffset);
+  setAvoidance(options_.avoidance.value_or(c.avoidance.value_or("ray")));
+  nearRadius_ =
+      nearPlaneSphereRadius(camera_.settings().nearPlane, 50.0f, float(res.x()) / float(res.y()));
+  GamePad::SetSource(std::make_shared<SimulatedPad>(script_));
+  rows_.reserve(static_cast<std::size_t>(script_.frameCount()));
+}
+
+void DemoGame::LoadContent() {
+  scene_ = loadLevelFile(script_.level, script_.levelUpAxis == UpAxis::Z,
+                         static_cast<float>(script_.levelScale));
+  world_ = std::make_unique<CollisionWorld>(scene_);
+  player_ = std::make_unique<PlayerController>(world_->bulletWorld(), PlayerSettings{},
+                                               script_.player.position, script_.player.yawDeg);
+  glue_ = std::make_unique<CameraGlue>(*world_);
+  if (options_.render) {
+    FrameOutputOptions fo;
+    const Eigen::Vector2i res = options_.size.value_or(script_.resolution);
+    fo.width = res.x();
+    fo.height = res.y();
+    fo.frameRate = script_.frameRate;
+    fo.backend = options_.backend;
+    fo.overlay = options_.overlay;
+    fo.video = options_.video;
+    fo.framesDir = options_.framesDir;
+    output_ = std::make_unique<FrameOutput>(scene_, fo);
+  }
+}
+
+void DemoGame::setAvoidance(const std::string& name) {
+  avoidance_ = name;
+  flags_ = avoidanceFlags(name);
+}
+
+bool DemoGame::pressed(const GamePadState& now, Buttons button) const {
+  return now.IsButtonDown(button) && !previousPad_.IsButtonDown(button);
+}
+
+void DemoGame::Update(const GameTime& gameTime) {
+  const float dt = static_cast<float>(gameTime.ElapsedGameTime);
+  const GamePadState pad = GamePad::GetState(PlayerIndex::One);
+
+  // The pad's own camera and strategy buttons, then what the script's code does.
+  if (pressed(pad, Buttons::Y)) camera_.setMode(nextMode(camera_.mode()));
+  if (pressed(pad, Buttons::X)) setAvoidance(std::string(NextAvoidance(avoidance_)));
+  screenshotsDue_.clear();
+  for (const ScriptEvent& e : events_.dueAt(gameTime.Frame)) {
+    switch (e.kind) {
+      case ScriptEvent::Kind::Mode:
+        camera_.setMode(toCamMode(e.mode));
+        break;
+      case ScriptEvent::Kind::Avoidance:
+        setAvoidance(e.name);
+        break;
+      case ScriptEvent::Kind::Screenshot:
+        screenshotsDue_.push_back(e.name);
+        break;
+    }
+  }
+  previousPad_ = pad;
+
+  // The player: left stick walks, right stick x turns; right stick y looks only in
+  // first person (in third person it is the camera's angle).
+  PlayerInput input;
+  input.move = pad.ThumbSticks.Left;
+  input.turn = pad.ThumbSticks.Right.x();
+  input.look = camera_.mode() == CamMode::FirstPerson ? pad.ThumbSticks.Right.y() : 0.0f;
+  input.jump = pad.IsButtonDown(Buttons::A);
+  player_->update(dt, input);
+
+  // The camera, then the game's answers to its queries for the next update.
+  PadInput camPad;
+  camPad.leftStick = pad.ThumbSticks.Left;
+  camPad.rightStick = pad.ThumbSticks.Right;
+  camPad.dpadUp = pad.DPad.Up == ButtonState::Pressed;
+  camPad.dpadDown = pad.DPad.Down == ButtonState::Pressed;
+  camPad.dpadLeft = pad.DPad.Left == ButtonState::Pressed;
+  camPad.dpadRight = pad.DPad.Right == ButtonState::Pressed;
+  const Eigen::Vector3f focus = player_->focusPoint();
+  camera_.update(dt, focus, player_->orientation(), camPad);
+  const GlueReport report = glue_->report(camera_, flags_);
+
+  // Ground truth against the level itself.
+  const CameraPose pose = camera_.pose();
+  const GroundTruth truth = measureGroundTruth(*world_, pose.position, focus, nearRadius_);
+
+  TelemetryRow row;
+  row.frame = static_cast<int>(gameTime.Frame);
+  row.time = gameTime.TotalGameTime;
+  row.mode = modeName(camera_.mode());
+  row.avoidance = avoidance_;
+  row.player = player_->feetPosition();
+  row.playerYaw = player_->yawDeg();
+  row.focus = focus;
+  row.camera = pose.position;
+  row.cameraYaw = pose.yawDeg;
+  row.cameraPitch = pose.pitchDeg;
+  row.desired = camera_.desiredPose().position;
+  row.occluded = truth.occluded;
+  row.penetration = truth.penetration;
+  row.tpcAngle = camera_.tpcAngle();
+  row.tpcDistance = camera_.tpcDistance();
+  row.rayHit = report.rayHit;
+  row.sphereContacts = report.sphereContacts;
+  rows_.push_back(row);
+
+  if (gameTime.Frame + 1 >= script_.frameCount()) Exit();
+}
+
+void DemoGame::Draw(const GameTime& gameTime) {
+  (void)gameTime;
+  if (!output_) return;
+  const TelemetryRow& row = rows_.back();
+  FrameState s;
+  s.time = row.time;
+  s.camera = &camera_;
+  s.playerFeet = row.player;
+  s.focus = row.focus;
+  s.playerYaw = row.playerYaw;
+  s.playerRadius = player_->settings().radius;
+  s.playerHeight = player_->settings().height;
+  s.avoidance = avoidance_;
+  s.occluded = row.occluded;
+  s.penetration = row.penetration;
+  s.rayHit = row.rayHit;
+  output_->record(s);
+  if (!output_->drawsEveryFrame() && screenshotsDue_.empty()) return;
+  std::vector<std::string> paths;
+  for (const std::string& name : screenshotsDue_) {
+    paths.push_back((std::filesystem::path(options_.outDir) / (name + ".png")).string());
+  }
+  output_->draw(s, paths);
+  screenshots_.insert(screenshots_.end(), paths.begin(), paths.end());
+}
+
+std::string defaultOutDir(const std::string& scriptPath) {
+  return (std::filesystem::path("out") / std::filesystem::path(scriptPath).stem()).string();
+}
+
+PlayResult play(const PlayOptions& given) {
+  PlayOptions options = given;
+  const auto wallStart = std::chrono::steady_clock::now();
+  const Script script = LoadScript(options.script);
+  if (options.outDir.empty()) options.outDir = defaultOutDir(options.script);
+  if (options.avoidance && !IsAvoidanceName(*options.avoidance)) {
+    throw std::invalid_argument("--avoidance " + *options.avoidance + ": unknown strategy; use " +
+                                AvoidanceNameList());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.outDir, ec);
+  if (ec) {
+    throw std::runtime_error("cannot create the output folder '" + options.outDir +
+                             "': " + ec.message());
+  }
+  DemoGame game(script, options);
+  game.Run();
+
+  PlayResult result;
+  result.outDir = options.outDir;
+  if (FrameOutput* out = game.output()) {
+    out->finish();
+    result.videoPath = out->videoPath();
+    result.backendName = out->backendName();
+    result.glRenderer = out->glRenderer();
+  }
+  result.screenshots = game.screenshots();
+  std::string csv = telemetryHeader() + "\n";
+  for (const TelemetryRow& r : game.telemetry()) csv += telemetryLine(r) + "\n";
+  result.telemetryPath = (std::filesystem::path(options.outDir) / "telemetry.csv").string();
+  render::writeFileAtomically(result.telemetryPath, csv);
+  result.summary = summarize(game.telemetry(), 1.0 / script.frameRate);
+  result.summary.wallTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  result.summaryPath = (std::filesystem::path(options.outDir) / "summary.json").string();
+  std::vector<std::pair<std::string, std::string>> fields = {
+      {"script", options.script},
+      {"level", script.level},
+      {"avoidance", game.avoidance()},
+      {"backend", result.backendName.empty() ? "none" : result.backendName}};
+  render::writeFileAtomically(result.summaryPath, summaryJson(result.summary, fields));
+  return result;
+}
+
+}  // namespace gamecam::game

@@ -1,0 +1,79 @@
+// DemoGame: the camera's first user. An XNA-style game that plays a script's
+// level with a Bullet-moved player read from the (simulated) pad, drives all
+// three camera modes with their pad controls, answers the camera's queries,
+// measures ground truth and records telemetry; optionally renders each frame.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gamecam/game/collision_world.h>
+#include <gamecam/game/game.h>
+#include <gamecam/game/gamepad_state.h>
+#include <gamecam/game/player_controller.h>
+#include <gamecam/game/script.h>
+#include <gamecam/game/script_events.h>
+#include <gamecam/game_camera.h>
+#include <gamecam/render/scene_data.h>
+
+#include "avoidance.h"
+#include "camera_glue.h"
+#include "frame_output.h"
+#include "play_options.h"
+#include "telemetry.h"
+
+namespace gamecam::game {
+
+/// The demo game. Pad mapping (interfaces.md §3): left stick walks (y forward,
+/// x strafe), right stick x turns, right stick y is the TPC angle (the look pitch
+/// in first person), D-pad up/down zooms, A jumps, Y cycles the camera mode
+/// first -> third -> isometric -> first person, X cycles the avoidance setting.
+class DemoGame : public Game {
+ public:
+  /// Loads nothing yet; Run() does (Initialize, LoadContent).
+  DemoGame(const Script& script, const PlayOptions& options);
+  ~DemoGame() override;
+
+  const std::vector<TelemetryRow>& telemetry() const { return rows_; }
+  const GameCamera& camera() const { return camera_; }
+  const PlayerController& player() const { return *player_; }
+  const std::string& avoidance() const { return avoidance_; }
+  FrameOutput* output() { return output_.get(); }
+  const std::vector<std::string>& screenshots() const { return screenshots_; }
+
+ protected:
+  void Initialize() override;
+  void LoadContent() override;
+  void Update(const GameTime& gameTime) override;
+  void Draw(const GameTime& gameTime) override;
+
+ private:
+  void setAvoidance(const std::string& name);
+  bool pressed(const GamePadState& now, Buttons button) const;
+
+  const Script& script_;
+  PlayOptions options_;
+  ScriptEvents events_;
+  render::SceneData scene_;
+  std::unique_ptr<CollisionWorld> world_;
+  std::unique_ptr<PlayerController> player_;
+  std::unique_ptr<CameraGlue> glue_;
+  GameCamera camera_;
+  std::string avoidance_ = "ray";
+  AvoidanceFlags flags_;
+  GamePadState previousPad_;
+  float nearRadius_ = 0.0f;
+  std::vector<TelemetryRow> rows_;
+  std::vector<std::string> screenshotsDue_;
+  std::vector<std::string> screenshots_;
+  std::unique_ptr<FrameOutput> output_;
+};
+
+/// The script's camera mode name for a camera mode.
+const char* modeName(CamMode mode);
+
+}  // namespace gamecam::game

@@ -1,0 +1,89 @@
+// FrameOutput: the demo game's pictures. Owns the GL backend and renderer,
+// turns the game's state into a render::Frame (scene, player, HUD, director's
+// view with the camera rig and its trail) and writes screenshots, the video and
+// the PNG sequence.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <gamecam/game_camera.h>
+#include <gamecam/render/frame.h>
+#include <gamecam/render/scene_data.h>
+
+namespace gamecam::render {
+class Backend;
+class Renderer;
+class VideoWriter;
+class FrameSequence;
+}  // namespace gamecam::render
+
+namespace gamecam::game {
+
+/// What one frame shows, handed over by the game after its update.
+struct FrameState {
+  double time = 0.0;                    ///< s
+  const GameCamera* camera = nullptr;   ///< pose, matrices, ray, sphere, mode
+  Eigen::Vector3f playerFeet{0, 0, 0};  ///< m
+  Eigen::Vector3f focus{0, 0, 0};       ///< m, the point the camera frames
+  float playerYaw = 0.0f;               ///< deg
+  float playerRadius = 0.35f;           ///< m
+  float playerHeight = 1.8f;            ///< m
+  std::string avoidance;                ///< strategy name
+  bool occluded = false;                ///< ground truth
+  float penetration = 0.0f;             ///< m, ground truth
+  float rayHit = -1.0f;                 ///< m, the t reported this frame, -1: none
+};
+
+struct FrameOutputOptions {
+  int width = 1280;              ///< pixels
+  int height = 720;              ///< pixels
+  double frameRate = 60.0;       ///< Hz, for the video
+  std::string backend = "auto";  ///< render::createBackend name
+  bool overlay = false;          ///< HUD + director's view
+  std::string video;             ///< MP4 path; empty: none
+  std::string framesDir;         ///< PNG sequence folder; empty: none
+  double trailSeconds = 3.0;     ///< s of camera trail in the director's view
+};
+
+class FrameOutput {
+ public:
+  /// Starts the backend, uploads the level, opens the video. Throws render::BackendError,
+  /// render::SceneDataError or std::runtime_error.
+  FrameOutput(const render::SceneData& scene, const FrameOutputOptions& options);
+  ~FrameOutput();
+
+  /// Records this frame's camera position for the trail (call every frame).
+  void record(const FrameState& state);
+  /// True when every frame is drawn (video or PNG sequence), not only screenshots.
+  bool drawsEveryFrame() const;
+  /// Draws the frame and feeds the video / sequence; writes `screenshots` (full paths).
+  void draw(const FrameState& state, const std::vector<std::string>& screenshots);
+  /// Closes the video (renames it into place). Throws std::runtime_error on failure.
+  void finish();
+
+  /// The Frame for a state (what draw() renders), exposed for tests.
+  render::Frame compose(const FrameState& state) const;
+  const std::string& backendName() const { return backendName_; }
+  const std::string& glRenderer() const { return glRenderer_; }
+  const std::string& videoPath() const;
+
+ private:
+  FrameOutputOptions options_;
+  std::unique_ptr<render::Backend> backend_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::VideoWriter> video_;
+  std::unique_ptr<render::FrameSequence> frames_;
+  std::deque<Eigen::Vector3f> trail_;
+  std::size_t trailLength_ = 180;
+  render::Image image_;
+  std::string backendName_, glRenderer_;
+  render::Environment environment_;
+  float groundHeight_ = 0.0f;
+};
+
+}  // namespace gamecam::game

@@ -1,0 +1,15 @@
+// Level loading for a script.
+#include "level_assets.h"
+
+#include <gamecam/game/level_loader.h>
+
+namespace gamecam::game {
+
+render::SceneData loadLevelFile(const std::string& path, bool zUp, float scale) {
+  LevelLoadOptions options;
+  if (zUp) options.upAxis = UpAxis::Z;
+  options.scale = scale;
+  return LoadLevel(path, options);
+}
+
+}  // namespace gamecam::game

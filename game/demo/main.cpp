@@ -1,0 +1,132 @@
+// gamecam: the demo program. Subcommands: play (a scripted playthrough,
+// headless, with screenshots, video and telemetry), compare (the golden-image
+// comparator). With no arguments it plays the tour with the overlay and writes
+// out/tour/tour.mp4, its screenshots, telemetry and summary.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include <gamecam/game/avoidance.h>
+#include <gamecam/game/level_error.h>
+#include <gamecam/game/script_error.h>
+#include <gamecam/render/backend.h>
+#include <gamecam/render/compare_cli.h>
+#include <gamecam/render/llvmpipe_tuning.h>
+
+#include "play_options.h"
+
+#ifndef GAMECAM_SOURCE_DIR
+#define GAMECAM_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using gamecam::game::PlayOptions;
+
+// The built-in tour: scripts/tour.yaml next to the working directory, else in the source tree.
+std::string tourScript() {
+  if (std::filesystem::exists("scripts/tour.yaml")) return "scripts/tour.yaml";
+  return std::string(GAMECAM_SOURCE_DIR) + "/scripts/tour.yaml";
+}
+
+int runPlay(PlayOptions options) {
+  gamecam::render::tuneMallocForLlvmpipe();
+  try {
+    const gamecam::game::PlayResult r = gamecam::game::play(options);
+    if (!options.quiet) {
+      if (!r.backendName.empty()) {
+        std::printf("rendered with %s (%s)\n", r.backendName.c_str(), r.glRenderer.c_str());
+      }
+      const auto& s = r.summary;
+      std::printf(
+          "%d frames, %.1f s simulated in %.2f s: occluded %.1f %% (longest %.2f s), "
+          "penetrating %.1f %% (max %.3f m)\n",
+          s.frames, s.duration, s.wallTime, 100 * s.occludedFraction, s.longestOccluded,
+          100 * s.penetratingFraction, s.maxPenetration);
+      std::printf("wrote %s\n      %s\n", r.telemetryPath.c_str(), r.summaryPath.c_str());
+      for (const auto& p : r.screenshots) std::printf("      %s\n", p.c_str());
+      if (!r.videoPath.empty()) std::printf("      %s\n", r.videoPath.c_str());
+    }
+    return 0;
+  } catch (const gamecam::game::ScriptError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+  } catch (const gamecam::game::LevelError& e) {
+    std::fprintf(stderr, "gamecam play: %s\n", e.what());
+  } catch (const gamecam::render::BackendError& e) {
+    std::fprintf(stderr, "gamecam play: %s\n", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gamecam play: %s\n", e.what());
+  }
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 1) {  // the main job
+    PlayOptions tour;
+    tour.script = tourScript();
+    tour.outDir = "out/tour";
+    tour.overlay = true;
+    tour.video = "out/tour/tour.mp4";
+    return runPlay(tour);
+  }
+  if (std::string(argv[1]) == "compare") return gamecam::render::compareMain(argc - 1, argv + 1);
+
+  CLI::App app{
+      "gamecam: a reusable game camera and the headless demo game that proves it.\n"
+      "With no arguments: plays the tour with the overlay into out/tour/ (video, screenshots,\n"
+      "telemetry.csv, summary.json).\n"
+      "Exit codes: 0 success, 1 a check failed, 2 bad input or environment.",
+      "gamecam"};
+  app.require_subcommand(1);
+  PlayOptions o;
+  std::string size;
+  CLI::App* play = app.add_subcommand("play", "Run a playthrough script headless");
+  play->add_option("script", o.script, "Playthrough script (YAML, see README 'Scripts')")
+      ->required();
+  play->add_option("--out", o.outDir,
+                   "Folder for screenshots, telemetry.csv, summary.json (default out/<script>)");
+  play->add_option("--backend", o.backend, "GL backend: auto (EGL, then OSMesa), egl, osmesa")
+      ->check(CLI::IsMember({"auto", "egl", "egl-surfaceless", "egl-device", "osmesa"}));
+  play->add_option("--size", size, "Picture size WxH, overrides the script's resolution");
+  play->add_flag("--no-render", "Simulate only: no GL context, no pictures (metrics and speed)");
+  play->add_option("--video", o.video, "Write an MP4 (H.264) of the playthrough");
+  play->add_option("--frames", o.framesDir, "Write every frame as DIR/frame_NNNNN.png");
+  play->add_flag("--overlay", o.overlay,
+                 "HUD (time, mode, avoidance, TPC angle/distance, occluded) and director's view");
+  std::string avoidance;
+  play->add_option(
+      "--avoidance", avoidance,
+      "Camera avoidance: " + gamecam::game::AvoidanceNameList() + " (overrides the script)");
+  play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
+  app.add_subcommand("compare",
+                     "Compare two PNGs with the golden tolerance: gamecam compare ACTUAL EXPECTED "
+                     "[--diff DIFF] (see gamecam compare --help)");
+  CLI11_PARSE(app, argc, argv);
+
+  if (play->parsed()) {
+    o.render = play->count("--no-render") == 0;
+    if (play->count("--avoidance") > 0) o.avoidance = avoidance;
+    if (!size.empty()) {
+      int w = 0, h = 0;
+      char tail = 0;
+      if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 || h < 16 ||
+          w > 16384 || h > 16384) {
+        std::fprintf(stderr, "gamecam play: --size %s: expected WxH, e.g. 1280x720 (16..16384)\n",
+                     size.c_str());
+        return 2;
+      }
+      o.size = Eigen::Vector2i(w, h);
+    }
+    if (!o.render && (!o.video.empty() || !o.framesDir.empty())) {
+      std::fprintf(stderr, "gamecam play: --video and --frames need rendering; drop --no-render\n");
+      return 2;
+    }
+    return runPlay(o);
+  }
+  return 0;
+}

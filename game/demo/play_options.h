@@ -1,0 +1,47 @@
+// Options of `gamecam play` and what a playthrough produced.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "telemetry.h"
+
+namespace gamecam::game {
+
+/// How to run one playthrough (the `gamecam play` options).
+struct PlayOptions {
+  std::string script;                    ///< the playthrough script (YAML)
+  std::string outDir;                    ///< results folder; empty: out/<script name>/
+  bool render = true;                    ///< false: --no-render, no GL context at all
+  std::string backend = "auto";          ///< auto | egl | osmesa (see render/backend.h)
+  std::optional<Eigen::Vector2i> size;   ///< --size WxH, overrides the script's resolution
+  std::string video;                     ///< --video FILE.mp4; empty: no video
+  std::string framesDir;                 ///< --frames DIR; empty: no PNG sequence
+  bool overlay = false;                  ///< --overlay: HUD and director's view
+  std::optional<std::string> avoidance;  ///< --avoidance, overrides the script's
+  bool quiet = false;                    ///< --quiet: no progress line, no info lines
+};
+
+/// What a playthrough wrote and measured.
+struct PlayResult {
+  std::string outDir;                    ///< where the results are
+  std::string telemetryPath;             ///< telemetry.csv
+  std::string summaryPath;               ///< summary.json
+  std::vector<std::string> screenshots;  ///< PNG files written
+  std::string videoPath;                 ///< the video, when one was written
+  std::string backendName;               ///< the GL backend used; empty with --no-render
+  std::string glRenderer;                ///< GL_RENDERER; empty with --no-render
+  Summary summary;
+};
+
+/// Runs the playthrough. Throws ScriptError, LevelError, render::BackendError or
+/// std::runtime_error (outputs that cannot be written) with a message naming the file.
+PlayResult play(const PlayOptions& options);
+
+/// The folder `gamecam play` writes into by default: out/<script file name without .yaml>.
+std::string defaultOutDir(const std::string& scriptPath);
+
+}  // namespace gamecam::game

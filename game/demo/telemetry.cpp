@@ -1,0 +1,177 @@
+// Telemetry lines and the summary metrics of a playthrough.
+#include "telemetry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace gamecam::game {
+
+std::string telemetryHeader() {
+  return "frame,time,mode,player_x,player_y,player_z,player_yaw,cam_x,cam_y,cam_z,cam_yaw,"
+         "cam_pitch,des_x,des_y,des_z,occluded,penetration,avoidance,focus_x,focus_y,focus_z,"
+         "tpc_angle,tpc_distance,ray_hit,sphere_contacts";
+}
+
+std::string telemetryLine(const TelemetryRow& r) {
+  char buf[640];
+  std::snprintf(buf, sizeof(buf),
+                "%d,%.6f,%s,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%.5f,%.5f,%d,%.5f,"
+                "%s,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%d",
+                r.frame, r.time, r.mode.c_str(), r.player.x(), r.player.y(), r.player.z(),
+                r.playerYaw, r.camera.x(), r.camera.y(), r.camera.z(), r.cameraYaw, r.cameraPitch,
+                r.desired.x(), r.desired.y(), r.desired.z(), r.occluded ? 1 : 0, r.penetration,
+                r.avoidance.c_str(), r.focus.x(), r.focus.y(), r.focus.z(), r.tpcAngle,
+                r.tpcDistance, r.rayHit, r.sphereContacts);
+  return buf;
+}
+
+namespace {
+
+std::uint64_t fnv1a(std::uint64_t h, const std::string& s) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// Counts swings of x with an amplitude of at least `amplitude` (hysteresis):
+// a reversal is a turn from rising to falling or back after moving that far.
+int countReversals(const std::vector<double>& x, double amplitude) {
+  if (x.size() < 3) return 0;
+  int reversals = 0;
+  int direction = 0;  // +1 rising, -1 falling, 0 unknown
+  double extreme = x[0];
+  for (double v : x) {
+    if (direction >= 0) {
+      if (v > extreme) extreme = v;
+      if (extreme - v >= amplitude) {
+        if (direction == 1) ++reversals;
+        direction = -1;
+        extreme = v;
+      }
+    }
+    if (direction <= 0) {
+      if (v < extreme) extreme = v;
+      if (v - extreme >= amplitude) {
+        if (direction == -1) ++reversals;
+        direction = 1;
+        extreme = v;
+      }
+    }
+  }
+  return reversals;
+}
+
+}  // namespace
+
+Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const MetricThresholds& th) {
+  Summary s;
+  s.frames = static_cast<int>(rows.size());
+  s.duration = s.frames * dt;
+  s.stateHash = 14695981039346656037ull;
+  int run = 0, longestRun = 0;
+  std::vector<double> distances;
+  distances.reserve(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const TelemetryRow& r = rows[i];
+    s.stateHash = fnv1a(s.stateHash, telemetryLine(r));
+    if (r.occluded) {
+      ++s.occludedFrames;
+      longestRun = std::max(longestRun, ++run);
+    } else {
+      run = 0;
+    }
+    if (r.penetration > th.penetratingDepth) ++s.penetratingFrames;
+    s.maxPenetration = std::max(s.maxPenetration, double(r.penetration));
+    distances.push_back((r.camera - r.focus).cast<double>().norm());
+    if (i > 0) {
+      const double speed = (r.camera - rows[i - 1].camera).cast<double>().norm() / dt;
+      const double off = (r.camera - r.desired).cast<double>().norm();
+      if (off > th.stuckDistance && speed < th.stuckSpeed) s.stuckTime += dt;
+    }
+    if (i >= 2) {
+      const Eigen::Vector3d a =
+          (rows[i].camera.cast<double>() - 2.0 * rows[i - 1].camera.cast<double>() +
+           rows[i - 2].camera.cast<double>()) /
+          (dt * dt);
+      s.maxAcceleration = std::max(s.maxAcceleration, a.norm());
+    }
+    if (i >= 3) {
+      const Eigen::Vector3d j =
+          (rows[i].camera.cast<double>() - 3.0 * rows[i - 1].camera.cast<double>() +
+           3.0 * rows[i - 2].camera.cast<double>() - rows[i - 3].camera.cast<double>()) /
+          (dt * dt * dt);
+      s.maxJerk = std::max(s.maxJerk, j.norm());
+    }
+  }
+  if (s.frames > 0) {
+    s.occludedFraction = double(s.occludedFrames) / s.frames;
+    s.penetratingFraction = double(s.penetratingFrames) / s.frames;
+  }
+  s.longestOccluded = longestRun * dt;
+  if (s.duration > 0) {
+    s.distanceReversalsPerSecond = countReversals(distances, th.reversalAmplitude) / s.duration;
+  }
+  return s;
+}
+
+namespace {
+std::string jsonString(const std::string& v) {
+  std::string out = "\"";
+  for (char c : v) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof(b), "\\u%04x", c);
+          out += b;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+}  // namespace
+
+std::string summaryJson(const Summary& s,
+                        const std::vector<std::pair<std::string, std::string>>& fields) {
+  std::ostringstream o;
+  char b[64];
+  auto num = [&](const char* key, double v, const char* fmt) {
+    std::snprintf(b, sizeof(b), fmt, v);
+    o << "  \"" << key << "\": " << b << ",\n";
+  };
+  o << "{\n";
+  for (const auto& [k, v] : fields) o << "  " << jsonString(k) << ": " << jsonString(v) << ",\n";
+  o << "  \"frames\": " << s.frames << ",\n";
+  num("duration_s", s.duration, "%.4f");
+  num("wall_time_s", s.wallTime, "%.4f");
+  num("occluded_fraction", s.occludedFraction, "%.6f");
+  num("longest_occluded_s", s.longestOccluded, "%.4f");
+  o << "  \"occluded_frames\": " << s.occludedFrames << ",\n";
+  num("penetrating_fraction", s.penetratingFraction, "%.6f");
+  o << "  \"penetrating_frames\": " << s.penetratingFrames << ",\n";
+  num("max_penetration_m", s.maxPenetration, "%.5f");
+  num("stuck_time_s", s.stuckTime, "%.4f");
+  num("distance_reversals_per_s", s.distanceReversalsPerSecond, "%.4f");
+  num("max_acceleration_m_s2", s.maxAcceleration, "%.3f");
+  num("max_jerk_m_s3", s.maxJerk, "%.3f");
+  std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(s.stateHash));
+  o << "  \"state_hash\": \"" << b << "\"\n}\n";
+  return o.str();
+}
+
+}  // namespace gamecam::game
