@@ -37,26 +37,34 @@ std::uint64_t fnv1a(std::uint64_t h, const std::string& s) {
   return h;
 }
 
-// Counts swings of x with an amplitude of at least `amplitude` (hysteresis):
-// a reversal is a turn from rising to falling or back after moving that far.
+// Counts reversals of x with hysteresis: a reversal is a change between rising
+// and falling, each move at least `amplitude` long (smaller wiggles are noise).
 int countReversals(const std::vector<double>& x, double amplitude) {
-  if (x.size() < 3) return 0;
+  if (x.empty()) return 0;
   int reversals = 0;
-  int direction = 0;  // +1 rising, -1 falling, 0 unknown
-  double extreme = x[0];
+  int direction = 0;  // +1 rising, -1 falling, 0 not yet known
+  double hi = x[0], lo = x[0], extreme = x[0];
   for (double v : x) {
-    if (direction >= 0) {
-      if (v > extreme) extreme = v;
-      if (extreme - v >= amplitude) {
-        if (direction == 1) ++reversals;
+    if (direction == 0) {
+      hi = std::max(hi, v);
+      lo = std::min(lo, v);
+      if (hi - lo >= amplitude) {
+        direction = (v == hi) ? 1 : -1;
+        extreme = v;
+      }
+    } else if (direction == 1) {
+      if (v > extreme) {
+        extreme = v;
+      } else if (extreme - v >= amplitude) {
+        ++reversals;
         direction = -1;
         extreme = v;
       }
-    }
-    if (direction <= 0) {
-      if (v < extreme) extreme = v;
-      if (v - extreme >= amplitude) {
-        if (direction == -1) ++reversals;
+    } else {
+      if (v < extreme) {
+        extreme = v;
+      } else if (v - extreme >= amplitude) {
+        ++reversals;
         direction = 1;
         extreme = v;
       }

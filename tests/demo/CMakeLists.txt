@@ -1,0 +1,13 @@
+# Demo game tests: the camera glue against real Bullet worlds, ground truth,
+# telemetry and summary, playthroughs of the real scripts, the gamecam CLI.
+add_executable(demo_tests
+  camera_glue_test.cpp
+  telemetry_test.cpp
+  playthrough_test.cpp
+)
+target_link_libraries(demo_tests PRIVATE gamecam_demo GTest::gtest_main)
+target_compile_definitions(demo_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              GAMECAM_EXE="$<TARGET_FILE:gamecam>")
+add_dependencies(demo_tests gamecam)
+gamecam_warnings(demo_tests)
+gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,142 @@
+// Playthroughs of real scripts on real levels, headless (--no-render): the
+// pad's Y/X cycling, determinism, and the gamecam CLI's errors and exit codes.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <gamecam/game/script.h>
+
+#include "demo_game.h"
+#include "play_options.h"
+
+namespace gamecam::game {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path tempDir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("gamecam_demo_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// A script on the tour level that presses Y three times and X twice.
+fs::path writeCyclingScript(const fs::path& dir) {
+  const fs::path p = dir / "cycling.yaml";
+  std::ofstream(p) << "level: " << GAMECAM_SOURCE_DIR << "/assets/levels/tour.obj\n"
+                   << "frame_rate: 30\nduration: 4.0\n"
+                   << "camera: {mode: third_person, avoidance: none}\n"
+                   << "timeline:\n"
+                   << "  - {at: 0.5, press: y}\n  - {at: 1.0, press: y}\n"
+                   << "  - {at: 1.5, press: y}\n  - {at: 2.0, press: x}\n"
+                   << "  - {at: 2.5, press: x}\n  - {at: 3.0, mode: isometric}\n"
+                   << "  - {at: 3.5, avoidance: sphere}\n";
+  return p;
+}
+
+TEST(DemoGame, YCyclesTheModesAndXTheAvoidanceInTheDocumentedOrder) {
+  const fs::path dir = tempDir("cycling");
+  const Script script = LoadScript(writeCyclingScript(dir).string());
+  PlayOptions o;
+  o.render = false;
+  DemoGame game(script, o);
+  game.Run();
+  const auto& rows = game.telemetry();
+  auto at = [&](double t) { return rows[static_cast<size_t>(t * 30 + 0.5)]; };
+  EXPECT_EQ(at(0.4).mode, "third_person");
+  EXPECT_EQ(at(0.6).mode, "isometric");     // third -> isometric
+  EXPECT_EQ(at(1.1).mode, "first_person");  // isometric -> first
+  EXPECT_EQ(at(1.6).mode, "third_person");  // first -> third
+  EXPECT_EQ(at(1.9).avoidance, "none");
+  EXPECT_EQ(at(2.1).avoidance, "ray");     // none -> ray
+  EXPECT_EQ(at(2.6).avoidance, "sphere");  // ray -> sphere
+  EXPECT_EQ(at(3.1).mode, "isometric");    // the script's own mode event
+  EXPECT_EQ(at(3.6).avoidance, "sphere");
+  EXPECT_EQ(rows.size(), 121u);
+}
+
+TEST(DemoGame, TheSameScriptTwiceGivesByteIdenticalTelemetry) {
+  const fs::path dir = tempDir("twice");
+  const fs::path script = writeCyclingScript(dir);
+  PlayOptions o;
+  o.script = script.string();
+  o.render = false;
+  o.quiet = true;
+  o.outDir = (dir / "a").string();
+  const PlayResult a = play(o);
+  o.outDir = (dir / "b").string();
+  const PlayResult b = play(o);
+  const std::string ta = slurp(a.telemetryPath), tb = slurp(b.telemetryPath);
+  EXPECT_GT(ta.size(), 1000u);
+  EXPECT_EQ(ta, tb);
+  EXPECT_EQ(a.summary.stateHash, b.summary.stateHash);
+  EXPECT_TRUE(fs::exists(a.summaryPath));
+}
+
+int runGamecam(const std::string& args, std::string* output) {
+  const std::string cmd = std::string(GAMECAM_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof(buf), p)) out.append(buf, n);
+  const int status = pclose(p);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(GamecamCli, ABadScriptExitsWith2NamingFileLineAndColumn) {
+  const fs::path dir = tempDir("cli_bad");
+  const fs::path p = dir / "bad.yaml";
+  std::ofstream(p) << "level: nowhere.obj\nduration: 1\ntimeline: []\n";
+  std::string out;
+  EXPECT_EQ(runGamecam("play " + p.string() + " --no-render", &out), 2);
+  EXPECT_NE(out.find("bad.yaml:1:"), std::string::npos) << out;
+  EXPECT_NE(out.find("nowhere.obj"), std::string::npos) << out;
+}
+
+TEST(GamecamCli, NoRenderWritesTelemetryAndSummaryIntoOut) {
+  const fs::path dir = tempDir("cli_ok");
+  const fs::path script = writeCyclingScript(dir);
+  std::string out;
+  ASSERT_EQ(
+      runGamecam("play " + script.string() + " --no-render --out " + (dir / "o").string(), &out), 0)
+      << out;
+  EXPECT_TRUE(fs::exists(dir / "o" / "telemetry.csv"));
+  EXPECT_TRUE(fs::exists(dir / "o" / "summary.json"));
+  EXPECT_NE(slurp(dir / "o" / "summary.json").find("\"backend\": \"none\""), std::string::npos);
+}
+
+TEST(GamecamCli, RejectsAnUnknownAvoidanceAndABadSize) {
+  const fs::path dir = tempDir("cli_opts");
+  const fs::path script = writeCyclingScript(dir);
+  std::string out;
+  EXPECT_EQ(runGamecam("play " + script.string() + " --no-render --avoidance teleport", &out), 2);
+  EXPECT_NE(out.find("teleport"), std::string::npos) << out;
+  EXPECT_EQ(runGamecam("play " + script.string() + " --size 12x", &out), 2);
+  EXPECT_NE(out.find("WxH"), std::string::npos) << out;
+}
+
+TEST(GamecamCli, HelpDocumentsEveryPlayOption) {
+  std::string out;
+  EXPECT_EQ(runGamecam("play --help", &out), 0);
+  for (const char* opt : {"--out", "--backend", "--size", "--no-render", "--video", "--frames",
+                          "--overlay", "--avoidance", "--quiet"}) {
+    EXPECT_NE(out.find(opt), std::string::npos) << opt;
+  }
+}
+
+}  // namespace
+}  // namespace gamecam::game

@@ -1,0 +1,100 @@
+// Telemetry lines and summary metrics on rows whose answers are worked by hand.
+#include "telemetry.h"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+namespace gamecam::game {
+namespace {
+
+std::vector<TelemetryRow> still(int n) {
+  std::vector<TelemetryRow> rows(n);
+  for (int i = 0; i < n; ++i) {
+    rows[i].frame = i;
+    rows[i].time = i / 10.0;
+    rows[i].mode = "third_person";
+    rows[i].avoidance = "ray";
+    rows[i].focus = {0, 1, 0};
+    rows[i].camera = rows[i].desired = {-5, 3, 0};
+  }
+  return rows;
+}
+
+TEST(Telemetry, HeaderStartsWithTheContractColumns) {
+  const std::string h = telemetryHeader();
+  EXPECT_EQ(h.rfind("frame,time,mode,player_x,player_y,player_z,player_yaw,cam_x,cam_y,cam_z,"
+                    "cam_yaw,cam_pitch,des_x,des_y,des_z,occluded,penetration",
+                    0),
+            0u);
+  const TelemetryRow row = still(1)[0];
+  const std::string line = telemetryLine(row);
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(h.begin(), h.end(), ','));
+  EXPECT_EQ(line.rfind("0,0.000000,third_person,", 0), 0u);
+}
+
+TEST(Summary, CountsOccludedStretchesAndPenetration) {
+  std::vector<TelemetryRow> rows = still(20);  // 10 Hz
+  for (int i : {2, 3, 4, 10, 11}) rows[i].occluded = true;
+  rows[5].penetration = 0.005f;  // under 1 cm: not penetrating
+  rows[6].penetration = 0.02f;
+  rows[7].penetration = 0.3f;
+  const Summary s = summarize(rows, 0.1);
+  EXPECT_EQ(s.frames, 20);
+  EXPECT_EQ(s.occludedFrames, 5);
+  EXPECT_DOUBLE_EQ(s.occludedFraction, 0.25);
+  EXPECT_NEAR(s.longestOccluded, 0.3, 1e-12);
+  EXPECT_EQ(s.penetratingFrames, 2);
+  EXPECT_DOUBLE_EQ(s.penetratingFraction, 0.1);
+  EXPECT_NEAR(s.maxPenetration, 0.3, 1e-6);
+}
+
+TEST(Summary, MeasuresStuckTimeWhenFarFromDesiredAndNotMoving) {
+  std::vector<TelemetryRow> rows = still(11);
+  for (int i = 3; i <= 7; ++i) rows[i].desired = {-5, 3, 2};  // 2 m away, camera still
+  const Summary s = summarize(rows, 0.1);
+  EXPECT_NEAR(s.stuckTime, 0.5, 1e-9);
+}
+
+TEST(Summary, CountsDistanceReversalsWithHysteresis) {
+  std::vector<TelemetryRow> rows = still(40);
+  // camera-player distance 5.385 m; bump the camera out and back 3 times by 0.5 m,
+  // plus 1 cm jitter that must not count.
+  for (int i = 0; i < 40; ++i) {
+    const int phase = (i / 5) % 2;
+    rows[i].camera.x() = -5.0f - 0.5f * phase + ((i % 2) ? 0.01f : 0.0f);
+  }
+  // 8 plateaus: 7 moves (out, in, out, ...) -> 6 reversals in 4 s
+  const Summary s = summarize(rows, 0.1);
+  EXPECT_NEAR(s.distanceReversalsPerSecond, 6.0 / 4.0, 1e-9);
+}
+
+TEST(Summary, MeasuresAccelerationAndJerkByFiniteDifferences) {
+  std::vector<TelemetryRow> rows = still(6);
+  // x = 0.5 a t^2 with a = 2 m/s^2, dt = 0.1 s: constant acceleration, no jerk.
+  for (int i = 0; i < 6; ++i) rows[i].camera.x() = float(0.5 * 2.0 * (0.1 * i) * (0.1 * i));
+  const Summary s = summarize(rows, 0.1);
+  EXPECT_NEAR(s.maxAcceleration, 2.0, 1e-3);
+  EXPECT_NEAR(s.maxJerk, 0.0, 1e-2);
+}
+
+TEST(Summary, StateHashChangesWithAnyRow) {
+  std::vector<TelemetryRow> a = still(10), b = still(10);
+  EXPECT_EQ(summarize(a, 0.1).stateHash, summarize(b, 0.1).stateHash);
+  b[7].camera.y() += 0.001f;
+  EXPECT_NE(summarize(a, 0.1).stateHash, summarize(b, 0.1).stateHash);
+}
+
+TEST(Summary, JsonHasEveryMetric) {
+  const std::string j = summaryJson(summarize(still(5), 0.1), {{"script", "a\"b.yaml"}});
+  for (const char* key :
+       {"\"frames\": 5", "\"occluded_fraction\"", "\"longest_occluded_s\"",
+        "\"penetrating_fraction\"", "\"max_penetration_m\"", "\"max_acceleration_m_s2\"",
+        "\"max_jerk_m_s3\"", "\"wall_time_s\"", "\"stuck_time_s\"", "\"distance_reversals_per_s\"",
+        "\"state_hash\"", "\"script\": \"a\\\"b.yaml\""}) {
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  }
+}
+
+}  // namespace
+}  // namespace gamecam::game
