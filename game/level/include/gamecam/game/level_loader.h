@@ -1,0 +1,52 @@
+// LoadLevel: reads any model assimp understands (glTF 2.0, OBJ, FBX, IFC, ...) into
+// render-ready, world-space render::SceneData (metres, +Y up).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <gamecam/game/level_error.h>
+#include <gamecam/render/scene_data.h>
+
+namespace gamecam::game {
+
+/// The axis that points up in a source file's own coordinates.
+enum class UpAxis {
+  Y,  ///< glTF (always), most OBJ and FBX exports
+  Z,  ///< IFC, 3DS, CAD tools, Blender's raw coordinates
+};
+
+/// "y" / "z" (either case) -> the axis; anything else -> nullopt. For script keys.
+std::optional<UpAxis> UpAxisFromString(std::string_view text);
+
+/// How to read a level file's axes and units.
+struct LevelLoadOptions {
+  /// The file's own up axis. Unset: trust the format's convention as assimp delivers it (Y-up
+  /// for almost every format; assimp itself turns IFC and 3DS, which are Z-up, to Y-up).
+  /// Set: the file's raw coordinates have this axis up, and the loader rotates them to +Y up
+  /// (Z: -90 deg about +X, (x, y, z) -> (x, z, -y), right-handed), accounting for the
+  /// rotation assimp already applies to IFC and 3DS (so Z is right for an IFC house, and Y
+  /// undoes assimp's turn for a file that was written Y-up anyway).
+  std::optional<UpAxis> upAxis;
+  float scale = 1.0f;  ///< metres per source unit (0.01 for centimetres); finite, > 0
+  /// false (default): a texture that is missing or cannot be decoded is a LevelError.
+  /// true: such a texture is dropped and its material keeps only its base colour.
+  bool allowMissingTextures = false;
+};
+
+/// Loads `path` with assimp and returns its triangles in world space: every node transform
+/// applied, then the up-axis rotation and `scale`. Meshes keep their material; normals are
+/// unit length (generated with an 80 deg crease angle where the file has none); uvs are the
+/// first uv channel in OpenGL convention (v = 0 at the image's bottom row) or empty.
+/// Materials take the glTF base colour, else the diffuse colour, times opacity in alpha; their
+/// texture (base colour, else diffuse) is read from the file next to the model or from the
+/// model's embedded images and decoded to RGBA8 with stb_image. Bounds are filled.
+/// Points and lines are ignored.
+///
+/// Throws LevelError naming the file when: the options are invalid, the file cannot be read,
+/// assimp rejects it (its own error text included), it has no triangles, a face indexes past
+/// its mesh's vertices, a vertex is not finite, or a texture is missing (unless allowed).
+render::SceneData LoadLevel(const std::string& path, const LevelLoadOptions& options = {});
+
+}  // namespace gamecam::game
