@@ -32,6 +32,7 @@ endfunction()
 add_subdirectory(camera)
 if(NOT GAMECAM_CAMERA_ONLY)
   add_subdirectory(render)
+  add_subdirectory(assets)
   add_subdirectory(game)
 endif()
 
