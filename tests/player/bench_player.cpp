@@ -63,11 +63,30 @@ void BM_BaselineOneCapsuleSweep(benchmark::State& state) {
   to.setOrigin(btVector3(19.5f, settings.height / 2 + 0.005f, 5.0f / 60));
   for (auto _ : state) {
     btCollisionWorld::ClosestConvexResultCallback callback(from.getOrigin(), to.getOrigin());
-    level.world().convexSweepTest(&capsule, from, to, callback);
+    level.world().convexSweepTest(&capsule, from, to, callback, -settings.skinWidth);
     benchmark::DoNotOptimize(callback.m_closestHitFraction);
   }
 }
 BENCHMARK(BM_BaselineOneCapsuleSweep);
+
+// Baseline: one convexSweepTest of the player's capsule down onto the course floor (a sweep
+// that hits costs several times one that does not: Bullet's conservative advancement runs GJK
+// per triangle until contact).
+void BM_BaselineOneCapsuleSweepLanding(benchmark::State& state) {
+  BoxWorld level;
+  buildCourse(level);
+  const PlayerSettings settings;
+  btCapsuleShape capsule(settings.radius, settings.height - 2 * settings.radius);
+  btTransform from = btTransform::getIdentity(), to = btTransform::getIdentity();
+  from.setOrigin(btVector3(-17, settings.height / 2 + 0.1f, 1));
+  to.setOrigin(btVector3(-17, settings.height / 2 - 0.25f, 1));
+  for (auto _ : state) {
+    btCollisionWorld::ClosestConvexResultCallback callback(from.getOrigin(), to.getOrigin());
+    level.world().convexSweepTest(&capsule, from, to, callback, -settings.skinWidth);
+    benchmark::DoNotOptimize(callback.m_closestHitFraction);
+  }
+}
+BENCHMARK(BM_BaselineOneCapsuleSweepLanding);
 
 // Baseline: one closest-hit rayTest down onto the course floor.
 void BM_BaselineOneRay(benchmark::State& state) {

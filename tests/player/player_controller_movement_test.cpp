@@ -178,6 +178,22 @@ TEST_P(PlayerControllerAtRate, DoesNotWalkUpASixtyDegreeSlope) {
   EXPECT_LT(player.feetPosition().x(), 2.1f);
 }
 
+TEST_P(PlayerControllerAtRate, SlidesDownASixtyDegreeSlopeItLandsOn) {
+  const float hz = GetParam();
+  BoxWorld level;
+  addFloor(level);
+  level.addRamp(0, -5, 3, 5, 0, 3 * std::tan(60 * 3.14159265f / 180));
+  PlayerController player(level.world(), PlayerSettings{}, {1.5f, 3.5f, 0}, 0);
+  bool landedOnSlope = false;
+  simulate(player, 3, hz, PlayerInput{}, [&](const PlayerController& p) {
+    landedOnSlope = landedOnSlope || (p.onGround() && p.feetPosition().y() > 0.1f);
+  });
+  EXPECT_FALSE(landedOnSlope) << "it stood on the steep slope";
+  EXPECT_TRUE(player.onGround());
+  EXPECT_NEAR(player.feetPosition().y(), 0, 2 * kCm);
+  EXPECT_LT(player.feetPosition().x(), 0) << "it did not slide down to the slope's foot";
+}
+
 TEST_P(PlayerControllerAtRate, ClimbsAndDescendsStairsStayingOnThem) {
   const float hz = GetParam();
   BoxWorld level;

@@ -11,9 +11,8 @@ namespace {
 const btVector3 kUp(0, 1, 0);
 constexpr btScalar kRimOffset = btScalar(0.01);  // m: how far past a rim supports() looks
 constexpr btScalar kDegToRad = btScalar(SIMD_PI / 180.0);
-constexpr btScalar kStepTolerance = btScalar(5e-4);        // m: a step this much over stepHeight
-constexpr btScalar kFlatGroundTolerance = btScalar(1e-3);  // m: Bullet's sweep tolerance
-constexpr btScalar kFlatNormalY = btScalar(0.9999);        // a floor within 0.8 deg of level
+constexpr btScalar kStepTolerance = btScalar(5e-4);    // m: a step this much over stepHeight
+constexpr btScalar kGroundTolerance = btScalar(1e-3);  // m: Bullet's sweep tolerance
 
 btVector3 horizontal(const btVector3& v) { return btVector3(v.x(), 0, v.z()); }
 
@@ -41,7 +40,7 @@ void CapsuleMotion::place(const btVector3& feet) {
   const btScalar drop = clearance(sweep_, top, -kUp, raised + settings_.stepHeight, &down);
   if (!down.hit) return;
   const btVector3 landing = top - kUp * drop;
-  if (!supports(down, landing)) return;
+  if (!supports(down, landing, &groundNormal_)) return;
   feet_ = landing;
   onGround_ = true;
 }
@@ -60,10 +59,16 @@ void CapsuleMotion::step(btScalar h, const btVector3& wishVelocity, bool jump) {
 
 void CapsuleMotion::stepGround(btScalar h, const btVector3& wishVelocity) {
   velocity_ = horizontal(wishVelocity);
-  const btVector3 motion = velocity_ * h;
+  const btVector3 flat = velocity_ * h;
   // Standing: the feet stay exactly where they are. The level is static, so the ground found
   // when the player stopped is still there.
-  if (motion.length2() < btScalar(1e-14)) return;
+  const btScalar length = flat.length();
+  if (length < btScalar(1e-7)) return;
+  // Walk along the ground's plane at the stick's speed: up and down ramps the motion then stays
+  // a skin above the surface instead of running into it or off it.
+  btVector3 motion = flat - groundNormal_ * flat.dot(groundNormal_);
+  const btScalar alongGround = motion.length();
+  motion = alongGround > btScalar(1e-7) ? motion * (length / alongGround) : flat;
   btVector3 next;
   if (walk(motion, &next)) {
     feet_ = next;
@@ -72,7 +77,7 @@ void CapsuleMotion::stepGround(btScalar h, const btVector3& wishVelocity) {
   snapDown(next, settings_.snapDistance);
 }
 
-bool CapsuleMotion::walk(const btVector3& motion, btVector3* feet) const {
+bool CapsuleMotion::walk(const btVector3& motion, btVector3* feet) {
   const btVector3 start = feet_;
   const SlideResult ground = slideMove(sweep_, start, motion, SlideMode::Ground, cosMaxSlope_);
   *feet = ground.feet;
@@ -85,14 +90,16 @@ bool CapsuleMotion::walk(const btVector3& motion, btVector3* feet) const {
   const btVector3 direction = motion / length;
   const btScalar progress = (ground.feet - start).dot(direction);
   if (progress > length * btScalar(0.999)) return false;
-  btVector3 stepped;
-  if (!stepUp(start, motion, &stepped)) return false;
+  btVector3 stepped, normal;
+  if (!stepUp(start, motion, &stepped, &normal)) return false;
   if ((stepped - start).dot(direction) <= progress + length * btScalar(0.02)) return false;
   *feet = stepped;
+  groundNormal_ = normal;
   return true;
 }
 
-bool CapsuleMotion::stepUp(const btVector3& start, const btVector3& motion, btVector3* feet) const {
+bool CapsuleMotion::stepUp(const btVector3& start, const btVector3& motion, btVector3* feet,
+                           btVector3* groundNormal) const {
   const btScalar skin = settings_.skinWidth;
   const btScalar lift = settings_.stepHeight;
   SweepHit up, down;
@@ -107,21 +114,23 @@ bool CapsuleMotion::stepUp(const btVector3& start, const btVector3& motion, btVe
   const btScalar stepRise = down.point.y() - (start.y() - skin);
   if (stepRise > lift + kStepTolerance) return false;
   const btVector3 landing = ahead.feet - kUp * drop;
-  if (!supports(down, landing)) return false;
+  btVector3 normal;
+  if (!supports(down, landing, &normal)) return false;
   *feet = landing;
+  *groundNormal = normal;
   return true;
 }
 
 void CapsuleMotion::snapDown(const btVector3& feet, btScalar distance) {
   feet_ = feet;
-  if (restsOnFlatGround(feet)) {
+  if (restsOnGround(feet, &groundNormal_)) {
     onGround_ = true;
     return;
   }
   if (distance > 0) {
     SweepHit hit;
     const btScalar drop = clearance(sweep_, feet, -kUp, distance, &hit);
-    if (hit.hit && supports(hit, feet - kUp * drop)) {
+    if (hit.hit && supports(hit, feet - kUp * drop, &groundNormal_)) {
       feet_ = feet - kUp * drop;
       onGround_ = true;
       return;
@@ -131,8 +140,11 @@ void CapsuleMotion::snapDown(const btVector3& feet, btScalar distance) {
 }
 
 void CapsuleMotion::stepAir(btScalar h, const btVector3& wishVelocity) {
+  // Steer toward the stick's velocity while the stick is deflected; with the stick released the
+  // body keeps its momentum (a jump's arc, sliding down a steep slope).
   const btVector3 before = horizontal(velocity_);
-  btVector3 steer = horizontal(wishVelocity) - before;
+  const btVector3 wish = horizontal(wishVelocity);
+  btVector3 steer = wish.length2() > 0 ? wish - before : btVector3(0, 0, 0);
   const btScalar maxChange = settings_.airAcceleration * h;
   const btScalar change = steer.length();
   if (change > maxChange) steer *= maxChange / change;
@@ -150,23 +162,35 @@ void CapsuleMotion::stepAir(btScalar h, const btVector3& wishVelocity) {
   if (velocity_.y() > 0) return;
   SweepHit hit;
   const btScalar drop = clearance(sweep_, feet_, -kUp, settings_.skinWidth, &hit);
-  if (!hit.hit || !supports(hit, feet_ - kUp * drop)) return;
+  if (!hit.hit || !supports(hit, feet_ - kUp * drop, &groundNormal_)) return;
   feet_ -= kUp * drop;
   velocity_.setY(0);
   onGround_ = true;
 }
 
-bool CapsuleMotion::restsOnFlatGround(const btVector3& feet) const {
-  // The sweep that brought the capsule here kept it a skin away from everything, so if a level
-  // floor lies a skin under the feet a downward sweep could not move it: a ray tells as much.
+bool CapsuleMotion::restsOnGround(const btVector3& feet, btVector3* normal) const {
+  // The sweep that brought the capsule here kept it a skin away from everything, so if a
+  // walkable plane lies a skin from the bottom sphere a downward sweep could not move it; a ray
+  // down the axis finds that plane. (Near a crest the plane's continuation can pass under the
+  // sphere where the surface has already turned away: then the feet hover a little high for a
+  // step, until the ray finds the next face.)
   const btScalar skin = settings_.skinWidth;
-  const RayHit floor = sweep_.ray(feet, feet - kUp * (skin + kFlatGroundTolerance));
-  return floor.hit && floor.normal.y() >= kFlatNormalY &&
-         feet.y() - floor.point.y() >= skin - kFlatGroundTolerance;
+  const btScalar r = settings_.radius;
+  const btScalar reach = (r + skin + kGroundTolerance) / cosMaxSlope_ - r;
+  const RayHit ground = sweep_.ray(feet, feet - kUp * reach);
+  if (!ground.hit || ground.normal.y() < cosMaxSlope_) return false;
+  const btScalar gap = (feet.y() - ground.point.y() + r) * ground.normal.y() - r;
+  if (btFabs(gap - skin) > kGroundTolerance) return false;
+  *normal = ground.normal;
+  return true;
 }
 
-bool CapsuleMotion::supports(const SweepHit& hit, const btVector3& feetAtContact) const {
-  if (hit.normal.y() >= cosMaxSlope_) return true;
+bool CapsuleMotion::supports(const SweepHit& hit, const btVector3& feetAtContact,
+                             btVector3* faceNormal) const {
+  if (hit.normal.y() >= cosMaxSlope_) {
+    *faceNormal = hit.normal;
+    return true;
+  }
   if (hit.normal.y() <= 0) return false;
   // A steep contact normal under the rounded bottom is either a steep face (no support) or the
   // rim of a walkable face, e.g. a step's edge: look just past the contact, away from the
@@ -179,7 +203,9 @@ bool CapsuleMotion::supports(const SweepHit& hit, const btVector3& feetAtContact
   const btVector3 probe = hit.point + away * kRimOffset;
   const btScalar tolerance = kRimOffset * tanMaxSlope_ + btScalar(1e-3);
   const RayHit face = sweep_.ray(probe + kUp * tolerance, probe - kUp * tolerance);
-  return face.hit && face.normal.y() >= cosMaxSlope_;
+  if (!face.hit || face.normal.y() < cosMaxSlope_) return false;
+  *faceNormal = face.normal;
+  return true;
 }
 
 }  // namespace gamecam::game::detail

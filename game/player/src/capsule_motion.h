@@ -29,26 +29,30 @@ class CapsuleMotion {
  private:
   void stepGround(btScalar h, const btVector3& wishVelocity);
   void stepAir(btScalar h, const btVector3& wishVelocity);
-  /// Walks by the horizontal `motion` from the current feet; true when the result already
-  /// stands on ground (a step up landed), false when it still needs snapDown().
-  bool walk(const btVector3& motion, btVector3* feet) const;
+  /// Walks by `motion` (along the ground) from the current feet; true when the result already
+  /// stands on ground (a step up landed, groundNormal_ set), false when it needs snapDown().
+  bool walk(const btVector3& motion, btVector3* feet);
   /// Tries the motion raised by up to stepHeight, then lowered onto the step; false if no step.
-  bool stepUp(const btVector3& start, const btVector3& motion, btVector3* feet) const;
+  bool stepUp(const btVector3& start, const btVector3& motion, btVector3* feet,
+              btVector3* groundNormal) const;
   /// Follows the ground down from `feet` by up to `distance`; sets feet_ and onGround_.
   void snapDown(const btVector3& feet, btScalar distance);
-  /// Whether `feet` already rest a skin above a level floor (checked with a ray: the cheap answer
-  /// for walking on flat ground; a downward sweep gives the same within Bullet's tolerance).
-  bool restsOnFlatGround(const btVector3& feet) const;
+  /// Whether `feet` already rest a skin above walkable ground, and its normal (checked with a
+  /// ray: the cheap answer while walking; a downward sweep gives the same within Bullet's
+  /// tolerance).
+  bool restsOnGround(const btVector3& feet, btVector3* normal) const;
   /// Whether a downward sweep's contact can carry the player: a walkable contact normal, or the
-  /// rim of a walkable face (a step's or ledge's edge under the rounded bottom).
-  bool supports(const SweepHit& hit, const btVector3& feetAtContact) const;
+  /// rim of a walkable face (a step's or ledge's edge under the rounded bottom); and the
+  /// normal of the face it stands on.
+  bool supports(const SweepHit& hit, const btVector3& feetAtContact, btVector3* faceNormal) const;
 
   CapsuleSweep sweep_;
   PlayerSettings settings_;
   btScalar cosMaxSlope_;
   btScalar tanMaxSlope_;
   btVector3 feet_{0, 0, 0};
-  btVector3 velocity_{0, 0, 0};  // internal: horizontal steering and vertical speed, m/s
+  btVector3 velocity_{0, 0, 0};      // internal: horizontal steering and vertical speed, m/s
+  btVector3 groundNormal_{0, 1, 0};  // of the face stood on (valid while onGround_)
   bool onGround_ = false;
 };
 
