@@ -14,3 +14,20 @@ target_compile_definitions(compare_tests PRIVATE
 add_dependencies(compare_tests gamecam-compare)
 gamecam_warnings(compare_tests)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 30)
+
+# fuzz_failure_json: libFuzzer over the failure-file JSON parser (GAMECAM_FUZZ=ON with clang).
+#   mkdir -p /tmp/fuzz_json_corpus
+#   build-asan/tests/compare/fuzz_failure_json -max_total_time=60 /tmp/fuzz_json_corpus
+if(GAMECAM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(_cmp_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../render/compare)
+  add_executable(fuzz_failure_json fuzz_failure_json.cpp ${_cmp_dir}/json.cpp)
+  target_include_directories(fuzz_failure_json PRIVATE ${_cmp_dir})
+  if(GAMECAM_SANITIZE)
+    set(_fuzz_flags -fsanitize=fuzzer)
+  else()
+    set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  endif()
+  target_compile_options(fuzz_failure_json PRIVATE ${_fuzz_flags})
+  target_link_options(fuzz_failure_json PRIVATE ${_fuzz_flags})
+  gamecam_warnings(fuzz_failure_json)
+endif()
