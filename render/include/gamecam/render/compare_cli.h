@@ -8,7 +8,7 @@ namespace gamecam::render {
 /// `argc - 1, argv + 1` from `gamecam` so that it reads "compare"). Options:
 ///   ACTUAL EXPECTED              the two PNGs (EXPECTED is the golden)
 ///   --diff FILE                  write the diff image (see makeDiffImage()) when the sizes match
-///   --json FILE                  write the figures as JSON (the failure-file format)
+///   --json FILE                  write the verdict and figures as one flat JSON object
 ///   --threshold N                CompareTolerance::channelThreshold (default 8)
 ///   --max-fraction F             CompareTolerance::maxDifferingFraction (default 0.005)
 ///   --block-size N               CompareTolerance::blockSize (default 16)

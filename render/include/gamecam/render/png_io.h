@@ -12,11 +12,13 @@ namespace gamecam::render {
 /// Which deflate implementation compresses the PNG pixel data.
 enum class PngDeflate {
   Zlib,       ///< zlib's compress2() at PngWriteOptions::zlibLevel (fast; the default)
-  StbBuiltin  ///< stb_image_write's own deflate at its default quality 8 (~7x slower)
+  StbBuiltin  ///< stb_image_write's own deflate and filter choice (~5x slower, larger files)
 };
 
-/// How PNGs are written. The defaults favour speed: at 1280x720 zlib level 1 writes about
-/// 7x as many frames per second as stb's own deflate, for files about 10-30 % larger.
+/// How PNGs are written. The defaults favour speed. Measured by bench_output at 1280x720 on a
+/// game-like frame: zlib level 1 with PNG filter None writes ~47 frames per CPU second and
+/// 560 KiB files; zlib level 6 ~13 frames/s, 390 KiB; stb's own deflate ~8.5 frames/s,
+/// 730 KiB. Encoding runs on the calling thread.
 struct PngWriteOptions {
   PngDeflate deflate = PngDeflate::Zlib;  ///< compressor
   int zlibLevel = 1;  ///< zlib level 0 (store) .. 9 (smallest); only with PngDeflate::Zlib
