@@ -24,6 +24,8 @@ gtest_discover_tests(framework_tests)
 #   build-asan/tests/framework/fuzz_script -max_total_time=60 -max_len=65536 \
 #     /tmp/fuzz_script_corpus scripts tests/framework/bad_scripts
 if(GAMECAM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  find_package(yaml-cpp REQUIRED)  # imported targets are scoped to the directory that finds them
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   get_target_property(_fw_sources gamecam_framework SOURCES)
   get_target_property(_fw_dir gamecam_framework SOURCE_DIR)
   list(TRANSFORM _fw_sources PREPEND "${_fw_dir}/")

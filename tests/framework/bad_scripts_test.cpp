@@ -255,6 +255,7 @@ TEST(BadScripts, SurvivesControlBytesAndBrokenEncodings) {
        false},
       {"level: level.glb\nduration: 1\ntimeline: [{at: 0, press: \"a\\x00\"}]\n", false},
       {std::string(1, '\0'), false},
+      {std::string("l\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0evel: level.glb\nduration: 5\n", 44), false},
       {"\t", false},
       {"level: level.glb\n\tduration: 1\n", false},
   };
@@ -268,6 +269,10 @@ TEST(BadScripts, SurvivesControlBytesAndBrokenEncodings) {
       EXPECT_FALSE(c.valid) << e.what();
       EXPECT_GE(e.line(), 1);
       EXPECT_GE(e.column(), 1);
+      // One printable line even when yaml-cpp's message quotes a NUL (found by fuzz_script).
+      const std::string what = e.what();  // up to the first NUL, if any were left
+      EXPECT_NE(what.find("; expected "), std::string::npos) << what;
+      for (char ch : what) EXPECT_GE(static_cast<unsigned char>(ch), 0x20) << what;
     }
   }
 }

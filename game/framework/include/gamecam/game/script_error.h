@@ -8,7 +8,8 @@ namespace gamecam::game {
 
 /// A playthrough script that cannot be used. what() reads
 ///   FILE:LINE:COLUMN: error: WHAT; expected WHAT
-/// with 1-based line and column (errors about the whole file point at 1:1).
+/// with 1-based line and column (errors about the whole file point at 1:1). Control
+/// characters in the parts are shown as '?', so the message is always one printable line.
 class ScriptError : public std::runtime_error {
  public:
   /// `problem` says what is wrong, `expected` what would be right.
