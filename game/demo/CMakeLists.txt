@@ -1,19 +1,22 @@
 # game/demo: the demo game (camera glue, ground truth, telemetry, pictures) and
 # the `gamecam` executable.
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_library(gamecam_demo
   avoidance.cpp
   camera_glue.cpp
   demo_game.cpp
   frame_output.cpp
+  golden.cpp
   ground_truth.cpp
   level_assets.cpp
   telemetry.cpp
 )
 target_include_directories(gamecam_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gamecam_demo PUBLIC gamecam::camera gamecam_framework gamecam_level
-                                          gamecam_player gamecam_render gamecam_output)
+                                          gamecam_player gamecam_render gamecam_output
+                                   PRIVATE gamecam_compare CLI11::CLI11 yaml-cpp)
 gamecam_warnings(gamecam_demo)
 
 add_executable(gamecam main.cpp)

@@ -243,6 +243,7 @@ PlayResult play(const PlayOptions& given) {
     result.videoPath = out->videoPath();
     result.backendName = out->backendName();
     result.glRenderer = out->glRenderer();
+    result.glVersion = out->glVersion();
   }
   result.screenshots = game.screenshots();
   std::string csv = telemetryHeader() + "\n";

@@ -41,6 +41,7 @@ FrameOutput::FrameOutput(const render::SceneData& scene, const FrameOutputOption
   backend_ = render::createBackend(options.backend, options.width, options.height);
   backendName_ = backend_->name();
   glRenderer_ = backend_->glRenderer();
+  glVersion_ = backend_->glVersion();
   renderer_ = std::make_unique<render::Renderer>(*backend_);
   renderer_->upload(scene);
   groundHeight_ = scene.boundsMin.y();

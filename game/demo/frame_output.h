@@ -70,6 +70,7 @@ class FrameOutput {
   render::Frame compose(const FrameState& state) const;
   const std::string& backendName() const { return backendName_; }
   const std::string& glRenderer() const { return glRenderer_; }
+  const std::string& glVersion() const { return glVersion_; }
   const std::string& videoPath() const;
 
  private:
@@ -81,7 +82,7 @@ class FrameOutput {
   std::deque<Eigen::Vector3f> trail_;
   std::size_t trailLength_ = 180;
   render::Image image_;
-  std::string backendName_, glRenderer_;
+  std::string backendName_, glRenderer_, glVersion_;
   render::Environment environment_;
   float groundHeight_ = 0.0f;
 };

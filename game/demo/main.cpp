@@ -16,6 +16,7 @@
 #include <gamecam/render/compare_cli.h>
 #include <gamecam/render/llvmpipe_tuning.h>
 
+#include "golden.h"
 #include "play_options.h"
 
 #ifndef GAMECAM_SOURCE_DIR
@@ -75,6 +76,11 @@ int main(int argc, char** argv) {
     return runPlay(tour);
   }
   if (std::string(argv[1]) == "compare") return gamecam::render::compareMain(argc - 1, argv + 1);
+  if (std::string(argv[1]) == "golden") {
+    gamecam::render::tuneMallocForLlvmpipe();
+    return gamecam::game::goldenMain(argc - 1, argv + 1,
+                                     std::string(GAMECAM_SOURCE_DIR) + "/tests/golden");
+  }
 
   CLI::App app{
       "gamecam: a reusable game camera and the headless demo game that proves it.\n"
@@ -103,6 +109,9 @@ int main(int argc, char** argv) {
       "--avoidance", avoidance,
       "Camera avoidance: " + gamecam::game::AvoidanceNameList() + " (overrides the script)");
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
+  app.add_subcommand("golden",
+                     "Golden-image checks: gamecam golden check|update SCRIPT... (see gamecam "
+                     "golden --help)");
   app.add_subcommand("compare",
                      "Compare two PNGs with the golden tolerance: gamecam compare ACTUAL EXPECTED "
                      "[--diff DIFF] (see gamecam compare --help)");

@@ -34,6 +34,7 @@ struct PlayResult {
   std::string videoPath;                 ///< the video, when one was written
   std::string backendName;               ///< the GL backend used; empty with --no-render
   std::string glRenderer;                ///< GL_RENDERER; empty with --no-render
+  std::string glVersion;                 ///< GL_VERSION; empty with --no-render
   Summary summary;
 };
 

@@ -1,0 +1,336 @@
+// Golden checks and updates.
+#include "golden.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <gamecam/game/script.h>
+#include <gamecam/game/script_error.h>
+#include <gamecam/render/atomic_file.h>
+#include <gamecam/render/compare_report.h>
+#include <gamecam/render/image_compare.h>
+#include <gamecam/render/png_io.h>
+
+#include "play_options.h"
+
+namespace gamecam::game {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct GoldenMeta {
+  std::string script, backend, glRenderer, glVersion, stateHash;
+  int width = 0, height = 0;
+  std::vector<std::string> shots;
+};
+
+std::string jsonEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+std::string metaJson(const GoldenMeta& m) {
+  std::ostringstream o;
+  o << "{\n  \"format\": \"gamecam-golden/1\",\n"
+    << "  \"script\": \"" << jsonEscape(m.script) << "\",\n"
+    << "  \"backend\": \"" << jsonEscape(m.backend) << "\",\n"
+    << "  \"gl_renderer\": \"" << jsonEscape(m.glRenderer) << "\",\n"
+    << "  \"gl_version\": \"" << jsonEscape(m.glVersion) << "\",\n"
+    << "  \"resolution\": [" << m.width << ", " << m.height << "],\n"
+    << "  \"state_hash\": \"" << m.stateHash << "\",\n  \"shots\": [";
+  for (size_t i = 0; i < m.shots.size(); ++i) {
+    o << (i ? ", " : "") << "\"" << jsonEscape(m.shots[i]) << "\"";
+  }
+  o << "]\n}\n";
+  return o.str();
+}
+
+// golden.json is JSON, which yaml-cpp reads as YAML.
+bool readMeta(const fs::path& path, GoldenMeta& m, std::string& error) {
+  try {
+    const YAML::Node n = YAML::LoadFile(path.string());
+    m.script = n["script"].as<std::string>("");
+    m.backend = n["backend"].as<std::string>("");
+    m.glRenderer = n["gl_renderer"].as<std::string>("");
+    m.glVersion = n["gl_version"].as<std::string>("");
+    m.stateHash = n["state_hash"].as<std::string>("");
+    if (n["resolution"] && n["resolution"].size() == 2) {
+      m.width = n["resolution"][0].as<int>();
+      m.height = n["resolution"][1].as<int>();
+    }
+    for (const auto& s : n["shots"]) m.shots.push_back(s.as<std::string>());
+    return true;
+  } catch (const std::exception& e) {
+    error = path.string() + ": " + e.what();
+    return false;
+  }
+}
+
+std::vector<std::string> screenshotNames(const Script& script) {
+  std::vector<std::string> names;
+  for (const TimelineEvent& e : script.timeline) {
+    if (e.screenshot) names.push_back(*e.screenshot);
+  }
+  return names;
+}
+
+std::string hashHex(std::uint64_t h) {
+  char b[24];
+  std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+// Plays the script into a fresh temporary folder, rendering only the screenshots.
+PlayResult playForGolden(const std::string& script, const std::string& backend,
+                         const fs::path& outDir) {
+  fs::remove_all(outDir);
+  PlayOptions o;
+  o.script = script;
+  o.outDir = outDir.string();
+  o.backend = backend;
+  o.quiet = true;
+  return play(o);
+}
+
+fs::path tempOut(const std::string& name) {
+  std::string slug = name;
+  for (char& c : slug) {
+    if (c == '/') c = '_';
+  }
+  return fs::temp_directory_path() / ("gamecam-golden-" + slug + "-" + std::to_string(::getpid()));
+}
+
+std::string updateCommand(const std::string& script) {
+  return "gamecam golden update " + script + "   (or: cmake --build build --target update-goldens)";
+}
+
+// One script's check. Returns 0, 1 or 2.
+int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
+  const std::string name = goldenName(scriptPath);
+  const Script script = LoadScript(scriptPath);
+  const fs::path dir = fs::path(opt.goldenRoot) / name;
+  const fs::path out = tempOut(name);
+  const PlayResult r = playForGolden(scriptPath, opt.backend, out);
+  const std::string hash = hashHex(r.summary.stateHash);
+
+  GoldenMeta meta;
+  std::string error;
+  fs::path goldenDir = dir;
+  if (!fs::exists(dir / "golden.json")) {
+    std::printf("FAIL %s: no goldens in %s\n  create them with: %s\n", name.c_str(),
+                dir.string().c_str(), updateCommand(scriptPath).c_str());
+    fs::remove_all(out);
+    return 1;
+  }
+  if (!readMeta(dir / "golden.json", meta, error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 2;
+  }
+  bool alternateUsed = false;
+  if (meta.glRenderer != r.glRenderer) {
+    const fs::path alt = dir / "alt" / rendererSlug(r.glRenderer);
+    GoldenMeta altMeta;
+    if (fs::exists(alt / "golden.json") && readMeta(alt / "golden.json", altMeta, error)) {
+      meta = altMeta;
+      goldenDir = alt;
+      alternateUsed = true;
+    } else {
+      std::printf(
+          "FAIL %s: the goldens were made with '%s', this run renders with '%s' and "
+          "has no alternates in %s\n  create them with: gamecam golden update %s "
+          "--alternate\n",
+          name.c_str(), meta.glRenderer.c_str(), r.glRenderer.c_str(), alt.string().c_str(),
+          scriptPath.c_str());
+      fs::remove_all(out);
+      return 1;
+    }
+  }
+
+  int failures = 0;
+  if (meta.stateHash != hash) {
+    ++failures;
+    std::printf(
+        "FAIL %s: simulation state hash %s, golden %s (camera or player behaviour "
+        "changed; telemetry of this run: %s)\n",
+        name.c_str(), hash.c_str(), meta.stateHash.c_str(),
+        (fs::path(opt.reportDir) / (name + ".telemetry.csv")).string().c_str());
+    fs::create_directories((fs::path(opt.reportDir) / name).parent_path());
+    fs::copy_file(r.telemetryPath, fs::path(opt.reportDir) / (name + ".telemetry.csv"),
+                  fs::copy_options::overwrite_existing);
+  }
+  const render::CompareTolerance tolerance;
+  for (const std::string& shot : screenshotNames(script)) {
+    const fs::path golden = goldenDir / (shot + ".png");
+    const fs::path actualPath = out / (shot + ".png");
+    if (!fs::exists(golden)) {
+      ++failures;
+      std::printf("FAIL %s/%s: no golden %s\n  create it with: %s\n", name.c_str(), shot.c_str(),
+                  golden.string().c_str(), updateCommand(scriptPath).c_str());
+      continue;
+    }
+    const render::Image actual = render::readPng(actualPath.string());
+    const render::Image expected = render::readPng(golden.string());
+    const render::CompareResult c = render::compareImages(actual, expected, tolerance);
+    if (c.passed()) {
+      if (!opt.quiet) {
+        std::printf("ok   %s/%s (%s)\n", name.c_str(), shot.c_str(), toString(c.verdict));
+      }
+      continue;
+    }
+    ++failures;
+    render::ShotDescription d;
+    d.name = shot;
+    d.group = name;
+    d.goldenPath = golden.string();
+    d.note = "update with: " + updateCommand(scriptPath);
+    render::writeFailureArtefacts(opt.reportDir, d, actual, expected, c, tolerance);
+    std::printf("FAIL %s/%s: %s\n%s", name.c_str(), shot.c_str(), c.reason.c_str(),
+                render::describeFigures(c, tolerance).c_str());
+  }
+  fs::remove_all(out);
+  if (failures > 0) {
+    const std::string page = render::writeHtmlReport(opt.reportDir);
+    std::printf("%s: %d failure(s); report: %s\n", name.c_str(), failures, page.c_str());
+    return 1;
+  }
+  if (!opt.quiet) {
+    std::printf("ok   %s: state hash %s, %zu shot(s)%s\n", name.c_str(), hash.c_str(),
+                screenshotNames(script).size(), alternateUsed ? " (alternate goldens)" : "");
+  }
+  return 0;
+}
+
+int updateOne(const std::string& scriptPath, const GoldenOptions& opt) {
+  const std::string name = goldenName(scriptPath);
+  const Script script = LoadScript(scriptPath);
+  const fs::path out = tempOut(name);
+  const PlayResult r = playForGolden(scriptPath, opt.backend, out);
+  fs::path dir = fs::path(opt.goldenRoot) / name;
+  if (opt.alternate) dir = dir / "alt" / rendererSlug(r.glRenderer);
+  fs::create_directories(dir);
+  GoldenMeta meta;
+  // the script as the source tree names it (goldenRoot is <source>/tests/golden)
+  const fs::path source =
+      fs::absolute(opt.goldenRoot).lexically_normal().parent_path().parent_path();
+  const fs::path rel = fs::absolute(scriptPath).lexically_normal().lexically_relative(source);
+  meta.script = (rel.empty() || *rel.begin() == "..") ? scriptPath : rel.generic_string();
+  meta.backend = r.backendName;
+  meta.glRenderer = r.glRenderer;
+  meta.glVersion = r.glVersion;
+  meta.width = script.resolution.x();
+  meta.height = script.resolution.y();
+  meta.stateHash = hashHex(r.summary.stateHash);
+  meta.shots = screenshotNames(script);
+  const std::set<std::string> keep(meta.shots.begin(), meta.shots.end());
+  for (const auto& entry : fs::directory_iterator(dir)) {  // drop goldens of removed shots
+    if (entry.path().extension() == ".png" && !keep.count(entry.path().stem().string())) {
+      fs::remove(entry.path());
+    }
+  }
+  for (const std::string& shot : meta.shots) {
+    const render::Image img = render::readPng((out / (shot + ".png")).string());
+    render::writePng((dir / (shot + ".png")).string(), img);
+  }
+  render::writeFileAtomically((dir / "golden.json").string(), metaJson(meta));
+  fs::remove_all(out);
+  std::printf("updated %s: %zu shot(s), state hash %s, %s\n", dir.string().c_str(),
+              meta.shots.size(), meta.stateHash.c_str(), r.glRenderer.c_str());
+  return 0;
+}
+
+template <typename F>
+int forEachScript(const GoldenOptions& opt, F f) {
+  int worst = 0;
+  for (const std::string& s : opt.scripts) {
+    int rc = 0;
+    try {
+      rc = f(s, opt);
+    } catch (const ScriptError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      rc = 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "gamecam golden: %s: %s\n", s.c_str(), e.what());
+      rc = 2;
+    }
+    worst = std::max(worst, rc);
+  }
+  return worst;
+}
+
+}  // namespace
+
+std::string goldenName(const std::string& scriptPath) {
+  const fs::path p = fs::absolute(scriptPath).lexically_normal();
+  std::vector<std::string> parts;
+  for (const auto& part : p) parts.push_back(part.string());
+  for (size_t i = parts.size(); i-- > 0;) {
+    if (parts[i] == "scripts" && i + 1 < parts.size()) {
+      fs::path rel;
+      for (size_t k = i + 1; k < parts.size(); ++k) rel /= parts[k];
+      return rel.replace_extension().generic_string();
+    }
+  }
+  return p.stem().string();
+}
+
+std::string rendererSlug(const std::string& glRenderer) {
+  std::string s;
+  for (char c : glRenderer) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-';
+    if (keep) {
+      s += c;
+    } else if (!s.empty() && s.back() != '_') {
+      s += '_';
+    }
+  }
+  while (!s.empty() && s.back() == '_') s.pop_back();
+  return s.empty() ? "unknown" : s;
+}
+
+int goldenCheck(const GoldenOptions& options) { return forEachScript(options, checkOne); }
+int goldenUpdate(const GoldenOptions& options) { return forEachScript(options, updateOne); }
+
+int goldenMain(int argc, char** argv, const std::string& defaultGoldenRoot) {
+  CLI::App app{"Golden-image checks of playthrough scripts (see README 'Golden tests')",
+               "gamecam golden"};
+  app.require_subcommand(1);
+  GoldenOptions o;
+  o.goldenRoot = defaultGoldenRoot;
+  o.reportDir = "out/golden-report";
+  for (const char* verb : {"check", "update"}) {
+    CLI::App* sub = app.add_subcommand(
+        verb, std::string(verb) == "check"
+                  ? "Compare each script's screenshots and state hash with its goldens "
+                    "(exit 0 match, 1 differ, 2 bad input)"
+                  : "Re-render each script and rewrite its goldens (the only way goldens change)");
+    sub->add_option("scripts", o.scripts, "Playthrough scripts")->required();
+    sub->add_option("--goldens", o.goldenRoot, "Golden folder (default: the source tree's)");
+    sub->add_option("--backend", o.backend, "GL backend: auto, egl, osmesa");
+    sub->add_flag("-q,--quiet", o.quiet, "Print failures only");
+    if (std::string(verb) == "check") {
+      sub->add_option("--report", o.reportDir,
+                      "Folder for failure artefacts and report.html (default out/golden-report)");
+    } else {
+      sub->add_flag("--alternate", o.alternate,
+                    "Write goldens for this renderer under <name>/alt/<renderer>/");
+    }
+  }
+  CLI11_PARSE(app, argc, argv);
+  return app.got_subcommand("check") ? goldenCheck(o) : goldenUpdate(o);
+}
+
+}  // namespace gamecam::game
