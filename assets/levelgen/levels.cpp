@@ -1,7 +1,7 @@
 // The gamecam levels. Conventions for every level (see assets/README.md):
 //   - metres, +Y up; the walkable ground is the top of a checkerboard slab at y = 0 (2 m tiles);
 //   - the player spawns facing +X (yaw 0), so the third-person camera (TPC, 8 m at 30 deg:
-//     about 6.9 m behind along -X and 4 m above the player's focus point, ~1.5 m up: y ~ 5.5)
+//     about 6.9 m behind along -X and 4 m above the player's focus point, 1.2 m up: y ~ 5.2)
 //     starts on the -X side; +Z is the player's right;
 //   - the isometric camera sits ~60 m away along +(1, 1, 1) from the player (it looks along
 //     (-1, -1, -1)).
@@ -18,8 +18,9 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
 
-// Assumed camera geometry the levels are laid out for (the demo's defaults).
-constexpr double kFocusHeight = 1.5;                  // player focus above the feet
+// Assumed camera geometry the levels are laid out for (the defaults of GameCamera, TPC 30 deg
+// at 8 m, and of PlayerSettings::focusHeight, 1.2 m).
+constexpr double kFocusHeight = 1.2;                  // player focus above the feet
 constexpr double kCameraHeight = kFocusHeight + 4.0;  // TPC at 30 deg, 8 m
 constexpr double kCameraBehind = 6.93;                // 8 m * cos(30 deg)
 constexpr double kTile = 2.0;                         // floor checker tile, m
@@ -186,7 +187,9 @@ LevelBuilder ALedge(double cell) {
   Markers(b, m, 30);
   b.landmark("spawn", Vec3(-12, 6, 0), "on the upper platform, facing +X");
   b.landmark("brink", Vec3(0, 6, 0), "6 m drop");
-  b.landmark("landing", Vec3(3, 0, 0), "within ~4 m of the brink the TPC sight line is blocked");
+  b.landmark("landing", Vec3(3, 0, 0),
+             "within 8.3 m of the brink the brink blocks the TPC sight line; within 6.9 m the "
+             "camera (5.2 m) is inside the 6 m platform");
   return b;
 }
 
@@ -222,7 +225,7 @@ LevelBuilder CCorner(double cell) {
   }
   Markers(b, m, 30);
   b.landmark("spawn", Vec3(-6, 0, 0), "facing +X");
-  b.landmark("block", Vec3(5, 0, 0), "block x 0..10, z -6..6, y 3..9 (above the camera's 5.5 m)");
+  b.landmark("block", Vec3(5, 0, 0), "block x 0..10, z -6..6, y 3..9 (around the camera's 5.2 m)");
   b.landmark("corner", Vec3(10, 3, 0), "far lower edge the camera is forced through");
   b.landmark("exit", Vec3(18, 0, 0), "stop here: the desired camera (x ~11) is past the block");
   return b;
@@ -239,8 +242,8 @@ LevelBuilder DBackwardsObject(double cell) {
   b.box(Vec3(-4, 0, -5), Vec3(0, 3, 5), m("crate"));
   Markers(b, m, 30);
   b.landmark("spawn", Vec3(10, 0, 0), "facing +X, backs up along -X");
-  b.landmark("crate", Vec3(0, 0, 0), "crate x -4..0, z -5..5, 3 m high (camera at ~5.5 m)");
-  b.landmark("stop", Vec3(1, 0, 0), "within ~2.6 m of the crate the sight line is blocked");
+  b.landmark("crate", Vec3(0, 0, 0), "crate x -4..0, z -5..5, 3 m high (camera at ~5.2 m)");
+  b.landmark("stop", Vec3(1, 0, 0), "within ~3.1 m of the crate the sight line is blocked");
   return b;
 }
 
@@ -263,7 +266,7 @@ LevelBuilder EBackwardsWall(double cell) {
 LevelBuilder FAngleFloor(double cell) {
   LevelBuilder b("f_angle_floor",
                  "fig. 4.1 f: open floor on a 10 m thick slab; lowering the TPC angle below "
-                 "~-11 deg drives the camera under the floor, into the slab");
+                 "about -9 deg drives the camera under the floor, into the slab");
   b.setMaxCellSize(cell);
   Palette m(b);
   Ground(b, m, 40, 10);
@@ -286,7 +289,7 @@ LevelBuilder GModeSwitch(double cell) {
     for (double z : {-11.0, 11.0}) b.pillar(x, z, 0, 7, 0.5, kPillarSegments, m("pillar"));
   }
   Markers(b, m, 30);
-  b.landmark("spawn", Vec3(0, 0, 0), "facing +X; TPC camera at ~(-6.9, 5.5, 0), under the roof");
+  b.landmark("spawn", Vec3(0, 0, 0), "facing +X; TPC camera at ~(-6.9, 5.2, 0), under the roof");
   b.landmark("roof", Vec3(0, 7, 0),
              "roof x,z -12..12, y 7..8; the IC camera (~(35, 36, 35)) "
              "is above it and the roof hides the player");
@@ -295,22 +298,22 @@ LevelBuilder GModeSwitch(double cell) {
 
 LevelBuilder HSameHeight(double cell) {
   LevelBuilder b("h_same_height",
-                 "thesis 4.1 (same-height object): a lintel whose underside is 0.1 m above the "
+                 "thesis 4.1 (same-height object): a lintel whose underside is 5 cm above the "
                  "camera's height; the camera passes under it, its sphere scraping it, while the "
                  "sight line to the player stays clear");
   b.setMaxCellSize(cell);
   Palette m(b);
   Ground(b, m, 40, 5);
-  const double bottom = kCameraHeight + 0.1;  // 5.6 m
+  const double bottom = kCameraHeight + 0.05;  // 5.25 m
   b.object("gate");
   b.box(Vec3(-0.5, bottom, -8.8), Vec3(0.5, bottom + 0.8, 8.8), m("beam"));
   b.box(Vec3(-0.5, 0, -8.8), Vec3(0.5, bottom, -8.0), m("pillar"));
   b.box(Vec3(-0.5, 0, 8.0), Vec3(0.5, bottom, 8.8), m("pillar"));
   Markers(b, m, 30);
   b.landmark("spawn", Vec3(-4, 0, 0), "facing +X, walks +X under the gate");
-  b.landmark("lintel", Vec3(0, bottom, 0), "x -0.5..0.5, z -8.8..8.8, y 5.6..6.4");
+  b.landmark("lintel", Vec3(0, bottom, 0), "x -0.5..0.5, z -8.8..8.8, y 5.25..6.05");
   b.landmark("camera_under", Vec3(kCameraBehind, 0, 0),
-             "player here puts the camera (~5.5 m) right under the lintel");
+             "player here puts the camera (~5.2 m) right under the lintel");
   return b;
 }
 
