@@ -3,6 +3,8 @@
 // PNG figures are per CPU second of this thread (encoding is single-threaded; on a shared
 // machine wall time mostly measures the neighbours); video figures are wall time, because
 // the work happens in the ffmpeg child process.
+#include <sys/resource.h>
+
 #include <benchmark/benchmark.h>
 
 #include <gamecam/render/diff_image.h>
@@ -52,6 +54,13 @@ void BM_PngRead720p(benchmark::State& state) {
 }
 BENCHMARK(BM_PngRead720p)->Unit(benchmark::kMillisecond);
 
+double childCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 // Encode throughput including ffmpeg start-up and the final flush: 240 distinct frames
 // (4 s at 60 Hz) per iteration, produced beforehand so only piping and encoding are timed.
 void videoEncode(benchmark::State& state, const char* preset) {
@@ -62,6 +71,7 @@ void videoEncode(benchmark::State& state, const char* preset) {
       frames.push_back(testing::makeSyntheticFrame(1280, 720, i / 60.0));
   }
   testing::ScratchFolder folder;
+  const double childCpuBefore = childCpuSeconds();
   for (auto _ : state) {
     VideoSettings settings;
     settings.width = 1280;
@@ -75,6 +85,10 @@ void videoEncode(benchmark::State& state, const char* preset) {
   state.counters["frames/s"] =
       benchmark::Counter(double(state.iterations()) * kFrames, benchmark::Counter::kIsRate);
   state.counters["file_KiB"] = double(std::filesystem::file_size(folder / "bench.mp4")) / 1024.0;
+  // CPU time ffmpeg spent per frame (all its threads): what encoding takes from the machine,
+  // independent of how busy the other cores are.
+  state.counters["ffmpeg_cpu_ms/frame"] =
+      (childCpuSeconds() - childCpuBefore) * 1e3 / (double(state.iterations()) * kFrames);
 }
 void BM_VideoEncode720p_Ultrafast(benchmark::State& state) { videoEncode(state, "ultrafast"); }
 void BM_VideoEncode720p_Veryfast(benchmark::State& state) { videoEncode(state, "veryfast"); }

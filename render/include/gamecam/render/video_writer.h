@@ -15,8 +15,10 @@ struct VideoSettings {
   double framesPerSecond = 60.0;  ///< Hz, the script's fixed frame rate (e.g. 60, 30)
   /// The ffmpeg program: a name looked up on PATH, or a path containing a '/'.
   std::string ffmpeg = "ffmpeg";
-  /// x264 preset. "ultrafast" encodes 720p at ~75 frames/s on one core here and leaves the
-  /// other core to llvmpipe; "veryfast" makes files ~2-3x smaller at ~1/2-1/3 the speed.
+  /// x264 preset. Measured by bench_output at 1280x720, crf 20, on a game-like frame:
+  /// "ultrafast" costs ~10 ms of CPU per frame (all ffmpeg threads; what it takes away from
+  /// llvmpipe) and writes ~1.1 MiB per second of 60 Hz video; "veryfast" costs ~16 ms per
+  /// frame and writes ~4x smaller files. ultrafast keeps the render loop fastest.
   std::string preset = "ultrafast";
   int crf = 20;  ///< x264 constant rate factor: 0 lossless .. 51 worst; 18-23 looks clean
 };
