@@ -41,5 +41,11 @@ TEST(CameraMode, NamesRoundTrip) {
   EXPECT_FALSE(ParseCameraMode("top_down").has_value());
 }
 
+TEST(CameraMode, YButtonCyclesFirstThirdIsometricAndBack) {
+  EXPECT_EQ(NextCameraMode(CameraMode::FirstPerson), CameraMode::ThirdPerson);
+  EXPECT_EQ(NextCameraMode(CameraMode::ThirdPerson), CameraMode::Isometric);
+  EXPECT_EQ(NextCameraMode(CameraMode::Isometric), CameraMode::FirstPerson);
+}
+
 }  // namespace
 }  // namespace gamecam::game

@@ -15,7 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace gamecam::game;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   ScriptOptions options;
-  options.checkLevelExists = false;  // reach the success path without a level on disk
+  // Mostly skip the level check to reach the success path without a level on disk; inputs
+  // starting with an odd byte exercise the file-system check too.
+  options.checkLevelExists = size > 0 && (data[0] & 1) != 0;
   try {
     const Script script = ParseScript(text, "fuzz.yaml", options);
     SimulatedPad pad(script);

@@ -22,4 +22,16 @@ std::optional<CameraMode> ParseCameraMode(std::string_view name) {
   return std::nullopt;
 }
 
+CameraMode NextCameraMode(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::FirstPerson:
+      return CameraMode::ThirdPerson;
+    case CameraMode::ThirdPerson:
+      return CameraMode::Isometric;
+    case CameraMode::Isometric:
+      return CameraMode::FirstPerson;
+  }
+  return CameraMode::ThirdPerson;
+}
+
 }  // namespace gamecam::game

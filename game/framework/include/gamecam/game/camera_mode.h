@@ -15,4 +15,8 @@ std::string_view CameraModeName(CameraMode mode);
 /// The mode named `name`, or nullopt if it is none of the names above.
 std::optional<CameraMode> ParseCameraMode(std::string_view name);
 
+/// The mode the Y button switches to (interfaces.md: first person -> third person ->
+/// isometric -> first person).
+CameraMode NextCameraMode(CameraMode mode);
+
 }  // namespace gamecam::game

@@ -51,7 +51,8 @@ namespace gamecam::game {
 
 /// Largest script file accepted, in bytes (1 MiB).
 inline constexpr std::size_t kMaxScriptBytes = 1024 * 1024;
-/// Deepest nesting of lists and maps accepted (the schema itself needs 3).
+/// Deepest nesting of lists and maps accepted (the schema itself needs 4: top level, timeline,
+/// event, stick).
 inline constexpr int kMaxScriptNesting = 32;
 
 /// The up axis of a level file.
