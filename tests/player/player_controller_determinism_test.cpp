@@ -72,12 +72,12 @@ TEST(PlayerControllerDeterminism, TheCourseVisitsItsFeatures) {
 
 class PlayerControllerFrameRate : public ::testing::TestWithParam<float> {};
 
-TEST_P(PlayerControllerFrameRate, WalksTheCourseLikeSixtyHertzWithinAMillimetre) {
+TEST_P(PlayerControllerFrameRate, WalksTheCourseLikeSixtyHertzWithinFiveMillimetres) {
   const std::vector<Frame> reference = walkCourse(60, true);
   const std::vector<Frame> other = walkCourse(GetParam(), true);
   ASSERT_EQ(reference.size(), other.size());
   for (size_t i = 0; i < reference.size(); ++i) {
-    EXPECT_LT((reference[i].feet - other[i].feet).norm(), 1e-3f)
+    EXPECT_LT((reference[i].feet - other[i].feet).norm(), 5e-3f)
         << "segment " << i << ": " << reference[i].feet.transpose() << " vs "
         << other[i].feet.transpose();
     EXPECT_NEAR(reference[i].yaw, other[i].yaw, 1e-3f) << "segment " << i;

@@ -52,6 +52,22 @@ TEST_P(PlayerControllerAtRate, SlidesAlongAWallWhenWalkingDiagonallyIntoIt) {
   EXPECT_TRUE(player.onGround());
 }
 
+TEST_P(PlayerControllerAtRate, SlidesAlongAWallAndCarriesOnPastItsEnd) {
+  const float hz = GetParam();
+  BoxWorld level;
+  addFloor(level);
+  level.addBox({5, 0, -10}, {6, 3, 0});  // ends at z = 0
+  PlayerController player(level.world(), PlayerSettings{}, {3, 0, -8}, 45);
+  float maxXAlongWall = -1e9f;
+  simulate(player, 3, hz, walking(0, 1), [&](const PlayerController& p) {
+    if (p.feetPosition().z() < -kRadius)
+      maxXAlongWall = std::fmax(maxXAlongWall, p.feetPosition().x());
+  });
+  EXPECT_GE(5 - maxXAlongWall, kRadius - kCm);
+  EXPECT_GT(player.feetPosition().x(), 6) << "it kept sliding after the wall ended";
+  EXPECT_GT(player.feetPosition().z(), 2);
+}
+
 TEST_P(PlayerControllerAtRate, StopsInAConcaveCornerWithoutPassingEitherWall) {
   const float hz = GetParam();
   BoxWorld level;

@@ -13,6 +13,9 @@ constexpr btScalar kRimOffset = btScalar(0.01);  // m: how far past a rim suppor
 constexpr btScalar kDegToRad = btScalar(SIMD_PI / 180.0);
 constexpr btScalar kStepTolerance = btScalar(5e-4);    // m: a step this much over stepHeight
 constexpr btScalar kGroundTolerance = btScalar(1e-3);  // m: Bullet's sweep tolerance
+constexpr btScalar kWallTolerance = btScalar(2e-3);    // m: a known wall this much past the skin
+constexpr btScalar kSameWall = btScalar(0.9999);       // cosine: normals this close are one wall
+constexpr btScalar kLevelNormalY = btScalar(0.9999);   // ground within 0.8 deg of level
 
 btVector3 horizontal(const btVector3& v) { return btVector3(v.x(), 0, v.z()); }
 
@@ -34,6 +37,7 @@ void CapsuleMotion::place(const btVector3& feet) {
   feet_ = feet;
   velocity_.setZero();
   onGround_ = false;
+  numKnownWalls_ = 0;
   SweepHit up, down;
   const btScalar raised = clearance(sweep_, feet, kUp, settings_.stepHeight, &up);
   const btVector3 top = feet + kUp * raised;
@@ -53,6 +57,7 @@ void CapsuleMotion::step(btScalar h, const btVector3& wishVelocity, bool jump) {
   if (onGround_) {
     stepGround(h, wishVelocity);
   } else {
+    numKnownWalls_ = 0;
     stepAir(h, wishVelocity);
   }
 }
@@ -79,13 +84,39 @@ void CapsuleMotion::stepGround(btScalar h, const btVector3& wishVelocity) {
 
 bool CapsuleMotion::walk(const btVector3& motion, btVector3* feet) {
   const btVector3 start = feet_;
-  const SlideResult ground = slideMove(sweep_, start, motion, SlideMode::Ground, cosMaxSlope_);
+  // Walls the capsule still stands against take their part of the motion before any sweep.
+  btVector3 toSlide = motion;
+  std::array<WallContact, 2> touching{};
+  int numTouching = 0;
+  for (int i = 0; i < numKnownWalls_; ++i) {
+    const WallContact& wall = knownWalls_[i];
+    if (toSlide.dot(wall.normal) >= 0 || !stillTouches(start, wall)) continue;
+    toSlide = slideAlong(toSlide, wall.normal);
+    for (int j = 0; j < numTouching; ++j) {
+      if (toSlide.dot(touching[j].normal) < 0) toSlide.setZero();  // into a corner
+    }
+    touching[numTouching++] = wall;
+  }
+  const SlideResult ground = slideMove(sweep_, start, toSlide, SlideMode::Ground, cosMaxSlope_);
   *feet = ground.feet;
-  if (!ground.blockedByWall || settings_.stepHeight <= 0) return false;
+  btScalar lowestWallContactY = ground.lowestWallContactY;
+  numKnownWalls_ = 0;
+  for (int i = 0; i < numTouching; ++i) {
+    knownWalls_[numKnownWalls_++] = touching[i];
+    lowestWallContactY = btMin(lowestWallContactY, touching[i].contactY);
+  }
+  for (int i = 0; i < ground.numWalls && numKnownWalls_ < 2; ++i) {
+    bool known = false;
+    for (int j = 0; j < numKnownWalls_; ++j) {
+      known = known || ground.walls[i].normal.dot(knownWalls_[j].normal) > kSameWall;
+    }
+    if (!known) knownWalls_[numKnownWalls_++] = ground.walls[i];
+  }
+  if ((!ground.blockedByWall && numTouching == 0) || settings_.stepHeight <= 0) return false;
   // Only an obstacle touched at most stepHeight above the floor can be a step. (The feet hover
   // a skin above the floor.)
   const btScalar floorY = start.y() - settings_.skinWidth;
-  if (ground.lowestWallContactY - floorY > settings_.stepHeight + kStepTolerance) return false;
+  if (lowestWallContactY - floorY > settings_.stepHeight + kStepTolerance) return false;
   const btScalar length = motion.length();
   const btVector3 direction = motion / length;
   const btScalar progress = (ground.feet - start).dot(direction);
@@ -95,6 +126,7 @@ bool CapsuleMotion::walk(const btVector3& motion, btVector3* feet) {
   if ((stepped - start).dot(direction) <= progress + length * btScalar(0.02)) return false;
   *feet = stepped;
   groundNormal_ = normal;
+  numKnownWalls_ = 0;
   return true;
 }
 
@@ -137,6 +169,7 @@ void CapsuleMotion::snapDown(const btVector3& feet, btScalar distance) {
     }
   }
   onGround_ = false;  // walked off a ledge or onto a slope too steep: fall (or slide) from here
+  numKnownWalls_ = 0;
 }
 
 void CapsuleMotion::stepAir(btScalar h, const btVector3& wishVelocity) {
@@ -168,6 +201,15 @@ void CapsuleMotion::stepAir(btScalar h, const btVector3& wishVelocity) {
   onGround_ = true;
 }
 
+bool CapsuleMotion::stillTouches(const btVector3& feet, const WallContact& wall) const {
+  const btScalar r = settings_.radius;
+  const btScalar y = btMax(feet.y() + r, btMin(feet.y() + settings_.height - r, wall.contactY));
+  const btVector3 axis(feet.x(), y, feet.z());
+  const btScalar reach = r + settings_.skinWidth + kWallTolerance;
+  const RayHit hit = sweep_.ray(axis, axis - wall.normal * reach);
+  return hit.hit && hit.normal.dot(wall.normal) > kSameWall;
+}
+
 bool CapsuleMotion::restsOnGround(const btVector3& feet, btVector3* normal) const {
   // The sweep that brought the capsule here kept it a skin away from everything, so if a
   // walkable plane lies a skin from the bottom sphere a downward sweep could not move it; a ray
@@ -187,25 +229,31 @@ bool CapsuleMotion::restsOnGround(const btVector3& feet, btVector3* normal) cons
 
 bool CapsuleMotion::supports(const SweepHit& hit, const btVector3& feetAtContact,
                              btVector3* faceNormal) const {
-  if (hit.normal.y() >= cosMaxSlope_) {
-    *faceNormal = hit.normal;
+  if (hit.normal.y() >= kLevelNormalY) {
+    *faceNormal = hit.normal;  // level ground under the axis
     return true;
   }
   if (hit.normal.y() <= 0) return false;
-  // A steep contact normal under the rounded bottom is either a steep face (no support) or the
-  // rim of a walkable face, e.g. a step's edge: look just past the contact, away from the
-  // capsule's axis, for a walkable face at the contact's height.
+  // A tilted contact normal under the rounded bottom is a sloped face or an edge: the rim of a
+  // step or ledge, or a crease. Look just past the contact, away from the capsule's axis, for
+  // the face there: walkable, it carries the player and gives the ground's plane; if not, a
+  // walkable contact still carries the player (on its own normal) and a steep one does not.
+  const bool walkableContact = hit.normal.y() >= cosMaxSlope_;
   const btVector3 bottomCenter = feetAtContact + kUp * settings_.radius;
   btVector3 away = horizontal(hit.point - bottomCenter);
   const btScalar awayLength = away.length();
-  if (awayLength < btScalar(1e-4)) return false;
-  away /= awayLength;
-  const btVector3 probe = hit.point + away * kRimOffset;
-  const btScalar tolerance = kRimOffset * tanMaxSlope_ + btScalar(1e-3);
-  const RayHit face = sweep_.ray(probe + kUp * tolerance, probe - kUp * tolerance);
-  if (!face.hit || face.normal.y() < cosMaxSlope_) return false;
-  *faceNormal = face.normal;
-  return true;
+  if (awayLength > btScalar(1e-4)) {
+    away /= awayLength;
+    const btVector3 probe = hit.point + away * kRimOffset;
+    const btScalar tolerance = kRimOffset * tanMaxSlope_ + btScalar(1e-3);
+    const RayHit face = sweep_.ray(probe + kUp * tolerance, probe - kUp * tolerance);
+    if (face.hit && face.normal.y() >= cosMaxSlope_) {
+      *faceNormal = face.normal;
+      return true;
+    }
+  }
+  *faceNormal = hit.normal;
+  return walkableContact;
 }
 
 }  // namespace gamecam::game::detail

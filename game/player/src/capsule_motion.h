@@ -1,9 +1,12 @@
 // CapsuleMotion: one fixed step of the kinematic capsule (walk, step up, snap down, fall, land).
 #pragma once
 
+#include <array>
+
 #include <gamecam/game/player_settings.h>
 
 #include "capsule_sweep.h"
+#include "slide_move.h"
 
 namespace gamecam::game::detail {
 
@@ -35,6 +38,8 @@ class CapsuleMotion {
   /// Tries the motion raised by up to stepHeight, then lowered onto the step; false if no step.
   bool stepUp(const btVector3& start, const btVector3& motion, btVector3* feet,
               btVector3* groundNormal) const;
+  /// Whether the capsule at `feet` still stands a skin from `wall` (a ray from its axis).
+  bool stillTouches(const btVector3& feet, const WallContact& wall) const;
   /// Follows the ground down from `feet` by up to `distance`; sets feet_ and onGround_.
   void snapDown(const btVector3& feet, btScalar distance);
   /// Whether `feet` already rest a skin above walkable ground, and its normal (checked with a
@@ -53,6 +58,11 @@ class CapsuleMotion {
   btVector3 feet_{0, 0, 0};
   btVector3 velocity_{0, 0, 0};      // internal: horizontal steering and vertical speed, m/s
   btVector3 groundNormal_{0, 1, 0};  // of the face stood on (valid while onGround_)
+  // Vertical walls the last step ended against. Walking on into them, the next step checks
+  // each with a ray and takes the motion into it off first: a sweep that starts against a
+  // wall and runs into it costs several times as much as one along it.
+  std::array<WallContact, 2> knownWalls_{};
+  int numKnownWalls_ = 0;
   bool onGround_ = false;
 };
 

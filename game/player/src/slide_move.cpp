@@ -6,7 +6,8 @@ namespace {
 
 constexpr btScalar kMinMotion = btScalar(1e-6);  // m: shorter motions are dropped
 constexpr btScalar kPlaneTolerance = btScalar(1e-6);
-constexpr btScalar kSlideBias = btScalar(1e-3);  // rad: how far a slide leans off its plane
+constexpr btScalar kSlideBias = btScalar(1e-3);     // rad: how far a slide leans off its plane
+constexpr btScalar kVerticalWall = btScalar(1e-3);  // |normal.y| below this: a vertical wall
 
 btVector3 clipToPlane(const btVector3& v, const btVector3& n) {
   const btScalar into = v.dot(n);
@@ -14,6 +15,11 @@ btVector3 clipToPlane(const btVector3& v, const btVector3& n) {
 }
 
 }  // namespace
+
+btVector3 slideAlong(const btVector3& motion, const btVector3& normal) {
+  const btVector3 along = clipToPlane(motion, normal);
+  return along + normal * (kSlideBias * along.length());
+}
 
 btScalar clearance(const CapsuleSweep& sweep, const btVector3& feet, const btVector3& direction,
                    btScalar length, SweepHit* hit) {
@@ -42,6 +48,10 @@ SlideResult slideMove(const CapsuleSweep& sweep, const btVector3& feet, const bt
       // A wall: slide along its vertical projection so the motion neither climbs nor sinks.
       result.blockedByWall = true;
       result.lowestWallContactY = btMin(result.lowestWallContactY, hit.point.y());
+      if (btFabs(normal.y()) < kVerticalWall) {
+        const btVector3 wall = btVector3(normal.x(), 0, normal.z()).normalized();
+        result.walls[result.numWalls++] = WallContact{wall, hit.point.y()};
+      }
       normal.setY(0);
       const btScalar horizontal = normal.length();
       if (horizontal < btScalar(1e-3)) break;  // a floor or ceiling met edge-on: stop here

@@ -17,6 +17,12 @@ enum class SlideMode {
 
 constexpr int kMaxSlideIterations = 4;
 
+/// A vertical wall a slide ended against (its contact normal within 0.06 deg of horizontal).
+struct WallContact {
+  btVector3 normal{0, 0, 0};  ///< unit, horizontal, pointing away from the wall
+  btScalar contactY = 0;      ///< height of the contact point on the wall, m
+};
+
 /// What slideMove did.
 struct SlideResult {
   btVector3 feet{0, 0, 0};     ///< where the capsule's feet ended, m
@@ -24,6 +30,8 @@ struct SlideResult {
   btScalar lowestWallContactY = BT_LARGE_FLOAT;         ///< lowest contact point on such walls, m
   int numPlanes = 0;                                    ///< planes met, in order
   std::array<btVector3, kMaxSlideIterations> planes{};  ///< their unit normals as slid along
+  int numWalls = 0;                                     ///< vertical walls among them
+  std::array<WallContact, kMaxSlideIterations> walls{};
 };
 
 /// Moves the capsule from `feet` by `motion`: sweep to where the gap closes to the skin, remove
@@ -32,6 +40,11 @@ struct SlideResult {
 /// y at least this is walkable (SlideMode::Ground).
 SlideResult slideMove(const CapsuleSweep& sweep, const btVector3& feet, const btVector3& motion,
                       SlideMode mode, btScalar cosMaxSlope);
+
+/// `motion` without its part into the plane of unit `normal`, leaning very slightly away from
+/// it: a motion exactly along a surface the capsule is a skin from counts, after rounding, as
+/// approaching it, and Bullet then reports a hit at once.
+btVector3 slideAlong(const btVector3& motion, const btVector3& normal);
 
 /// How far the capsule at `feet` moves along the unit `direction`, up to `length`, before its gap
 /// to the level closes to the skin; the hit, if any, goes to `*hit`.
