@@ -19,7 +19,7 @@ target_link_libraries(gamecam_demo PUBLIC gamecam::camera gamecam_framework game
                                    PRIVATE gamecam_compare CLI11::CLI11 yaml-cpp)
 gamecam_warnings(gamecam_demo)
 
-add_executable(gamecam main.cpp)
+add_executable(gamecam main.cpp bench.cpp)
 target_link_libraries(gamecam PRIVATE gamecam_demo gamecam_compare CLI11::CLI11)
 target_compile_definitions(gamecam PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gamecam_warnings(gamecam)

@@ -3,21 +3,21 @@
 
 namespace gamecam::game {
 
-GlueReport CameraGlue::report(GameCamera& camera, const AvoidanceFlags& flags) {
-  GlueReport out;
-  if (flags.ray) {
-    const Ray ray = camera.intersectionRay();
-    if (ray.maxT > 0.0f) {
-      out.rayTested = true;
-      const std::optional<float> t = world_.rayCast(ray.position, ray.direction, ray.maxT);
-      if (t && *t > 0.0f && *t < ray.maxT) {
-        camera.setRayCastParameter(*t);
-        out.rayHit = *t;
-      }
+void CameraGlue::reportRay(GameCamera& camera, GlueReport& out) {
+  const Ray ray = camera.intersectionRay();
+  if (ray.maxT > 0.0f) {
+    out.rayTested = true;
+    const std::optional<float> t = world_.rayCast(ray.position, ray.direction, ray.maxT);
+    if (t && *t > 0.0f && *t < ray.maxT) {
+      camera.setRayCastParameter(*t);
+      out.rayHit = *t;
     }
   }
+}
+
+void CameraGlue::reportSphere(GameCamera& camera, bool test, GlueReport& out) {
   const BoundingSphere sphere = camera.boundingSphere();
-  if (flags.sphere && sphere.radius > 0.0f) {
+  if (test && sphere.radius > 0.0f) {
     const bool moved = previousCenter_ && (sphere.center - *previousCenter_).norm() > sphere.radius;
     if (moved) {
       const SphereContactAlong along =
@@ -43,7 +43,6 @@ GlueReport CameraGlue::report(GameCamera& camera, const AvoidanceFlags& flags) {
     }
   }
   previousCenter_ = sphere.center;
-  return out;
 }
 
 }  // namespace gamecam::game

@@ -36,7 +36,16 @@ class CameraGlue {
   /// from the previous frame's centre when the camera moved more than a radius, and
   /// reports C_avg (the mean nearest point of the contacting triangles) and the
   /// sub-step position where the contact was first found.
-  GlueReport report(GameCamera& camera, const AvoidanceFlags& flags);
+  GlueReport report(GameCamera& camera, const AvoidanceFlags& flags) {
+    GlueReport out;
+    if (flags.ray) reportRay(camera, out);
+    reportSphere(camera, flags.sphere, out);
+    return out;
+  }
+  /// The ray half of report().
+  void reportRay(GameCamera& camera, GlueReport& out);
+  /// The sphere half of report(); `test` false only remembers the sphere's position.
+  void reportSphere(GameCamera& camera, bool test, GlueReport& out);
 
   /// Forget the previous sphere position (after a cut or a teleport).
   void reset() { previousCenter_.reset(); }

@@ -48,6 +48,23 @@ CamMode nextMode(CamMode m) {
 /// i.e. 1.65 m above the ground. Scripts may override it with camera.fpc_offset.
 const Eigen::Vector3f kDemoFpcOffset(0.0f, 0.45f, 0.0f);
 
+using Clock = std::chrono::steady_clock;
+
+// Adds the time since `since` to `into` when profiling, and restarts the clock.
+struct Stopwatch {
+  bool on;
+  Clock::time_point t = on ? Clock::now() : Clock::time_point{};
+  void lap(double& into) {
+    if (!on) return;
+    const Clock::time_point now = Clock::now();
+    into += std::chrono::duration<double>(now - t).count();
+    t = now;
+  }
+  void restart() {
+    if (on) t = Clock::now();
+  }
+};
+
 }  // namespace
 
 const char* modeName(CamMode mode) {
@@ -88,12 +105,14 @@ void DemoGame::Initialize() {
 }
 
 void DemoGame::LoadContent() {
+  const Clock::time_point start = Clock::now();
   scene_ = loadLevelFile(script_.level, script_.levelUpAxis == UpAxis::Z,
                          static_cast<float>(script_.levelScale));
   world_ = std::make_unique<CollisionWorld>(scene_);
   player_ = std::make_unique<PlayerController>(world_->bulletWorld(), PlayerSettings{},
                                                script_.player.position, script_.player.yawDeg);
   glue_ = std::make_unique<CameraGlue>(*world_);
+  loadSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   if (options_.render) {
     FrameOutputOptions fo;
     const Eigen::Vector2i res = options_.size.value_or(script_.resolution);
@@ -119,6 +138,8 @@ bool DemoGame::pressed(const GamePadState& now, Buttons button) const {
 
 void DemoGame::Update(const GameTime& gameTime) {
   const float dt = static_cast<float>(gameTime.ElapsedGameTime);
+  Stopwatch clock{options_.profile};
+  Stopwatch whole{options_.profile};
   const GamePadState pad = GamePad::GetState(PlayerIndex::One);
 
   // The pad's own camera and strategy buttons, then what the script's code does.
@@ -147,7 +168,9 @@ void DemoGame::Update(const GameTime& gameTime) {
   input.turn = pad.ThumbSticks.Right.x();
   input.look = camera_.mode() == CamMode::FirstPerson ? pad.ThumbSticks.Right.y() : 0.0f;
   input.jump = pad.IsButtonDown(Buttons::A);
+  clock.restart();  // pad and script events count only in the total
   player_->update(dt, input);
+  clock.lap(timings_.player);
 
   // The camera, then the game's answers to its queries for the next update.
   PadInput camPad;
@@ -159,11 +182,17 @@ void DemoGame::Update(const GameTime& gameTime) {
   camPad.dpadRight = pad.DPad.Right == ButtonState::Pressed;
   const Eigen::Vector3f focus = player_->focusPoint();
   camera_.update(dt, focus, player_->orientation(), camPad);
-  const GlueReport report = glue_->report(camera_, flags_);
+  clock.lap(timings_.camera);
+  GlueReport report;
+  if (flags_.ray) glue_->reportRay(camera_, report);
+  clock.lap(timings_.ray);
+  glue_->reportSphere(camera_, flags_.sphere, report);
+  clock.lap(timings_.sphere);
 
   // Ground truth against the level itself.
   const CameraPose pose = camera_.pose();
   const GroundTruth truth = measureGroundTruth(*world_, pose.position, focus, nearRadius_);
+  clock.lap(timings_.groundTruth);
 
   TelemetryRow row;
   row.frame = static_cast<int>(gameTime.Frame);
@@ -184,6 +213,7 @@ void DemoGame::Update(const GameTime& gameTime) {
   row.rayHit = report.rayHit;
   row.sphereContacts = report.sphereContacts;
   rows_.push_back(row);
+  whole.lap(timings_.total);
 
   if (gameTime.Frame + 1 >= script_.frameCount()) Exit();
 }
@@ -246,6 +276,8 @@ PlayResult play(const PlayOptions& given) {
     result.glVersion = out->glVersion();
   }
   result.screenshots = game.screenshots();
+  result.timings = game.timings();
+  result.loadSeconds = game.loadSeconds();
   std::string csv = telemetryHeader() + "\n";
   for (const TelemetryRow& r : game.telemetry()) csv += telemetryLine(r) + "\n";
   result.telemetryPath = (std::filesystem::path(options.outDir) / "telemetry.csv").string();

@@ -44,6 +44,8 @@ class DemoGame : public Game {
   const std::string& avoidance() const { return avoidance_; }
   FrameOutput* output() { return output_.get(); }
   const std::vector<std::string>& screenshots() const { return screenshots_; }
+  const FrameTimings& timings() const { return timings_; }
+  double loadSeconds() const { return loadSeconds_; }
 
  protected:
   void Initialize() override;
@@ -70,6 +72,8 @@ class DemoGame : public Game {
   std::vector<TelemetryRow> rows_;
   std::vector<std::string> screenshotsDue_;
   std::vector<std::string> screenshots_;
+  FrameTimings timings_;
+  double loadSeconds_ = 0.0;
   std::unique_ptr<FrameOutput> output_;
 };
 

@@ -16,6 +16,7 @@
 #include <gamecam/render/compare_cli.h>
 #include <gamecam/render/llvmpipe_tuning.h>
 
+#include "bench.h"
 #include "golden.h"
 #include "play_options.h"
 
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
     return runPlay(tour);
   }
   if (std::string(argv[1]) == "compare") return gamecam::render::compareMain(argc - 1, argv + 1);
+  if (std::string(argv[1]) == "bench") {
+    return gamecam::game::benchMain(argc - 1, argv + 1, tourScript().c_str());
+  }
   if (std::string(argv[1]) == "golden") {
     gamecam::render::tuneMallocForLlvmpipe();
     return gamecam::game::goldenMain(argc - 1, argv + 1,
@@ -109,6 +113,8 @@ int main(int argc, char** argv) {
       "--avoidance", avoidance,
       "Camera avoidance: " + gamecam::game::AvoidanceNameList() + " (overrides the script)");
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
+  app.add_subcommand("bench",
+                     "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
   app.add_subcommand("golden",
                      "Golden-image checks: gamecam golden check|update SCRIPT... (see gamecam "
                      "golden --help)");

@@ -23,6 +23,17 @@ struct PlayOptions {
   bool overlay = false;                  ///< --overlay: HUD and director's view
   std::optional<std::string> avoidance;  ///< --avoidance, overrides the script's
   bool quiet = false;                    ///< --quiet: no progress line, no info lines
+  bool profile = false;                  ///< time the parts of each frame (gamecam bench)
+};
+
+/// Wall time spent in each part of the frames, s (PlayOptions::profile).
+struct FrameTimings {
+  double player = 0.0;       ///< PlayerController::update
+  double camera = 0.0;       ///< GameCamera::update
+  double ray = 0.0;          ///< casting the camera's ray
+  double sphere = 0.0;       ///< contact-testing the camera's sphere
+  double groundTruth = 0.0;  ///< occlusion + penetration against the level
+  double total = 0.0;        ///< the whole Update, telemetry included
 };
 
 /// What a playthrough wrote and measured.
@@ -36,6 +47,8 @@ struct PlayResult {
   std::string glRenderer;                ///< GL_RENDERER; empty with --no-render
   std::string glVersion;                 ///< GL_VERSION; empty with --no-render
   Summary summary;
+  FrameTimings timings;      ///< filled when PlayOptions::profile
+  double loadSeconds = 0.0;  ///< s, loading the level and building the world
 };
 
 /// Runs the playthrough. Throws ScriptError, LevelError, render::BackendError or
