@@ -277,21 +277,22 @@ LevelBuilder FAngleFloor(double cell) {
 }
 
 LevelBuilder GModeSwitch(double cell) {
-  LevelBuilder b("g_mode_switch",
-                 "fig. 4.1 g: the player stands under a 24 x 24 m pavilion roof (underside 7 m); "
-                 "switching TPC -> isometric drives the camera up through the roof");
+  LevelBuilder b(
+      "g_mode_switch",
+      "fig. 4.1 g: the player stands under a 24 x 24 m, 2 m thick pavilion roof (underside 7 m); "
+      "switching TPC -> isometric drives the camera up through the roof");
   b.setMaxCellSize(cell);
   Palette m(b);
   Ground(b, m, 40, 5);
   b.object("pavilion");
-  b.box(Vec3(-12, 7, -12), Vec3(12, 8, 12), m("canopy"));
+  b.box(Vec3(-12, 7, -12), Vec3(12, 9, 12), m("canopy"));
   for (double x : {-11.0, 11.0}) {
     for (double z : {-11.0, 11.0}) b.pillar(x, z, 0, 7, 0.5, kPillarSegments, m("pillar"));
   }
   Markers(b, m, 30);
   b.landmark("spawn", Vec3(0, 0, 0), "facing +X; TPC camera at ~(-6.9, 5.2, 0), under the roof");
   b.landmark("roof", Vec3(0, 7, 0),
-             "roof x,z -12..12, y 7..8; the IC camera (~(35, 36, 35)) "
+             "roof x,z -12..12, y 7..9; the IC camera (~(35, 36, 35)) "
              "is above it and the roof hides the player");
   return b;
 }
