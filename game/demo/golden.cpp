@@ -329,7 +329,18 @@ int goldenMain(int argc, char** argv, const std::string& defaultGoldenRoot) {
                     "Write goldens for this renderer under <name>/alt/<renderer>/");
     }
   }
+  CLI::App* report = app.add_subcommand(
+      "report", "Rebuild report.html from the failure files in the report folder (run last)");
+  report->add_option("--report", o.reportDir, "The report folder (default out/golden-report)");
   CLI11_PARSE(app, argc, argv);
+  if (report->parsed()) {
+    if (!fs::exists(o.reportDir)) return 0;  // nothing failed
+    const std::vector<render::FailureRecord> failures = render::readFailureRecords(o.reportDir);
+    if (failures.empty()) return 0;
+    std::printf("%zu failed shot(s): %s\n", failures.size(),
+                render::writeHtmlReport(o.reportDir).c_str());
+    return 0;
+  }
   return app.got_subcommand("check") ? goldenCheck(o) : goldenUpdate(o);
 }
 

@@ -20,6 +20,10 @@ foreach(script ${GAMECAM_SCRIPTS})
   set_tests_properties(golden/${name} PROPERTIES FIXTURES_REQUIRED golden_report)
 endforeach()
 
+# ...and the last one rebuilds report.html from every failure file of the run.
+add_test(NAME golden.report COMMAND gamecam golden report --report ${report})
+set_tests_properties(golden.report PROPERTIES FIXTURES_CLEANUP golden_report)
+
 add_custom_target(update-goldens
   COMMAND gamecam golden update ${GAMECAM_SCRIPTS}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
