@@ -1,6 +1,5 @@
 // LoadLevel: assimp scene -> validated, world-space render::SceneData.
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -310,14 +309,6 @@ std::string RejectionHint(const std::string& error) {
 }
 
 }  // namespace
-
-std::optional<UpAxis> UpAxisFromString(std::string_view text) {
-  if (text.size() != 1) return std::nullopt;
-  const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
-  if (c == 'y') return UpAxis::Y;
-  if (c == 'z') return UpAxis::Z;
-  return std::nullopt;
-}
 
 render::SceneData LoadLevel(const std::string& path, const LevelLoadOptions& options) {
   if (!std::isfinite(options.scale) || options.scale <= 0) {

@@ -7,18 +7,10 @@
 #include <string_view>
 
 #include <gamecam/game/level_error.h>
+#include <gamecam/game/up_axis.h>
 #include <gamecam/render/scene_data.h>
 
 namespace gamecam::game {
-
-/// The axis that points up in a source file's own coordinates.
-enum class UpAxis {
-  Y,  ///< glTF (always), most OBJ and FBX exports
-  Z,  ///< IFC, 3DS, CAD tools, Blender's raw coordinates
-};
-
-/// "y" / "z" (either case) -> the axis; anything else -> nullopt. For script keys.
-std::optional<UpAxis> UpAxisFromString(std::string_view text);
 
 /// How to read a level file's axes and units.
 struct LevelLoadOptions {
