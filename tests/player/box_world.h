@@ -1,5 +1,4 @@
-// BoxWorld: a small Bullet collision world of boxes, ramps and tiled floors in one static triangle
-// mesh.
+// BoxWorld: a Bullet world of boxes, ramps, floors and stairs in one static triangle mesh.
 #pragma once
 
 #include <btBulletCollisionCommon.h>

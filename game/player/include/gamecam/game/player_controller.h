@@ -1,5 +1,4 @@
-// PlayerController: a deterministic kinematic capsule that walks, turns, jumps and falls in a
-// Bullet world.
+// PlayerController: a deterministic kinematic capsule that walks, jumps and falls in Bullet.
 #pragma once
 
 #include <memory>
@@ -20,7 +19,10 @@ class CapsuleMotion;
 /// The player: a capsule moved by Bullet sweeps (btCollisionWorld::convexSweepTest) against
 /// the level's static geometry. It is not added to the world. It slides along walls, walks up
 /// steps up to PlayerSettings::stepHeight and slopes up to maxSlopeDeg, follows the ground down
-/// stairs and ramps, falls off ledges under gravity and jumps.
+/// stairs and ramps, falls off ledges under gravity and jumps. Walking moves along the ground's
+/// plane at the stick's speed; steeper ground is a wall and, landed on, is slid down. Standing
+/// still keeps the feet exactly in place and makes no query: the level is taken to be static
+/// (after changing it, teleport() re-settles the player).
 ///
 /// Conventions: +Y up, right-handed, metres, seconds, degrees. Yaw h looks along
 /// (cos h, 0, sin h): yaw 0 looks along +X, yaw 90 along +Z; turning right increases yaw.
