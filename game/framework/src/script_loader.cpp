@@ -247,7 +247,7 @@ class Loader {
     bool haveDuration = false;
     ForEachKey(
         root, "the top level", kTopKeys,
-        [&](std::string_view key, const YamlNode& k, const YamlNode& v, Pos p) {
+        [&](std::string_view key, const YamlNode&, const YamlNode& v, Pos p) {
           if (key == "level") {
             script.level = Text(v, p, "level", "the level file's path, relative to the script");
             levelNode = &v;
@@ -275,7 +275,6 @@ class Loader {
             timelineNode = &v;
             ReadTimeline(v, p);
           }
-          (void)k;
         });
 
     const auto required = [&](bool present, std::string_view key, const std::string& form) {
@@ -640,7 +639,7 @@ class Loader {
         Fail(r.atPos, "the event at " + at + " is before the start of the script",
              "a time in [0, " + Num(duration) + "] (the script's duration)");
       }
-      if (e.at > duration + kFrameTimeEpsilon) {
+      if (e.at > duration) {  // exact: frames are monotonic in at, so it lands by the last frame
         Fail(r.atPos,
              "the event at " + at + " is after the end of the script (duration " + Num(duration) +
                  " s)",
