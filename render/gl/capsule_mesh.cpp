@@ -1,4 +1,4 @@
-// Capsule and facing-marker mesh generation for the player glyph.
+// Mesh generation: the player glyph's capsule and facing marker, the sky dome.
 #include "capsule_mesh.h"
 
 #include <algorithm>
@@ -83,6 +83,29 @@ TriangleMesh facingMarkerMesh(float radius, float height, int segments) {
   addVertex(m, tip, y, 0.0f, 0, 1, 0);
   addVertex(m, shaft1, y, headW, 0, 1, 0);
   m.indices.insert(m.indices.end(), {base + 4, base + 5, base + 6});
+  return m;
+}
+
+TriangleMesh skyDomeMesh(int segments) {
+  TriangleMesh m;
+  const float elevationsDeg[] = {-90, -45, -20, -8, -3, 0, 1, 3, 6, 10, 16, 24, 34, 46, 60, 75, 90};
+  const int rings = static_cast<int>(sizeof elevationsDeg / sizeof elevationsDeg[0]);
+  const int columns = segments + 1;
+  for (int r = 0; r < rings; ++r) {
+    const float e = elevationsDeg[r] * kPi / 180.0f;
+    for (int c = 0; c < columns; ++c) {
+      const float a = 2.0f * kPi * static_cast<float>(c) / static_cast<float>(segments);
+      const float x = std::cos(e) * std::cos(a), y = std::sin(e), z = std::cos(e) * std::sin(a);
+      addVertex(m, x, y, z, x, y, z);
+    }
+  }
+  for (int r = 0; r + 1 < rings; ++r) {
+    for (int c = 0; c < segments; ++c) {
+      const auto a = static_cast<std::uint32_t>(r * columns + c);
+      const auto b = a + static_cast<std::uint32_t>(columns);
+      addQuad(m, a, b, b + 1, a + 1);
+    }
+  }
   return m;
 }
 

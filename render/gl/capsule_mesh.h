@@ -1,4 +1,5 @@
-// The player glyph's meshes: a capsule and its facing marker (private).
+// Generated meshes: the player glyph's capsule and facing marker, the sky dome
+// (private).
 #pragma once
 
 #include "vertex_formats.h"
@@ -12,5 +13,9 @@ TriangleMesh capsuleMesh(float radius, float height, int segments = 24, int ring
 /// In the capsule's frame (forward +X): a nose cone sticking out at eye height
 /// (the top hemisphere's centre) and a flat arrow on the ground ahead.
 TriangleMesh facingMarkerMesh(float radius, float height, int segments = 16);
+
+/// A closed unit sphere of directions for the sky: `segments` around, rings at
+/// elevations that are dense near the horizon (where the gradient bends most).
+TriangleMesh skyDomeMesh(int segments = 32);
 
 }  // namespace gamecam::render::detail

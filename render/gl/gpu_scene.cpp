@@ -1,6 +1,8 @@
 // GpuScene: SceneData validation, per-material merging and upload.
 #include "gpu_scene.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 
@@ -39,6 +41,60 @@ GLuint uploadTexture(const Image& image) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
   glBindTexture(GL_TEXTURE_2D, 0);
   return tex;
+}
+
+/// Reorders `indices` so the triangles of each cell of a horizontal grid are
+/// contiguous (cells in row order, triangles in their original order), and
+/// describes each cell's run and bounds.
+void groupIntoChunks(const std::vector<SurfaceVertex>& vertices,
+                     std::vector<std::uint32_t>& indices, std::vector<Chunk>& chunks) {
+  const std::size_t triangles = indices.size() / 3;
+  auto position = [&](std::uint32_t i) {
+    return Eigen::Vector3f(vertices[i].position[0], vertices[i].position[1],
+                           vertices[i].position[2]);
+  };
+  Eigen::Vector3f lo = position(indices[0]), hi = lo;
+  for (std::uint32_t i : indices) {
+    lo = lo.cwiseMin(position(i));
+    hi = hi.cwiseMax(position(i));
+  }
+  const int cells = std::max(
+      1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(triangles) / kChunkTriangles))));
+  const float sx = hi.x() > lo.x() ? static_cast<float>(cells) / (hi.x() - lo.x()) : 0.0f;
+  const float sz = hi.z() > lo.z() ? static_cast<float>(cells) / (hi.z() - lo.z()) : 0.0f;
+  std::vector<int> cellOf(triangles);
+  std::vector<std::size_t> perCell(static_cast<std::size_t>(cells * cells) + 1, 0);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const Eigen::Vector3f c =
+        (position(indices[3 * t]) + position(indices[3 * t + 1]) + position(indices[3 * t + 2])) /
+        3.0f;
+    const int cx = std::clamp(static_cast<int>((c.x() - lo.x()) * sx), 0, cells - 1);
+    const int cz = std::clamp(static_cast<int>((c.z() - lo.z()) * sz), 0, cells - 1);
+    cellOf[t] = cz * cells + cx;
+    ++perCell[static_cast<std::size_t>(cellOf[t]) + 1];
+  }
+  for (std::size_t k = 1; k < perCell.size(); ++k) perCell[k] += perCell[k - 1];
+  std::vector<std::uint32_t> sorted(indices.size());
+  std::vector<std::size_t> next(perCell.begin(), perCell.end() - 1);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const std::size_t slot = next[static_cast<std::size_t>(cellOf[t])]++;
+    for (int k = 0; k < 3; ++k) sorted[3 * slot + k] = indices[3 * t + k];
+  }
+  indices.swap(sorted);
+  for (int cell = 0; cell < cells * cells; ++cell) {
+    const std::size_t first = perCell[static_cast<std::size_t>(cell)];
+    const std::size_t end = perCell[static_cast<std::size_t>(cell) + 1];
+    if (first == end) continue;
+    Chunk chunk;
+    chunk.firstIndex = static_cast<GLsizei>(3 * first);
+    chunk.indexCount = static_cast<GLsizei>(3 * (end - first));
+    chunk.boundsMin = chunk.boundsMax = position(indices[3 * first]);
+    for (std::size_t k = 3 * first; k < 3 * end; ++k) {
+      chunk.boundsMin = chunk.boundsMin.cwiseMin(position(indices[k]));
+      chunk.boundsMax = chunk.boundsMax.cwiseMax(position(indices[k]));
+    }
+    chunks.push_back(chunk);
+  }
 }
 
 }  // namespace
@@ -124,6 +180,7 @@ void GpuScene::upload(const SceneData& scene) {
     }
     if (indices.empty()) continue;
     MaterialBatch b;
+    groupIntoChunks(vertices, indices, b.chunks);
     b.baseColor = scene.materials[m].baseColor;
     b.textureIndex = scene.materials[m].textureIndex;
     b.indexCount = static_cast<GLsizei>(indices.size());

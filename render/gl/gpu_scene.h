@@ -12,15 +12,30 @@
 
 namespace gamecam::render::detail {
 
-/// Every mesh of one material, merged into one indexed draw.
+/// A run of one batch's index buffer whose triangles lie in one cell of a
+/// horizontal grid over the scene, with their bounds, for frustum culling.
+struct Chunk {
+  GLsizei firstIndex = 0;
+  GLsizei indexCount = 0;
+  Eigen::Vector3f boundsMin{0.0f, 0.0f, 0.0f};  ///< metres
+  Eigen::Vector3f boundsMax{0.0f, 0.0f, 0.0f};  ///< metres
+};
+
+/// Every mesh of one material, merged into one vertex and index buffer whose
+/// triangles are grouped by chunk (each chunk keeps the scene's triangle order).
 struct MaterialBatch {
   GLuint vao = 0;
   GLuint vbo = 0;
   GLuint ibo = 0;
   GLsizei indexCount = 0;
+  std::vector<Chunk> chunks;                          ///< cover [0, indexCount) in order
   Eigen::Vector4f baseColor{1.0f, 1.0f, 1.0f, 1.0f};  ///< linear RGBA
   int textureIndex = -1;                              ///< into GpuScene's textures, -1: none
 };
+
+/// Triangles a chunk aims for: small enough to cull usefully, large enough to
+/// keep draw calls few.
+constexpr std::size_t kChunkTriangles = 512;
 
 /// Throws SceneDataError naming the first inconsistency in `scene`.
 void validateScene(const SceneData& scene);

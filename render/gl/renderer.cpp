@@ -81,50 +81,85 @@ void requireFinite(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("Frame: ") + what + " is not finite");
 }
 
-/// Surface program uniform locations.
-struct SurfaceUniforms {
+/// Which optional parts a surface program variant has (see shaders.h).
+constexpr unsigned kTexture = 1, kGrid = 2, kVertexColor = 4, kModel = 8, kDepthOnly = 16;
+constexpr unsigned kSurfaceVariants = 32;
+
+/// One compiled surface variant and its uniform locations (-1 where absent).
+struct SurfaceProgram {
+  ShaderProgram program;
   GLint viewProj, model, baseColor, texture, eye, toSun, sunColor, ambient, fogColor, fog, grid,
       alphaScale;
+
+  explicit SurfaceProgram(unsigned features) {
+    std::string defines = "#version 330 core\n";
+    if (features & kTexture) defines += "#define TEXTURE 1\n";
+    if (features & kGrid) defines += "#define GRID 1\n";
+    if (features & kVertexColor) defines += "#define VERTEX_COLOR 1\n";
+    if (features & kModel) defines += "#define MODEL 1\n";
+    if (features & kDepthOnly) defines += "#define DEPTH_ONLY 1\n";
+    const std::string vs = defines + detail::shaders::kSurfaceVertex;
+    const std::string fs = defines + detail::shaders::kSurfaceFragment;
+    program = ShaderProgram("surface variant " + std::to_string(features), vs.c_str(), nullptr,
+                            fs.c_str());
+    viewProj = program.uniform("uViewProj");
+    model = program.uniform("uModel");
+    baseColor = program.uniform("uBaseColor");
+    texture = program.uniform("uTexture");
+    eye = program.uniform("uEye");
+    toSun = program.uniform("uToSun");
+    sunColor = program.uniform("uSunColor");
+    ambient = program.uniform("uAmbient");
+    fogColor = program.uniform("uFogColor");
+    fog = program.uniform("uFog");
+    grid = program.uniform("uGrid");
+    alphaScale = program.uniform("uAlphaScale");
+    program.use();
+    if (texture >= 0) glUniform1i(texture, 0);
+  }
 };
 
 }  // namespace
 
 struct Renderer::Impl {
-  ShaderProgram surface, sky, line, screen;
-  SurfaceUniforms su{};
-  GLint skyInvViewProjRot = -1, skyZenith = -1, skyHorizon = -1, skyNadir = -1;
+  std::unique_ptr<SurfaceProgram> surfaces[kSurfaceVariants];
+  SurfaceProgram* su = nullptr;  // the bound variant
+  ShaderProgram sky, line, screen;
+  // What the bound view gives every surface variant (see beginView()).
+  Eigen::Matrix4f viewProj = Eigen::Matrix4f::Identity();
+  Eigen::Vector3f eye = Eigen::Vector3f::Zero();
+  const Environment* env = nullptr;
+  GLint skyViewProjRot = -1, skyZenith = -1, skyHorizon = -1, skyNadir = -1;
   GLint lineViewProj = -1, lineViewportSize = -1, lineHalfWidth = -1, lineAlphaScale = -1;
   GLint screenSize = -1;
 
   detail::GpuScene scene;
-  GLuint whiteTexture = 0;
-  GLuint emptyVao = 0;
-  StaticMesh capsule, marker, ground;
+  StaticMesh capsule, marker, ground, skyDome;
   float capsuleRadius = -1.0f, capsuleHeight = -1.0f;
   StreamBuffer lines, boxes, overlay;
 
+  /// Per batch, the [first index, count) runs to draw in the current view.
+  std::vector<std::vector<std::pair<GLsizei, GLsizei>>> visibleRuns;
   std::vector<detail::LineVertex> lineScratch;
   std::vector<detail::ColoredSurfaceVertex> boxScratch;
   std::vector<detail::ScreenVertex> screenScratch;
   RenderStats stats;
 
   int width = 0, height = 0;
+  RendererSettings settings;
 
-  Impl(int w, int h) : width(w), height(h) {
+  Impl(int w, int h, const RendererSettings& s) : width(w), height(h), settings(s) {
     using namespace detail::shaders;
-    surface = ShaderProgram("surface", kSurfaceVertex, nullptr, kSurfaceFragment);
+    // The variants every frame uses, compiled up front; others on first use.
+    for (unsigned f :
+         {0u, kTexture, kGrid, kTexture | kGrid, kModel, kModel | kGrid, kVertexColor}) {
+      surfaces[f] = std::make_unique<SurfaceProgram>(f);
+    }
     sky = ShaderProgram("sky", kSkyVertex, nullptr, kSkyFragment);
     line = ShaderProgram("debug line", kLineVertex, kLineGeometry, kLineFragment);
     screen = ShaderProgram("screen", kScreenVertex, nullptr, kScreenFragment);
 
-    su = {
-        surface.uniform("uViewProj"), surface.uniform("uModel"),   surface.uniform("uBaseColor"),
-        surface.uniform("uTexture"),  surface.uniform("uEye"),     surface.uniform("uToSun"),
-        surface.uniform("uSunColor"), surface.uniform("uAmbient"), surface.uniform("uFogColor"),
-        surface.uniform("uFog"),      surface.uniform("uGrid"),    surface.uniform("uAlphaScale")};
-    surface.use();
-    glUniform1i(su.texture, 0);
-    skyInvViewProjRot = sky.uniform("uInvViewProjRotation");
+    skyViewProjRot = sky.uniform("uViewProjRotation");
     skyZenith = sky.uniform("uZenith");
     skyHorizon = sky.uniform("uHorizon");
     skyNadir = sky.uniform("uNadir");
@@ -135,16 +170,8 @@ struct Renderer::Impl {
     screenSize = screen.uniform("uScreenSize");
     glUseProgram(0);
 
-    const std::uint8_t white[4] = {255, 255, 255, 255};
-    glGenTextures(1, &whiteTexture);
-    glBindTexture(GL_TEXTURE_2D, whiteTexture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glGenVertexArrays(1, &emptyVao);
-
     ground.upload(unitGroundQuad());
+    skyDome.upload(detail::skyDomeMesh());
     const GLsizei lineStride = sizeof(detail::LineVertex);
     lines.attribute(0, 3, lineStride, offsetof(detail::LineVertex, position));
     lines.attribute(3, 4, lineStride, offsetof(detail::LineVertex, color));
@@ -163,8 +190,7 @@ struct Renderer::Impl {
     capsule.release();
     marker.release();
     ground.release();
-    glDeleteTextures(1, &whiteTexture);
-    glDeleteVertexArrays(1, &emptyVao);
+    skyDome.release();
   }
 
   /// Top-left-origin pixel rectangle -> GL viewport / scissor (bottom-left origin).
@@ -186,41 +212,51 @@ struct Renderer::Impl {
     stats.triangles += static_cast<std::size_t>(count) / trianglesPerCount;
   }
 
-  void setSurfaceEnvironment(const Eigen::Matrix4f& viewProj, const Eigen::Vector3f& eye,
-                             const Environment& env) {
-    surface.use();
-    glUniformMatrix4fv(su.viewProj, 1, GL_FALSE, viewProj.data());
-    glUniform3fv(su.eye, 1, eye.data());
-    Eigen::Vector3f toSun = -env.light.sunDirection;
+  /// Sets the view every following useSurface() call hands its variant.
+  void beginView(const View& v, const Environment& environment) {
+    viewProj = v.projection * v.view;
+    const Eigen::Matrix4f toWorld = v.view.inverse();
+    eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
+    env = &environment;
+  }
+
+  /// Binds the surface variant with `features` (grid only if `grid` says so) and
+  /// gives it the view, light, fog and grid; alpha scale 1.
+  void useSurface(unsigned features, const Grid* grid = nullptr) {
+    const bool gridOn =
+        grid && grid->enabled && grid->spacing > 0.0f &&
+        (grid->minorStrength > 0.0f || (grid->majorEvery > 0 && grid->majorStrength > 0.0f));
+    if (gridOn) features |= kGrid;
+    auto& slot = surfaces[features];
+    if (!slot) slot = std::make_unique<SurfaceProgram>(features);
+    su = slot.get();
+    su->program.use();
+    glUniformMatrix4fv(su->viewProj, 1, GL_FALSE, viewProj.data());
+    glUniform3fv(su->eye, 1, eye.data());
+    Eigen::Vector3f toSun = -env->light.sunDirection;
     toSun = toSun.norm() > 0.0f ? toSun.normalized() : Eigen::Vector3f::UnitY();
-    glUniform3fv(su.toSun, 1, toSun.data());
-    glUniform3fv(su.sunColor, 1, env.light.sunColor.data());
-    glUniform3fv(su.ambient, 1, env.light.ambientColor.data());
-    glUniform3fv(su.fogColor, 1, env.sky.horizonColor.data());
-    const bool fog = env.fog.end > env.fog.start;
-    glUniform2f(su.fog, env.fog.start, fog ? 1.0f / (env.fog.end - env.fog.start) : 0.0f);
-    glUniform1f(su.alphaScale, 1.0f);
-    glVertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
-    glActiveTexture(GL_TEXTURE0);
+    glUniform3fv(su->toSun, 1, toSun.data());
+    glUniform3fv(su->sunColor, 1, env->light.sunColor.data());
+    glUniform3fv(su->ambient, 1, env->light.ambientColor.data());
+    glUniform3fv(su->fogColor, 1, env->sky.horizonColor.data());
+    const bool fog = env->fog.end > env->fog.start;
+    glUniform2f(su->fog, env->fog.start, fog ? 1.0f / (env->fog.end - env->fog.start) : 0.0f);
+    glUniform1f(su->alphaScale, 1.0f);
+    if (gridOn) {
+      const float major = grid->majorEvery > 0
+                              ? 1.0f / (grid->spacing * static_cast<float>(grid->majorEvery))
+                              : 1.0f;
+      glUniform4f(su->grid, 1.0f / grid->spacing, major, grid->minorStrength,
+                  grid->majorEvery > 0 ? grid->majorStrength : 0.0f);
+    }
   }
 
   void setModel(const Eigen::Matrix4f& model) {
-    glUniformMatrix4fv(su.model, 1, GL_FALSE, model.data());
-  }
-
-  void setGrid(const Grid& g, bool on) {
-    if (!on || !g.enabled || !(g.spacing > 0.0f)) {
-      glUniform4f(su.grid, 1.0f, 1.0f, 0.0f, 0.0f);
-      return;
-    }
-    const float major =
-        g.majorEvery > 0 ? 1.0f / (g.spacing * static_cast<float>(g.majorEvery)) : 1.0f;
-    glUniform4f(su.grid, 1.0f / g.spacing, major, g.minorStrength,
-                g.majorEvery > 0 ? g.majorStrength : 0.0f);
+    glUniformMatrix4fv(su->model, 1, GL_FALSE, model.data());
   }
 
   void setColor(const Eigen::Vector3f& rgb) {
-    glUniform4f(su.baseColor, rgb[0], rgb[1], rgb[2], 1.0f);
+    glUniform4f(su->baseColor, rgb[0], rgb[1], rgb[2], 1.0f);
   }
 
   void drawPlayer(const PlayerGlyph& p) {
@@ -240,8 +276,8 @@ struct Renderer::Impl {
     model(2, 0) = s;
     model(2, 2) = c;
     model.topRightCorner<3, 1>() = p.feetPosition;
+    useSurface(kModel);
     setModel(model);
-    glBindTexture(GL_TEXTURE_2D, whiteTexture);
     setColor(p.bodyColor);
     glBindVertexArray(capsule.vao);
     drawCall(GL_TRIANGLES, capsule.indexCount, true, 3);
@@ -250,8 +286,58 @@ struct Renderer::Impl {
     drawCall(GL_TRIANGLES, marker.indexCount, true, 3);
   }
 
+  /// Fills visibleRuns for `viewProj`: the chunks whose bounds touch the frustum,
+  /// consecutive ones merged into one run.
+  void cullLevel(const Eigen::Matrix4f& viewProj) {
+    const auto& batches = scene.batches();
+    visibleRuns.resize(batches.size());
+    Eigen::Vector4f planes[6];
+    for (int i = 0; i < 3; ++i) {
+      planes[2 * i] = (viewProj.row(3) + viewProj.row(i)).transpose();
+      planes[2 * i + 1] = (viewProj.row(3) - viewProj.row(i)).transpose();
+    }
+    for (std::size_t b = 0; b < batches.size(); ++b) {
+      auto& runs = visibleRuns[b];
+      runs.clear();
+      for (const detail::Chunk& c : batches[b].chunks) {
+        bool visible = true;
+        if (settings.frustumCulling) {
+          // Grown a little so rounding never culls a chunk that touches the view.
+          const Eigen::Vector3f pad =
+              1e-4f * (c.boundsMax - c.boundsMin).cwiseAbs() + Eigen::Vector3f::Constant(1e-4f);
+          const Eigen::Vector3f lo = c.boundsMin - pad, hi = c.boundsMax + pad;
+          for (const Eigen::Vector4f& p : planes) {
+            const Eigen::Vector3f far(p.x() >= 0 ? hi.x() : lo.x(), p.y() >= 0 ? hi.y() : lo.y(),
+                                      p.z() >= 0 ? hi.z() : lo.z());
+            if (p.head<3>().dot(far) + p.w() < 0.0f) {
+              visible = false;
+              break;
+            }
+          }
+        }
+        if (!visible) continue;
+        if (!runs.empty() && runs.back().first + runs.back().second == c.firstIndex) {
+          runs.back().second += c.indexCount;
+        } else {
+          runs.emplace_back(c.firstIndex, c.indexCount);
+        }
+      }
+    }
+  }
+
+  void drawLevelBatch(std::size_t b) {
+    glBindVertexArray(scene.batches()[b].vao);
+    for (const auto& [first, count] : visibleRuns[b]) {
+      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(static_cast<std::size_t>(first) * 4));
+      ++stats.drawCalls;
+      stats.triangles += static_cast<std::size_t>(count) / 3;
+    }
+  }
+
   /// The 3D scene of one view into `rect`: level, player, ground, sky.
-  void drawScene(const View& v, const PixelRect& rect, const Frame& frame, bool showPlayer) {
+  void drawScene(const View& v, const PixelRect& rect, const Frame& frame, bool showPlayer,
+                 bool prepass) {
     const Environment& env = frame.environment;
     setViewport(rect);
     glEnable(GL_DEPTH_TEST);
@@ -260,32 +346,42 @@ struct Renderer::Impl {
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
 
-    const Eigen::Matrix4f viewProj = v.projection * v.view;
-    const Eigen::Matrix4f toWorld = v.view.inverse();
-    const Eigen::Vector3f eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
-    setSurfaceEnvironment(viewProj, eye, env);
-    setModel(Eigen::Matrix4f::Identity());
-    setGrid(env.grid, env.grid.onLevel);
-    for (const detail::MaterialBatch& b : scene.batches()) {
-      glUniform4fv(su.baseColor, 1, b.baseColor.data());
-      glBindTexture(GL_TEXTURE_2D, b.textureIndex >= 0
-                                       ? scene.textures()[static_cast<std::size_t>(b.textureIndex)]
-                                       : whiteTexture);
-      glBindVertexArray(b.vao);
-      drawCall(GL_TRIANGLES, b.indexCount, true, 3);
+    beginView(v, env);
+    const Grid* levelGrid = env.grid.onLevel ? &env.grid : nullptr;
+    cullLevel(viewProj);
+    if (prepass && !scene.batches().empty()) {
+      // Level depth first, so each level pixel is shaded once, and the ground,
+      // the player and the sky are rejected early where the level covers them.
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      useSurface(kDepthOnly);
+      for (std::size_t b = 0; b < scene.batches().size(); ++b) drawLevelBatch(b);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthMask(GL_FALSE);
     }
-    if (showPlayer) {
-      setGrid(env.grid, false);
-      drawPlayer(frame.player);
+    // LEQUAL: where level surfaces tie in depth the last one drawn wins, with or
+    // without the pre-pass, so both give the same pixels.
+    glDepthFunc(GL_LEQUAL);
+    for (std::size_t i = 0; i < scene.batches().size(); ++i) {
+      const detail::MaterialBatch& b = scene.batches()[i];
+      if (visibleRuns[i].empty()) continue;
+      const bool textured = b.textureIndex >= 0;
+      useSurface(textured ? kTexture : 0u, levelGrid);
+      glUniform4fv(su->baseColor, 1, b.baseColor.data());
+      if (textured) {
+        glBindTexture(GL_TEXTURE_2D, scene.textures()[static_cast<std::size_t>(b.textureIndex)]);
+      }
+      drawLevelBatch(i);
     }
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    if (showPlayer) drawPlayer(frame.player);
     if (env.ground.enabled && env.ground.radius > 0.0f) {
       Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
       model.topLeftCorner<3, 3>() *= env.ground.radius;
       model.topRightCorner<3, 1>() = Eigen::Vector3f(eye.x(), env.ground.height, eye.z());
+      useSurface(kModel, &env.grid);
       setModel(model);
-      setGrid(env.grid, true);
       setColor(env.ground.color);
-      glBindTexture(GL_TEXTURE_2D, whiteTexture);
       // Coplanar level floors win over the ground.
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(1.0f, 4.0f);
@@ -296,16 +392,16 @@ struct Renderer::Impl {
     // Sky last, on the far plane: shaded only where nothing else is.
     Eigen::Matrix4f rotation = Eigen::Matrix4f::Identity();
     rotation.topLeftCorner<3, 3>() = v.view.topLeftCorner<3, 3>();
-    const Eigen::Matrix4f invViewProjRot = (v.projection * rotation).inverse();
+    const Eigen::Matrix4f viewProjRot = v.projection * rotation;
     sky.use();
-    glUniformMatrix4fv(skyInvViewProjRot, 1, GL_FALSE, invViewProjRot.data());
+    glUniformMatrix4fv(skyViewProjRot, 1, GL_FALSE, viewProjRot.data());
     glUniform3fv(skyZenith, 1, env.sky.zenithColor.data());
     glUniform3fv(skyHorizon, 1, env.sky.horizonColor.data());
     glUniform3fv(skyNadir, 1, env.sky.nadirColor.data());
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
-    glBindVertexArray(emptyVao);
-    drawCall(GL_TRIANGLES, 3, false, 3);
+    glBindVertexArray(skyDome.vao);
+    drawCall(GL_TRIANGLES, skyDome.indexCount, true, 3);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
   }
@@ -319,9 +415,7 @@ struct Renderer::Impl {
     detail::appendSolidBoxes(debug, boxScratch);
     if (lineScratch.empty() && boxScratch.empty()) return;
 
-    const Eigen::Matrix4f viewProj = v.projection * v.view;
-    const Eigen::Matrix4f toWorld = v.view.inverse();
-    const Eigen::Vector3f eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
+    beginView(v, frame.environment);
     if (!boxScratch.empty()) {
       boxes.upload(boxScratch.data(), boxScratch.size() * sizeof(detail::ColoredSurfaceVertex));
     }
@@ -340,12 +434,9 @@ struct Renderer::Impl {
       const float alphaScale = hiddenPass ? hidden : 1.0f;
       glDepthFunc(hiddenPass ? GL_GREATER : GL_LEQUAL);
       if (!boxScratch.empty()) {
-        setSurfaceEnvironment(viewProj, eye, frame.environment);
-        setModel(Eigen::Matrix4f::Identity());
-        setGrid(frame.environment.grid, false);
-        glUniform4f(su.baseColor, 1.0f, 1.0f, 1.0f, 1.0f);
-        glUniform1f(su.alphaScale, alphaScale);
-        glBindTexture(GL_TEXTURE_2D, whiteTexture);
+        useSurface(kVertexColor);
+        glUniform4f(su->baseColor, 1.0f, 1.0f, 1.0f, 1.0f);
+        glUniform1f(su->alphaScale, alphaScale);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
         boxes.bind();
@@ -402,7 +493,8 @@ struct Renderer::Impl {
 
     const PlayerGlyph& player = frame.player;
     const PixelRect mainRect = frame.main.viewport.empty() ? full : frame.main.viewport;
-    drawScene(frame.main, mainRect, frame, player.visible && player.inMainView);
+    drawScene(frame.main, mainRect, frame, player.visible && player.inMainView,
+              settings.depthPrepass);
 
     const DirectorView& director = frame.director;
     if (director.enabled) {
@@ -417,7 +509,8 @@ struct Renderer::Impl {
       glClear(GL_COLOR_BUFFER_BIT);
       setScissor(rect);
       glClear(GL_DEPTH_BUFFER_BIT);
-      drawScene(director.view, rect, frame, player.visible && director.showPlayer);
+      // No pre-pass in the small picture: its shading is cheap, its vertices are not.
+      drawScene(director.view, rect, frame, player.visible && director.showPlayer, false);
       drawDebug(director.view, rect, frame);
       if (!director.title.empty()) {
         screenScratch.clear();
@@ -440,9 +533,9 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(Backend& backend) : backend_(backend) {
+Renderer::Renderer(Backend& backend, const RendererSettings& settings) : backend_(backend) {
   backend_.makeCurrent();
-  impl_ = std::make_unique<Impl>(backend.width(), backend.height());
+  impl_ = std::make_unique<Impl>(backend.width(), backend.height(), settings);
   if (glGetError() != GL_NO_ERROR) throw BackendError("GL error while creating the renderer");
 }
 

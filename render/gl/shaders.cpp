@@ -1,97 +1,141 @@
 // GLSL sources. Everything is deterministic: no time, no noise, no derivatives
-// outside uniform control flow.
+// in non-uniform control flow.
 #include "shaders.h"
 
 namespace gamecam::render::detail::shaders {
 
-const char* const kSurfaceVertex = R"(#version 330 core
+// Compiled with a "#version 330 core" line and #defines for the variant:
+// TEXTURE (sample uTexture at vUv), GRID (world-space grid lines), VERTEX_COLOR
+// (attribute 3 multiplies the colour), MODEL (uModel places the mesh; without it
+// positions are world space already, as the level's are), DEPTH_ONLY (positions
+// only, no colour: the level's depth pre-pass).
+const char* const kSurfaceVertex = R"(
+invariant gl_Position;  // the depth pre-pass and the shading pass must agree exactly
 layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec2 aUv;
-layout(location = 3) in vec4 aColor;
+#ifdef DEPTH_ONLY
 uniform mat4 uViewProj;
+void main() { gl_Position = uViewProj * vec4(aPosition, 1.0); }
+#else
+layout(location = 1) in vec3 aNormal;
+#ifdef TEXTURE
+layout(location = 2) in vec2 aUv;
+out vec2 vUv;
+#endif
+#ifdef VERTEX_COLOR
+layout(location = 3) in vec4 aColor;
+out vec4 vColor;
+#endif
+uniform mat4 uViewProj;
+#ifdef MODEL
 uniform mat4 uModel;  // rotation, uniform scale, translation
+#endif
 out vec3 vWorld;
 out vec3 vNormal;
-out vec2 vUv;
-out vec4 vColor;
 void main() {
-  vec4 world = uModel * vec4(aPosition, 1.0);
-  vWorld = world.xyz;
+#ifdef MODEL
+  vec3 world = (uModel * vec4(aPosition, 1.0)).xyz;
   vNormal = mat3(uModel) * aNormal;
+#else
+  vec3 world = aPosition;
+  vNormal = aNormal;
+#endif
+  vWorld = world;
+#ifdef TEXTURE
   vUv = aUv;
+#endif
+#ifdef VERTEX_COLOR
   vColor = aColor;
-  gl_Position = uViewProj * world;
+#endif
+  gl_Position = uViewProj * vec4(world, 1.0);
 }
+#endif
 )";
 
-const char* const kSurfaceFragment = R"(#version 330 core
+const char* const kSurfaceFragment = R"(
+#ifdef DEPTH_ONLY
+void main() {}
+#else
 in vec3 vWorld;
 in vec3 vNormal;
+#ifdef TEXTURE
 in vec2 vUv;
-in vec4 vColor;
-uniform vec4 uBaseColor;
 uniform sampler2D uTexture;
+#endif
+#ifdef VERTEX_COLOR
+in vec4 vColor;
+#endif
+uniform vec4 uBaseColor;
 uniform vec3 uEye;
 uniform vec3 uToSun;     // unit, towards the light
 uniform vec3 uSunColor;
 uniform vec3 uAmbient;
 uniform vec3 uFogColor;
 uniform vec2 uFog;       // start (m), 1 / (end - start) (0: no fog)
-uniform vec4 uGrid;      // 1 / minor spacing, 1 / major spacing, minor, major strength
 uniform float uAlphaScale;
 out vec4 oColor;
+#ifdef GRID
+uniform vec4 uGrid;      // 1 / minor spacing, 1 / major spacing, minor, major strength
 
-// 1 on a grid line about one pixel wide, 0 between; fades where lines crowd.
-float gridLine(vec2 coord) {
-  vec2 w = fwidth(coord);
+// 1 on a line of the grid with unit spacing in `coord` (w = its per-pixel change),
+// about one pixel wide; fades out where lines crowd closer than a few pixels.
+float gridLine(vec2 coord, vec2 w) {
   vec2 g = abs(fract(coord - 0.5) - 0.5) / max(w, vec2(1e-6));
   float line = 1.0 - min(min(g.x, g.y), 1.0);
   return line * (1.0 - smoothstep(0.2, 0.5, max(w.x, w.y)));
 }
+#endif
 
 void main() {
   vec3 n = normalize(vNormal);
   vec3 toEye = uEye - vWorld;
   n = dot(n, toEye) < 0.0 ? -n : n;  // two-sided, whatever the winding
-  vec4 base = uBaseColor * vColor * texture(uTexture, vUv);
+  vec4 base = uBaseColor;
+#ifdef TEXTURE
+  base *= texture(uTexture, vUv);
+#endif
+#ifdef VERTEX_COLOR
+  base *= vColor;
+#endif
   vec3 color = base.rgb * (uAmbient + uSunColor * max(dot(n, uToSun), 0.0));
-
+#ifdef GRID
+  // The plane across the dominant normal axis (selects, not branches: the
+  // derivative below needs every pixel of the quad).
   vec3 a = abs(n);
   float onY = step(max(a.x, a.z), a.y);
   float onX = (1.0 - onY) * step(a.z, a.x);
   vec2 p = onY * vWorld.xz + onX * vWorld.zy + (1.0 - onY - onX) * vWorld.xy;
-  float line = max(gridLine(p * uGrid.x) * uGrid.z, gridLine(p * uGrid.y) * uGrid.w);
+  vec2 w = fwidth(p);  // metres per pixel
+  float line = max(gridLine(p * uGrid.x, w * uGrid.x) * uGrid.z,
+                   gridLine(p * uGrid.y, w * uGrid.y) * uGrid.w);
   color *= 1.0 - line;
-
+#endif
   float fog = clamp((length(toEye) - uFog.x) * uFog.y, 0.0, 1.0);
   oColor = vec4(mix(color, uFogColor, fog), base.a * uAlphaScale);
 }
+#endif
 )";
 
 const char* const kSkyVertex = R"(#version 330 core
-const vec2 kCorners[3] = vec2[3](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
-out vec2 vNdc;
+layout(location = 0) in vec3 aDirection;  // a unit direction of the sky dome, world space
+uniform mat4 uViewProjRotation;           // projection * rotation part of the view
+uniform vec3 uZenith;
+uniform vec3 uHorizon;
+uniform vec3 uNadir;
+out vec3 vColor;
 void main() {
-  vNdc = kCorners[gl_VertexID];
-  gl_Position = vec4(vNdc, 1.0, 1.0);  // on the far plane: only where nothing was drawn
+  // The gradient per vertex (the dome's rings are dense near the horizon): the
+  // fragment shader only interpolates, so the sky costs next to nothing.
+  float up = clamp(aDirection.y, -1.0, 1.0);
+  vColor = up >= 0.0 ? mix(uHorizon, uZenith, sqrt(up)) : mix(uHorizon, uNadir, sqrt(-up));
+  vec4 p = uViewProjRotation * vec4(aDirection, 1.0);
+  gl_Position = vec4(p.xy, p.w, p.w);  // on the far plane: only where nothing was drawn
 }
 )";
 
 const char* const kSkyFragment = R"(#version 330 core
-in vec2 vNdc;
-uniform mat4 uInvViewProjRotation;  // inverse(projection * rotation part of view)
-uniform vec3 uZenith;
-uniform vec3 uHorizon;
-uniform vec3 uNadir;
+in vec3 vColor;
 out vec4 oColor;
-void main() {
-  vec4 far = uInvViewProjRotation * vec4(vNdc, 1.0, 1.0);
-  vec3 dir = normalize(far.xyz / far.w);
-  float up = clamp(dir.y, -1.0, 1.0);
-  vec3 c = up >= 0.0 ? mix(uHorizon, uZenith, sqrt(up)) : mix(uHorizon, uNadir, sqrt(-up));
-  oColor = vec4(c, 1.0);
-}
+void main() { oColor = vec4(vColor, 1.0); }
 )";
 
 const char* const kLineVertex = R"(#version 330 core

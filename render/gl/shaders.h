@@ -3,12 +3,15 @@
 
 namespace gamecam::render::detail::shaders {
 
-/// Lit surfaces: level meshes, the ground, the player, solid debug boxes.
-/// Attributes: 0 position, 1 normal, 2 uv, 3 colour (generic value when absent).
+/// Lit surfaces: level meshes, the ground, the player, solid debug boxes. Without
+/// a #version line: prepend "#version 330 core" and the variant's #defines
+/// (TEXTURE, GRID, VERTEX_COLOR, MODEL). Attributes: 0 position, 1 normal, 2 uv,
+/// 3 colour.
 extern const char* const kSurfaceVertex;
 extern const char* const kSurfaceFragment;
 
-/// The sky gradient: one full-screen triangle at the far plane (no attributes).
+/// The sky gradient on a dome around the eye, at the far plane. Attribute 0: the
+/// vertex's unit direction.
 extern const char* const kSkyVertex;
 extern const char* const kSkyFragment;
 

@@ -25,3 +25,11 @@ target_compile_definitions(render_tests PRIVATE GAMECAM_RENDER_PROBE="$<TARGET_F
 add_dependencies(render_tests render_probe)
 gamecam_warnings(render_tests)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+if(GAMECAM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_render bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE render_test_support gamecam_render_internal
+                                             benchmark::benchmark)
+  gamecam_warnings(bench_render)
+endif()

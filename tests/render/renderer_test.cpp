@@ -225,13 +225,63 @@ TEST(Renderer, RejectsAFrameWithNonFiniteMatrices) {
 
 TEST(Renderer, CountsTheSceneTrianglesItUploaded) {
   auto backend = createBackend("auto", 16, 16);
-  Renderer renderer(*backend);
+  Renderer renderer(*backend, RendererSettings{true, false});
   const SceneData scene = testing::benchmarkScene(20000);
   renderer.upload(scene);
   EXPECT_EQ(renderer.sceneTriangles(), scene.triangleCount());
   Image image;
   renderer.render(testing::benchmarkFrame(scene, 16, 16), image);
-  EXPECT_EQ(renderer.stats().drawCalls, 3u /*materials*/ + 2 /*player*/ + 1 /*ground*/ + 1 /*sky*/);
+  // Without culling: depth pre-pass and shading pass per material, capsule and
+  // marker, ground, sky.
+  EXPECT_EQ(renderer.stats().drawCalls, 3u + 3u + 2u + 1u + 1u);
+  EXPECT_GT(renderer.stats().triangles, 2 * scene.triangleCount());
+}
+
+TEST(Renderer, SkipsLevelChunksOutsideTheViewWithoutChangingAPixel) {
+  const int w = 320, h = 180;
+  const SceneData scene = testing::benchmarkScene(60000);
+  const Frame frame = testing::benchmarkFrame(scene, w, h);
+  auto backend = createBackend("auto", w, h);
+  Image culled, all;
+  std::size_t culledTriangles = 0, allTriangles = 0;
+  {
+    Renderer renderer(*backend, RendererSettings{true, true});
+    renderer.upload(scene);
+    renderer.render(frame, culled);
+    culledTriangles = renderer.stats().triangles;
+  }
+  {
+    Renderer renderer(*backend, RendererSettings{true, false});
+    renderer.upload(scene);
+    renderer.render(frame, all);
+    allTriangles = renderer.stats().triangles;
+  }
+  writePng(testing::outputPath("benchmark_scene_320x180.png"), culled);
+  EXPECT_LT(culledTriangles, allTriangles * 6 / 10);
+  EXPECT_GT(culledTriangles, allTriangles / 10);
+  EXPECT_EQ(differingPixels(culled, all), 0u);
+}
+
+TEST(Renderer, DrawsTheSamePixelsWithAndWithoutTheDepthPrepass) {
+  const int w = 640, h = 360;
+  const SceneData rich = testing::richScene(), busy = testing::benchmarkScene(30000);
+  const std::pair<const SceneData*, Frame> cases[] = {{&rich, testing::richFrame(w, h)},
+                                                      {&busy, testing::benchmarkFrame(busy, w, h)}};
+  auto backend = createBackend("auto", w, h);
+  for (const auto& [scene, frame] : cases) {
+    Image with, without;
+    {
+      Renderer renderer(*backend);
+      renderer.upload(*scene);
+      renderer.render(frame, with);
+    }
+    {
+      Renderer renderer(*backend, RendererSettings{false});
+      renderer.upload(*scene);
+      renderer.render(frame, without);
+    }
+    EXPECT_EQ(differingPixels(with, without), 0u) << scene->triangleCount() << " triangles";
+  }
 }
 
 }  // namespace

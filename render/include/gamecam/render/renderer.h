@@ -27,6 +27,18 @@ struct RenderStats {
   std::size_t debugSegments = 0;  ///< debug line segments
 };
 
+/// How the renderer works (not what it draws: that is the Frame).
+struct RendererSettings {
+  /// Lay down the level's depth first, so every visible level pixel is shaded
+  /// once and hidden ground, player and sky pixels are skipped early. Costs a
+  /// second vertex pass of the level; the pixels are the same either way.
+  bool depthPrepass = true;
+  /// Skip the level's chunks (about 512 triangles each, grouped on a horizontal
+  /// grid at upload) whose bounds lie outside a view's frustum. The pixels are the
+  /// same either way.
+  bool frustumCulling = true;
+};
+
 /// Draws Frames into `backend`'s framebuffer. Deterministic: the same SceneData
 /// and Frame give bit-identical pixels on every run, process and backend (with
 /// Mesa's llvmpipe): no time-based effects, every pixel written every frame.
@@ -36,7 +48,7 @@ struct RenderStats {
 class Renderer {
  public:
   /// Compiles the shaders in `backend`'s context. Throws BackendError if they fail.
-  explicit Renderer(Backend& backend);
+  explicit Renderer(Backend& backend, const RendererSettings& settings = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
