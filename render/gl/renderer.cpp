@@ -10,8 +10,8 @@
 
 #include <gamecam/render/renderer.h>
 
-#include "capsule_mesh.h"
 #include "debug_geometry.h"
+#include "generated_meshes.h"
 #include "gl_loader.h"
 #include "gpu_scene.h"
 #include "hud_text.h"
@@ -67,15 +67,6 @@ struct StaticMesh {
     indexCount = 0;
   }
 };
-
-detail::TriangleMesh unitGroundQuad() {
-  detail::TriangleMesh m;
-  for (float z : {-1.0f, 1.0f}) {
-    for (float x : {-1.0f, 1.0f}) m.vertices.push_back({{x, 0.0f, z}, {0, 1, 0}, {0, 0}});
-  }
-  m.indices = {0, 2, 3, 0, 3, 1};
-  return m;
-}
 
 void requireFinite(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("Frame: ") + what + " is not finite");
@@ -134,7 +125,7 @@ struct Renderer::Impl {
   GLint screenSize = -1;
 
   detail::GpuScene scene;
-  StaticMesh capsule, marker, ground, skyDome;
+  StaticMesh capsule, marker, ground, skyDome, fullSkyDome;
   float capsuleRadius = -1.0f, capsuleHeight = -1.0f;
   StreamBuffer lines, boxes, overlay;
 
@@ -170,8 +161,9 @@ struct Renderer::Impl {
     screenSize = screen.uniform("uScreenSize");
     glUseProgram(0);
 
-    ground.upload(unitGroundQuad());
-    skyDome.upload(detail::skyDomeMesh());
+    ground.upload(detail::groundDiscMesh());
+    skyDome.upload(detail::skyDomeMesh(-3.0f));  // the ground covers what is below
+    fullSkyDome.upload(detail::skyDomeMesh(-90.0f));
     const GLsizei lineStride = sizeof(detail::LineVertex);
     lines.attribute(0, 3, lineStride, offsetof(detail::LineVertex, position));
     lines.attribute(3, 4, lineStride, offsetof(detail::LineVertex, color));
@@ -191,6 +183,7 @@ struct Renderer::Impl {
     marker.release();
     ground.release();
     skyDome.release();
+    fullSkyDome.release();
   }
 
   /// Top-left-origin pixel rectangle -> GL viewport / scissor (bottom-left origin).
@@ -400,8 +393,12 @@ struct Renderer::Impl {
     glUniform3fv(skyNadir, 1, env.sky.nadirColor.data());
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
-    glBindVertexArray(skyDome.vao);
-    drawCall(GL_TRIANGLES, skyDome.indexCount, true, 3);
+    // With the ground on, the sky below -3 degrees is hidden: leave it out, so the
+    // sky costs nothing where the ground is (uncovered pixels keep the clear colour,
+    // the horizon colour, which is what the fog gives there too).
+    const StaticMesh& dome = env.ground.enabled ? skyDome : fullSkyDome;
+    glBindVertexArray(dome.vao);
+    drawCall(GL_TRIANGLES, dome.indexCount, true, 3);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
   }

@@ -9,11 +9,17 @@ namespace gamecam::render::detail::shaders {
 // (attribute 3 multiplies the colour), MODEL (uModel places the mesh; without it
 // positions are world space already, as the level's are), DEPTH_ONLY (positions
 // only, no colour: the level's depth pre-pass).
+//
+// Lighting (Lambert + ambient, two-sided) and fog are computed per vertex, so
+// the fragment shader, which llvmpipe runs for every covered pixel, stays about
+// as cheap as a bare lit shader: level triangles are small, the ground is a
+// ring mesh dense near the eye, and a directional light has no highlight that
+// per-pixel lighting would place better.
 const char* const kSurfaceVertex = R"(
 invariant gl_Position;  // the depth pre-pass and the shading pass must agree exactly
 layout(location = 0) in vec3 aPosition;
-#ifdef DEPTH_ONLY
 uniform mat4 uViewProj;
+#ifdef DEPTH_ONLY
 void main() { gl_Position = uViewProj * vec4(aPosition, 1.0); }
 #else
 layout(location = 1) in vec3 aNormal;
@@ -25,21 +31,35 @@ out vec2 vUv;
 layout(location = 3) in vec4 aColor;
 out vec4 vColor;
 #endif
-uniform mat4 uViewProj;
 #ifdef MODEL
 uniform mat4 uModel;  // rotation, uniform scale, translation
 #endif
-out vec3 vWorld;
-out vec3 vNormal;
+#ifdef GRID
+out vec2 vGrid;  // metres along the plane across the dominant normal axis
+#endif
+uniform vec3 uEye;
+uniform vec3 uToSun;     // unit, towards the light
+uniform vec3 uSunColor;
+uniform vec3 uAmbient;
+uniform vec2 uFog;       // start (m), 1 / (end - start) (0: no fog)
+out vec3 vLight;         // ambient + sun at this vertex
+out float vFog;          // 0 clear .. 1 fully fogged
 void main() {
 #ifdef MODEL
   vec3 world = (uModel * vec4(aPosition, 1.0)).xyz;
-  vNormal = mat3(uModel) * aNormal;
+  vec3 n = normalize(mat3(uModel) * aNormal);
 #else
   vec3 world = aPosition;
-  vNormal = aNormal;
+  vec3 n = normalize(aNormal);
 #endif
-  vWorld = world;
+  vec3 toEye = uEye - world;
+  n = dot(n, toEye) < 0.0 ? -n : n;  // two-sided, whatever the winding
+  vLight = uAmbient + uSunColor * max(dot(n, uToSun), 0.0);
+  vFog = clamp((length(toEye) - uFog.x) * uFog.y, 0.0, 1.0);
+#ifdef GRID
+  vec3 a = abs(n);
+  vGrid = (a.y >= a.x && a.y >= a.z) ? world.xz : (a.x >= a.z ? world.zy : world.xy);
+#endif
 #ifdef TEXTURE
   vUv = aUv;
 #endif
@@ -55,8 +75,8 @@ const char* const kSurfaceFragment = R"(
 #ifdef DEPTH_ONLY
 void main() {}
 #else
-in vec3 vWorld;
-in vec3 vNormal;
+in vec3 vLight;
+in float vFog;
 #ifdef TEXTURE
 in vec2 vUv;
 uniform sampler2D uTexture;
@@ -65,30 +85,24 @@ uniform sampler2D uTexture;
 in vec4 vColor;
 #endif
 uniform vec4 uBaseColor;
-uniform vec3 uEye;
-uniform vec3 uToSun;     // unit, towards the light
-uniform vec3 uSunColor;
-uniform vec3 uAmbient;
 uniform vec3 uFogColor;
-uniform vec2 uFog;       // start (m), 1 / (end - start) (0: no fog)
 uniform float uAlphaScale;
 out vec4 oColor;
 #ifdef GRID
-uniform vec4 uGrid;      // 1 / minor spacing, 1 / major spacing, minor, major strength
+in vec2 vGrid;
+uniform vec4 uGrid;  // 1 / minor spacing, 1 / major spacing, minor, major strength
 
-// 1 on a line of the grid with unit spacing in `coord` (w = its per-pixel change),
-// about one pixel wide; fades out where lines crowd closer than a few pixels.
+// 1 on a line of the grid with unit spacing in `coord` (w = its change per
+// pixel), about one pixel wide; fades out where lines crowd closer than a few
+// pixels, so distant grids do not alias.
 float gridLine(vec2 coord, vec2 w) {
   vec2 g = abs(fract(coord - 0.5) - 0.5) / max(w, vec2(1e-6));
   float line = 1.0 - min(min(g.x, g.y), 1.0);
-  return line * (1.0 - smoothstep(0.2, 0.5, max(w.x, w.y)));
+  return line * clamp(2.0 - 4.0 * max(w.x, w.y), 0.0, 1.0);
 }
 #endif
 
 void main() {
-  vec3 n = normalize(vNormal);
-  vec3 toEye = uEye - vWorld;
-  n = dot(n, toEye) < 0.0 ? -n : n;  // two-sided, whatever the winding
   vec4 base = uBaseColor;
 #ifdef TEXTURE
   base *= texture(uTexture, vUv);
@@ -96,21 +110,13 @@ void main() {
 #ifdef VERTEX_COLOR
   base *= vColor;
 #endif
-  vec3 color = base.rgb * (uAmbient + uSunColor * max(dot(n, uToSun), 0.0));
+  vec3 color = base.rgb * vLight;
 #ifdef GRID
-  // The plane across the dominant normal axis (selects, not branches: the
-  // derivative below needs every pixel of the quad).
-  vec3 a = abs(n);
-  float onY = step(max(a.x, a.z), a.y);
-  float onX = (1.0 - onY) * step(a.z, a.x);
-  vec2 p = onY * vWorld.xz + onX * vWorld.zy + (1.0 - onY - onX) * vWorld.xy;
-  vec2 w = fwidth(p);  // metres per pixel
-  float line = max(gridLine(p * uGrid.x, w * uGrid.x) * uGrid.z,
-                   gridLine(p * uGrid.y, w * uGrid.y) * uGrid.w);
-  color *= 1.0 - line;
+  vec2 w = fwidth(vGrid);  // metres per pixel
+  color *= 1.0 - max(gridLine(vGrid * uGrid.x, w * uGrid.x) * uGrid.z,
+                     gridLine(vGrid * uGrid.y, w * uGrid.y) * uGrid.w);
 #endif
-  float fog = clamp((length(toEye) - uFog.x) * uFog.y, 0.0, 1.0);
-  oColor = vec4(mix(color, uFogColor, fog), base.a * uAlphaScale);
+  oColor = vec4(mix(color, uFogColor, vFog), base.a * uAlphaScale);
 }
 #endif
 )";

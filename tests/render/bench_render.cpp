@@ -3,7 +3,10 @@
 // read-back floor, at 640x360, 1280x720 and 1920x1080, all in one process and
 // run, each including glReadPixels of the whole frame.
 //
-//   bench_render [--backend=auto|egl|osmesa] [--no-malloc-tuning] [benchmark flags]
+//   bench_render [--backend=auto|egl|osmesa] [--no-malloc-tuning] [--prepass]
+//                [--no-culling] [--without=grid,ground,fog,player,texture]
+//                [benchmark flags]
+// The switches show what each renderer feature costs.
 //
 // The scene is benchScene() below: change that one line to measure a real level.
 #include <chrono>
@@ -35,6 +38,9 @@ const SceneData& benchScene() {
 }
 
 std::string g_backend = "auto";
+RendererSettings g_settings;
+/// Scene features switched off with --without=grid,ground,fog,player,texture,sky.
+std::string g_without;
 
 constexpr const char* kBareVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
@@ -69,10 +75,17 @@ struct Rig {
   Image image;
 
   Rig(int w, int h) : backend(createBackend(g_backend, w, h)) {
-    renderer = std::make_unique<Renderer>(*backend);
-    const SceneData& scene = benchScene();
+    renderer = std::make_unique<Renderer>(*backend, g_settings);
+    SceneData scene = benchScene();
+    if (g_without.find("texture") != std::string::npos) {
+      for (Material& m : scene.materials) m.textureIndex = -1;
+    }
     renderer->upload(scene);
     frame = testing::benchmarkFrame(scene, w, h);
+    if (g_without.find("grid") != std::string::npos) frame.environment.grid.enabled = false;
+    if (g_without.find("ground") != std::string::npos) frame.environment.ground.enabled = false;
+    if (g_without.find("fog") != std::string::npos) frame.environment.fog.end = 0.0f;
+    if (g_without.find("player") != std::string::npos) frame.player.visible = false;
     overlayFrame = frame;
     const Frame rich = testing::richFrame(w, h);
     overlayFrame.hud = rich.hud;
@@ -198,7 +211,10 @@ void measure(benchmark::State& state, const char* kind, F frameFn) {
   state.counters["cpu_ms"] = cpuMs;
   state.counters["triangles"] = static_cast<double>(benchScene().triangleCount());
   state.SetLabel(r.backend->name());
-  g_fps[kind][h] = {frames / seconds, cpuMs};
+  // Best of the repetitions: the run least disturbed by other processes.
+  Figures& best = g_fps[kind][h];
+  best.fps = std::max(best.fps, frames / seconds);
+  best.cpuMs = best.cpuMs > 0.0 ? std::min(best.cpuMs, cpuMs) : cpuMs;
 }
 
 void BM_Floor(benchmark::State& s) {
@@ -214,20 +230,34 @@ void BM_SceneWithOverlay(benchmark::State& s) {
   measure(s, "overlay", [](Rig& r) { r.renderer->render(r.overlayFrame, r.image); });
 }
 
-void sizes(benchmark::internal::Benchmark* b) {
-  for (const auto& [w, h] : kSizes) b->Args({w, h});
-  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+/// Registers every kind for one size after the other, so the four figures of a
+/// table row are measured close together in time.
+void registerBenchmarks() {
+  for (const auto& [w, h] : kSizes) {
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    const std::pair<const char*, void (*)(benchmark::State&)> kinds[] = {
+        {"floor", BM_Floor},
+        {"bare_draw", BM_BareDraw},
+        {"scene", BM_Scene},
+        {"scene_overlay", BM_SceneWithOverlay}};
+    for (const auto& [name, fn] : kinds) {
+      benchmark::RegisterBenchmark((std::string(name) + "/" + size).c_str(), fn)
+          ->Args({w, h})
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->MinTime(1.0)
+          ->Repetitions(3)
+          ->ReportAggregatesOnly(false);
+    }
+  }
 }
 
-// Interleaved per resolution so every row of the table shares the same moment.
-BENCHMARK(BM_Floor)->Apply(sizes);
-BENCHMARK(BM_BareDraw)->Apply(sizes);
-BENCHMARK(BM_Scene)->Apply(sizes);
-BENCHMARK(BM_SceneWithOverlay)->Apply(sizes);
-
 void printSummary() {
-  std::printf("\n%zu triangles, backend %s; fps (process CPU ms per frame)\n",
-              benchScene().triangleCount(), g_backend.c_str());
+  std::printf("\n%zu triangles, backend %s%s%s%s; fps (process CPU ms per frame)\n",
+              benchScene().triangleCount(), g_backend.c_str(),
+              g_settings.depthPrepass ? ", depth pre-pass" : "",
+              g_settings.frustumCulling ? "" : ", no culling",
+              g_without.empty() ? "" : (", without " + g_without).c_str());
   std::printf("%-10s %18s %18s %18s %18s %12s %12s\n", "size", "floor", "bare draw", "scene",
               "scene+overlay", "scene/bare", "+ovl/bare");
   for (const auto& [w, h] : kSizes) {
@@ -257,7 +287,9 @@ void printSummary() {
                 cell(bare).c_str(), cell(scene).c_str(), cell(ovl).c_str(),
                 ratio(scene, bare).c_str(), ratio(ovl, bare).c_str());
   }
-  std::printf("ratios: cpu-based/wall-based throughput relative to the bare draw\n");
+  std::printf(
+      "best of the repetitions; ratios: throughput relative to the bare draw, from\n"
+      "CPU cost / from wall-clock fps\n");
 }
 
 }  // namespace
@@ -266,9 +298,18 @@ void printSummary() {
 int main(int argc, char** argv) {
   bool tune = true;
   std::vector<char*> rest;
+  // Repetitions of all rows interleaved at random, so a burst of load elsewhere
+  // does not land on one row only (override with the flag itself).
+  static char interleave[] = "--benchmark_enable_random_interleaving=true";
   for (int i = 0; i < argc; ++i) {
     if (std::strncmp(argv[i], "--backend=", 10) == 0) {
       gamecam::render::g_backend = argv[i] + 10;
+    } else if (std::strcmp(argv[i], "--prepass") == 0) {
+      gamecam::render::g_settings.depthPrepass = true;
+    } else if (std::strcmp(argv[i], "--no-culling") == 0) {
+      gamecam::render::g_settings.frustumCulling = false;
+    } else if (std::strncmp(argv[i], "--without=", 10) == 0) {
+      gamecam::render::g_without = argv[i] + 10;
     } else if (std::strcmp(argv[i], "--no-malloc-tuning") == 0) {
       tune = false;
     } else {
@@ -276,7 +317,9 @@ int main(int argc, char** argv) {
     }
   }
   if (tune) gamecam::render::tuneMallocForLlvmpipe();
+  rest.insert(rest.begin() + 1, interleave);
   int n = static_cast<int>(rest.size());
+  gamecam::render::registerBenchmarks();
   benchmark::Initialize(&n, rest.data());
   if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 2;
   benchmark::RunSpecifiedBenchmarks();

@@ -225,7 +225,7 @@ TEST(Renderer, RejectsAFrameWithNonFiniteMatrices) {
 
 TEST(Renderer, CountsTheSceneTrianglesItUploaded) {
   auto backend = createBackend("auto", 16, 16);
-  Renderer renderer(*backend, RendererSettings{true, false});
+  Renderer renderer(*backend, RendererSettings{true, false});  // pre-pass, no culling
   const SceneData scene = testing::benchmarkScene(20000);
   renderer.upload(scene);
   EXPECT_EQ(renderer.sceneTriangles(), scene.triangleCount());
@@ -245,13 +245,13 @@ TEST(Renderer, SkipsLevelChunksOutsideTheViewWithoutChangingAPixel) {
   Image culled, all;
   std::size_t culledTriangles = 0, allTriangles = 0;
   {
-    Renderer renderer(*backend, RendererSettings{true, true});
+    Renderer renderer(*backend, RendererSettings{false, true});
     renderer.upload(scene);
     renderer.render(frame, culled);
     culledTriangles = renderer.stats().triangles;
   }
   {
-    Renderer renderer(*backend, RendererSettings{true, false});
+    Renderer renderer(*backend, RendererSettings{false, false});
     renderer.upload(scene);
     renderer.render(frame, all);
     allTriangles = renderer.stats().triangles;
@@ -259,6 +259,7 @@ TEST(Renderer, SkipsLevelChunksOutsideTheViewWithoutChangingAPixel) {
   writePng(testing::outputPath("benchmark_scene_320x180.png"), culled);
   EXPECT_LT(culledTriangles, allTriangles * 6 / 10);
   EXPECT_GT(culledTriangles, allTriangles / 10);
+  EXPECT_GT(allTriangles, scene.triangleCount());
   EXPECT_EQ(differingPixels(culled, all), 0u);
 }
 
@@ -271,7 +272,7 @@ TEST(Renderer, DrawsTheSamePixelsWithAndWithoutTheDepthPrepass) {
   for (const auto& [scene, frame] : cases) {
     Image with, without;
     {
-      Renderer renderer(*backend);
+      Renderer renderer(*backend, RendererSettings{true});
       renderer.upload(*scene);
       renderer.render(frame, with);
     }

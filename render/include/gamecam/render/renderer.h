@@ -30,9 +30,10 @@ struct RenderStats {
 /// How the renderer works (not what it draws: that is the Frame).
 struct RendererSettings {
   /// Lay down the level's depth first, so every visible level pixel is shaded
-  /// once and hidden ground, player and sky pixels are skipped early. Costs a
-  /// second vertex pass of the level; the pixels are the same either way.
-  bool depthPrepass = true;
+  /// once. Costs a second vertex and rasterisation pass of the level, which with
+  /// this renderer's cheap fragment shading llvmpipe does not win back (measured
+  /// by bench_render --prepass); the pixels are the same either way.
+  bool depthPrepass = false;
   /// Skip the level's chunks (about 512 triangles each, grouped on a horizontal
   /// grid at upload) whose bounds lie outside a view's frustum. The pixels are the
   /// same either way.

@@ -1,5 +1,5 @@
 // Generated meshes: the player glyph's capsule and facing marker, the sky dome
-// (private).
+// and the ground (private).
 #pragma once
 
 #include "vertex_formats.h"
@@ -14,8 +14,15 @@ TriangleMesh capsuleMesh(float radius, float height, int segments = 24, int ring
 /// (the top hemisphere's centre) and a flat arrow on the ground ahead.
 TriangleMesh facingMarkerMesh(float radius, float height, int segments = 16);
 
-/// A closed unit sphere of directions for the sky: `segments` around, rings at
-/// elevations that are dense near the horizon (where the gradient bends most).
-TriangleMesh skyDomeMesh(int segments = 32);
+/// Unit directions for the sky dome: `segments` around, rings at elevations that
+/// are dense near the horizon (where the gradient bends most), from
+/// `fromElevationDeg` to the zenith; the rest of the sphere is left out (below
+/// the horizon the ground covers it).
+TriangleMesh skyDomeMesh(float fromElevationDeg, int segments = 32);
+
+/// A horizontal disc of radius 1 around the origin, in rings that are dense at
+/// the centre (per-vertex fog and lighting stay right across it when scaled to
+/// hundreds of metres around the eye). Normal +Y.
+TriangleMesh groundDiscMesh(int segments = 32);
 
 }  // namespace gamecam::render::detail

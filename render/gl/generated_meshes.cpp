@@ -1,8 +1,10 @@
-// Mesh generation: the player glyph's capsule and facing marker, the sky dome.
-#include "capsule_mesh.h"
+// Mesh generation: the player glyph's capsule and facing marker, the sky dome,
+// the ground disc.
+#include "generated_meshes.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace gamecam::render::detail {
 namespace {
@@ -86,13 +88,20 @@ TriangleMesh facingMarkerMesh(float radius, float height, int segments) {
   return m;
 }
 
-TriangleMesh skyDomeMesh(int segments) {
+TriangleMesh skyDomeMesh(float fromElevationDeg, int segments) {
   TriangleMesh m;
-  const float elevationsDeg[] = {-90, -45, -20, -8, -3, 0, 1, 3, 6, 10, 16, 24, 34, 46, 60, 75, 90};
-  const int rings = static_cast<int>(sizeof elevationsDeg / sizeof elevationsDeg[0]);
+  const float all[] = {-90, -45, -20, -8, -3, 0, 1, 3, 6, 10, 16, 24, 34, 46, 60, 75, 90};
+  std::vector<float> elevationsDeg;
+  for (float e : all) {
+    if (e > fromElevationDeg) {
+      if (elevationsDeg.empty()) elevationsDeg.push_back(fromElevationDeg);
+      elevationsDeg.push_back(e);
+    }
+  }
+  const int rings = static_cast<int>(elevationsDeg.size());
   const int columns = segments + 1;
   for (int r = 0; r < rings; ++r) {
-    const float e = elevationsDeg[r] * kPi / 180.0f;
+    const float e = elevationsDeg[static_cast<std::size_t>(r)] * kPi / 180.0f;
     for (int c = 0; c < columns; ++c) {
       const float a = 2.0f * kPi * static_cast<float>(c) / static_cast<float>(segments);
       const float x = std::cos(e) * std::cos(a), y = std::sin(e), z = std::cos(e) * std::sin(a);
@@ -104,6 +113,30 @@ TriangleMesh skyDomeMesh(int segments) {
       const auto a = static_cast<std::uint32_t>(r * columns + c);
       const auto b = a + static_cast<std::uint32_t>(columns);
       addQuad(m, a, b, b + 1, a + 1);
+    }
+  }
+  return m;
+}
+
+TriangleMesh groundDiscMesh(int segments) {
+  TriangleMesh m;
+  const float radii[] = {0.002f, 0.005f, 0.01f, 0.02f, 0.04f, 0.08f, 0.16f, 0.3f, 0.55f, 1.0f};
+  addVertex(m, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);  // the centre
+  for (float r : radii) {
+    for (int c = 0; c < segments; ++c) {
+      const float a = 2.0f * kPi * static_cast<float>(c) / static_cast<float>(segments);
+      addVertex(m, r * std::cos(a), 0.0f, r * std::sin(a), 0.0f, 1.0f, 0.0f);
+    }
+  }
+  const auto seg = static_cast<std::uint32_t>(segments);
+  for (std::uint32_t c = 0; c < seg; ++c) {
+    m.indices.insert(m.indices.end(), {0, 1 + (c + 1) % seg, 1 + c});
+  }
+  const auto rings = static_cast<std::uint32_t>(sizeof radii / sizeof radii[0]);
+  for (std::uint32_t r = 0; r + 1 < rings; ++r) {
+    for (std::uint32_t c = 0; c < seg; ++c) {
+      const std::uint32_t a = 1 + r * seg + c, b = 1 + r * seg + (c + 1) % seg;
+      addQuad(m, a, b, b + seg, a + seg);
     }
   }
   return m;
