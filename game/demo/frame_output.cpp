@@ -90,7 +90,9 @@ render::Frame FrameOutput::compose(const FrameState& s) const {
   f.player.inMainView = cam.mode() != CamMode::FirstPerson;
   if (!options_.overlay) return f;
 
-  // HUD: time, mode, avoidance, TPC angle and distance, the occluded flag.
+  // HUD: time, mode, avoidance, TPC angle and distance, the occluded flag; small enough
+  // to leave the picture readable (font scale 1 at 360p, 2 at 720p, 3 at 1080p).
+  f.hud.scale = std::max(1, options_.height / 320);
   char line[128];
   const Eigen::Vector4f white(1, 1, 1, 1), dim(0.75f, 0.8f, 0.85f, 1);
   std::snprintf(line, sizeof(line), "t %6.2f s   %s", s.time, modeLabel(cam.mode()));
@@ -116,8 +118,11 @@ render::Frame FrameOutput::compose(const FrameState& s) const {
   d.title = "director";
   const render::PixelRect vp = render::directorViewport(d, options_.width, options_.height);
   const Eigen::Vector3f camPos = cam.pose().position;
-  const Eigen::Vector3f mid = 0.5f * (camPos + s.focus);
-  const float span = std::max(6.0f, (camPos - s.focus).norm());
+  // frame the player and the camera, but not farther than 20 m: an isometric camera
+  // 60 m away leaves the frame rather than shrinking the player to a dot
+  const float span = std::clamp((camPos - s.focus).norm(), 6.0f, 20.0f);
+  const Eigen::Vector3f toCam = camPos - s.focus;
+  const Eigen::Vector3f mid = s.focus + 0.5f * toCam * (span / std::max(span, toCam.norm()));
   const Eigen::Vector3f back = -headingForward(cam.pose().yawDeg);
   const Eigen::Vector3f side(-back.z(), 0.0f, back.x());
   const Eigen::Vector3f eye =
