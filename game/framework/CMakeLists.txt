@@ -17,8 +17,10 @@ add_library(gamecam_framework STATIC
   src/simulated_pad.cpp
   src/yaml_tree.cpp
 )
+# ../level/include: only for the header-only, dependency-free <gamecam/game/up_axis.h>, the one
+# UpAxis definition scripts and the level loader share (no link to gamecam_level).
 target_include_directories(gamecam_framework
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/../level/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # yaml-cpp stays private: no public header includes it.
 target_link_libraries(gamecam_framework PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

@@ -30,7 +30,8 @@ if(GAMECAM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   get_target_property(_fw_dir gamecam_framework SOURCE_DIR)
   list(TRANSFORM _fw_sources PREPEND "${_fw_dir}/")
   add_executable(fuzz_script fuzz_script.cpp ${_fw_sources})
-  target_include_directories(fuzz_script PRIVATE ${_fw_dir}/include ${_fw_dir}/src)
+  target_include_directories(fuzz_script PRIVATE ${_fw_dir}/include ${_fw_dir}/../level/include
+                                                 ${_fw_dir}/src)
   target_link_libraries(fuzz_script PRIVATE Eigen3::Eigen yaml-cpp)
   if(GAMECAM_SANITIZE)
     set(_fuzz_flags -fsanitize=fuzzer)  # on top of the root's address,undefined flags

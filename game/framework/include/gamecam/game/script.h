@@ -46,6 +46,7 @@
 #include <gamecam/game/camera_mode.h>
 #include <gamecam/game/gamepad_state.h>
 #include <gamecam/game/script_error.h>
+#include <gamecam/game/up_axis.h>  // UpAxis, shared with the level loader (game/level)
 
 namespace gamecam::game {
 
@@ -54,9 +55,6 @@ inline constexpr std::size_t kMaxScriptBytes = 1024 * 1024;
 /// Deepest nesting of lists and maps accepted (the schema itself needs 4: top level, timeline,
 /// event, stick).
 inline constexpr int kMaxScriptNesting = 32;
-
-/// The up axis of a level file.
-enum class UpAxis { Y, Z };
 
 /// Where and how the player starts.
 struct PlayerStart {
