@@ -1,0 +1,23 @@
+# scripts/report (issue 6): runs it on two situations x two strategies into the build folder
+# and checks its outputs (the Markdown table's rows and figures against the runs' own
+# summary.json, the HTML page's plots), and that it exits 2 with a message when gamecam is
+# missing, a strategy is unknown or a run fails. Needs Debian's /usr/bin/python3 with
+# python3-matplotlib (scripts/install-deps).
+if(NOT TARGET gamecam)
+  message(STATUS "tests/report: no gamecam target (the demo is not built): report tests skipped")
+  return()
+endif()
+find_program(GAMECAM_REPORT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT GAMECAM_REPORT_PYTHON)
+  message(STATUS "tests/report: /usr/bin/python3 not found: report tests skipped")
+  return()
+endif()
+
+set(check ${GAMECAM_REPORT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py
+    --report ${PROJECT_SOURCE_DIR}/scripts/report --gamecam $<TARGET_FILE:gamecam>
+    --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR})
+foreach(test WritesTheTableAndPlotsForTwoSituationsAndTwoStrategies
+             ExitsTwoWhenGamecamIsMissing ExitsTwoForAnUnknownStrategy ExitsTwoWhenARunFails)
+  add_test(NAME report.${test} COMMAND ${check} ${test})
+  set_tests_properties(report.${test} PROPERTIES LABELS report TIMEOUT 300)
+endforeach()
