@@ -2,7 +2,6 @@
 // device platform on a software device (EGL_MESA_device_software), a configless
 // OpenGL 3.3 core context with no surface; drawing goes to the Backend's FBO.
 #include <cstring>
-#include <map>
 #include <string>
 
 #include <EGL/egl.h>
@@ -70,13 +69,6 @@ bool hasExtension(const char* list, const char* name) {
   return false;
 }
 
-/// eglTerminate() destroys every context of a display, and displays are shared
-/// per platform: count the users so one backend's shutdown spares the others.
-std::map<EGLDisplay, int>& displayUsers() {
-  static std::map<EGLDisplay, int> users;
-  return users;
-}
-
 GlProc eglLoader(const char* name) { return eglGetProcAddress(name); }
 
 EGLDisplay openSurfaceless() {
@@ -121,8 +113,12 @@ class EglBackend final : public Backend {
       : Backend(width, height), platform_(platform) {
     display_ = platform == EglPlatform::Surfaceless ? openSurfaceless() : openSoftwareDevice();
     EGLint major = 0, minor = 0;
+    // Displays are shared per platform and never terminated: eglTerminate() would
+    // destroy other backends' contexts on the same display and make Mesa
+    // dlclose() its driver, whose leftovers LeakSanitizer then cannot name (and
+    // tests/lsan.supp cannot suppress). eglInitialize() on an initialised display
+    // is a no-op, so each backend may call it.
     if (!eglInitialize(display_, &major, &minor)) fail("eglInitialize failed");
-    ++displayUsers()[display_];
     try {
       start();
     } catch (...) {
@@ -149,13 +145,7 @@ class EglBackend final : public Backend {
       eglDestroyContext(display_, context_);
       context_ = EGL_NO_CONTEXT;
     }
-    if (display_ != EGL_NO_DISPLAY) {
-      if (--displayUsers()[display_] == 0) {
-        displayUsers().erase(display_);
-        eglTerminate(display_);
-      }
-      display_ = EGL_NO_DISPLAY;
-    }
+    display_ = EGL_NO_DISPLAY;
   }
 
  private:

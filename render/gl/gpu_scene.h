@@ -51,6 +51,12 @@ class GpuScene {
   /// Validates and uploads; replaces what was there.
   void upload(const SceneData& scene);
   void clear();
+  /// Forgets everything without GL calls (the context is gone with the objects).
+  void abandon() {
+    batches_.clear();
+    textures_.clear();
+    triangles_ = 0;
+  }
 
   const std::vector<MaterialBatch>& batches() const { return batches_; }
   /// GL texture names, by SceneData texture index.

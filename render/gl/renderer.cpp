@@ -59,6 +59,8 @@ struct StaticMesh {
     indexCount = static_cast<GLsizei>(m.indices.size());
   }
 
+  void abandon() { vao = vbo = ibo = 0; }
+
   void release() {
     if (vao) glDeleteVertexArrays(1, &vao);
     if (vbo) glDeleteBuffers(1, &vbo);
@@ -184,6 +186,22 @@ struct Renderer::Impl {
     ground.release();
     skyDome.release();
     fullSkyDome.release();
+  }
+
+  /// After the backend shut down its context took every GL object along: forget
+  /// them, so destruction makes no GL call (another context may be current).
+  void abandonGl() {
+    for (auto& s : surfaces) {
+      if (s) s->program.abandon();
+    }
+    sky.abandon();
+    line.abandon();
+    screen.abandon();
+    scene.abandon();
+    for (StaticMesh* m : {&capsule, &marker, &ground, &skyDome, &fullSkyDome}) m->abandon();
+    lines.abandon();
+    boxes.abandon();
+    overlay.abandon();
   }
 
   /// Top-left-origin pixel rectangle -> GL viewport / scissor (bottom-left origin).
@@ -540,9 +558,7 @@ Renderer::~Renderer() {
   try {
     backend_.makeCurrent();
   } catch (const BackendError&) {
-    // The backend is gone already and its context took every GL object along.
-    impl_.release();
-    return;
+    impl_->abandonGl();  // the backend was shut down first
   }
   impl_.reset();
 }

@@ -23,6 +23,8 @@ class ShaderProgram {
 
   void use() const { glUseProgram(id_); }
   GLuint id() const { return id_; }
+  /// Forgets the program without deleting it (its context is gone already).
+  void abandon() { id_ = 0; }
   /// The uniform's location, -1 when the linker removed it.
   GLint uniform(const char* name) const { return glGetUniformLocation(id_, name); }
 

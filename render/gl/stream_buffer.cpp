@@ -9,9 +9,9 @@ StreamBuffer::StreamBuffer() {
 }
 
 StreamBuffer::~StreamBuffer() {
-  glDeleteBuffers(1, &vbo_);
+  if (vbo_) glDeleteBuffers(1, &vbo_);
   if (ibo_) glDeleteBuffers(1, &ibo_);
-  glDeleteVertexArrays(1, &vao_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
 void StreamBuffer::attribute(GLuint location, GLint components, GLsizei stride,

@@ -26,6 +26,8 @@ class StreamBuffer {
   /// Replaces the 32-bit index data (creates the IBO on first use).
   void uploadIndices(const void* data, std::size_t bytes);
   void bind() const { glBindVertexArray(vao_); }
+  /// Forgets the GL objects without deleting them (their context is gone).
+  void abandon() { vao_ = vbo_ = ibo_ = 0; }
 
  private:
   GLuint vao_ = 0;

@@ -14,10 +14,23 @@ namespace gamecam::render::testing {
 ChildResult runChild(const std::string& program, const std::vector<std::string>& args,
                      const std::map<std::string, std::string>& setEnv) {
   std::vector<std::string> env;
+  std::string asanOptions;
   for (char** e = environ; *e; ++e) {
     const std::string entry = *e;
     const std::string name = entry.substr(0, entry.find('='));
-    if (setEnv.count(name) == 0) env.push_back(entry);
+    if (name == "ASAN_OPTIONS") {
+      asanOptions = entry.substr(name.size() + 1);
+    } else if (setEnv.count(name) == 0) {
+      env.push_back(entry);
+    }
+  }
+  // Under AddressSanitizer the child's leak report would fail it: Mesa dlclose()s
+  // drivers that failed to start (and glvnd its vendors at exit), so their leaks
+  // have no module name the suppressions could match. Leaks are checked in the
+  // test process itself.
+  if (setEnv.count("ASAN_OPTIONS") == 0) {
+    env.push_back("ASAN_OPTIONS=" + asanOptions + (asanOptions.empty() ? "" : ":") +
+                  "detect_leaks=0");
   }
   for (const auto& [name, value] : setEnv) {
     if (!value.empty()) env.push_back(name + "=" + value);

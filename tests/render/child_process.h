@@ -16,7 +16,8 @@ struct ChildResult {
 };
 
 /// Runs `program` with `args`, the current environment plus `setEnv` (an empty
-/// value unsets the variable), and waits for it.
+/// value unsets the variable) and detect_leaks=0 added to ASAN_OPTIONS, and waits
+/// for it.
 ChildResult runChild(const std::string& program, const std::vector<std::string>& args,
                      const std::map<std::string, std::string>& setEnv);
 

@@ -44,8 +44,9 @@ struct RendererSettings {
 /// and Frame give bit-identical pixels on every run, process and backend (with
 /// Mesa's llvmpipe): no time-based effects, every pixel written every frame.
 ///
-/// Keeps GL objects in the backend's context: destroy the Renderer before the
-/// Backend. One thread.
+/// Keeps GL objects in the backend's context and a reference to the backend: the
+/// Backend object must outlive the Renderer (destroying the Renderer after
+/// Backend::shutdown() is fine: it then makes no GL call). One thread.
 class Renderer {
  public:
   /// Compiles the shaders in `backend`'s context. Throws BackendError if they fail.
