@@ -133,6 +133,9 @@ struct Renderer::Impl {
 
   /// Per batch, the [first index, count) runs to draw in the current view.
   std::vector<std::vector<std::pair<GLsizei, GLsizei>>> visibleRuns;
+  std::vector<std::pair<float, std::size_t>> chunkOrder;  // (distance², chunk) scratch
+  std::vector<GLsizei> drawCounts;                        // glMultiDrawElements scratch
+  std::vector<const void*> drawOffsets;
   std::vector<detail::LineVertex> lineScratch;
   std::vector<detail::ColoredSurfaceVertex> boxScratch;
   std::vector<detail::ScreenVertex> screenScratch;
@@ -297,9 +300,11 @@ struct Renderer::Impl {
     drawCall(GL_TRIANGLES, marker.indexCount, true, 3);
   }
 
-  /// Fills visibleRuns for `viewProj`: the chunks whose bounds touch the frustum,
-  /// consecutive ones merged into one run.
-  void cullLevel(const Eigen::Matrix4f& viewProj) {
+  /// Fills visibleRuns for `viewProj` seen from `eye`: the chunks whose bounds
+  /// touch the frustum, nearest first (so llvmpipe's early depth test skips the
+  /// shading of what lies behind), ties in chunk order; runs adjacent in the
+  /// index buffer merged.
+  void cullLevel(const Eigen::Matrix4f& viewProj, const Eigen::Vector3f& eyePos) {
     const auto& batches = scene.batches();
     visibleRuns.resize(batches.size());
     Eigen::Vector4f planes[6];
@@ -310,7 +315,9 @@ struct Renderer::Impl {
     for (std::size_t b = 0; b < batches.size(); ++b) {
       auto& runs = visibleRuns[b];
       runs.clear();
-      for (const detail::Chunk& c : batches[b].chunks) {
+      chunkOrder.clear();
+      for (std::size_t k = 0; k < batches[b].chunks.size(); ++k) {
+        const detail::Chunk& c = batches[b].chunks[k];
         bool visible = true;
         if (settings.frustumCulling) {
           // Grown a little so rounding never culls a chunk that touches the view.
@@ -327,6 +334,12 @@ struct Renderer::Impl {
           }
         }
         if (!visible) continue;
+        const Eigen::Vector3f nearest = eyePos.cwiseMax(c.boundsMin).cwiseMin(c.boundsMax);
+        chunkOrder.emplace_back(settings.frontToBack ? (nearest - eyePos).squaredNorm() : 0.0f, k);
+      }
+      std::sort(chunkOrder.begin(), chunkOrder.end());
+      for (const auto& [distance, k] : chunkOrder) {
+        const detail::Chunk& c = batches[b].chunks[k];
         if (!runs.empty() && runs.back().first + runs.back().second == c.firstIndex) {
           runs.back().second += c.indexCount;
         } else {
@@ -337,13 +350,18 @@ struct Renderer::Impl {
   }
 
   void drawLevelBatch(std::size_t b) {
+    if (visibleRuns[b].empty()) return;
     glBindVertexArray(scene.batches()[b].vao);
+    drawCounts.clear();
+    drawOffsets.clear();
     for (const auto& [first, count] : visibleRuns[b]) {
-      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(static_cast<std::size_t>(first) * 4));
-      ++stats.drawCalls;
+      drawCounts.push_back(count);
+      drawOffsets.push_back(reinterpret_cast<const void*>(static_cast<std::size_t>(first) * 4));
       stats.triangles += static_cast<std::size_t>(count) / 3;
     }
+    glMultiDrawElements(GL_TRIANGLES, drawCounts.data(), GL_UNSIGNED_INT, drawOffsets.data(),
+                        static_cast<GLsizei>(drawCounts.size()));
+    ++stats.drawCalls;
   }
 
   /// The 3D scene of one view into `rect`: level, player, ground, sky.
@@ -359,7 +377,7 @@ struct Renderer::Impl {
 
     beginView(v, env);
     const Grid* levelGrid = env.grid.onLevel ? &env.grid : nullptr;
-    cullLevel(viewProj);
+    cullLevel(viewProj, eye);
     if (prepass && !scene.batches().empty()) {
       // Level depth first, so each level pixel is shaded once, and the ground,
       // the player and the sky are rejected early where the level covers them.

@@ -92,13 +92,12 @@ out vec4 oColor;
 in vec2 vGrid;
 uniform vec4 uGrid;  // 1 / minor spacing, 1 / major spacing, minor, major strength
 
-// 1 on a line of the grid with unit spacing in `coord` (w = its change per
-// pixel), about one pixel wide; fades out where lines crowd closer than a few
-// pixels, so distant grids do not alias.
-float gridLine(vec2 coord, vec2 w) {
-  vec2 g = abs(fract(coord - 0.5) - 0.5) / max(w, vec2(1e-6));
-  float line = 1.0 - min(min(g.x, g.y), 1.0);
-  return line * clamp(2.0 - 4.0 * max(w.x, w.y), 0.0, 1.0);
+// 1 on a line of the grid with unit spacing in `coord`, about one pixel wide
+// (invW = pixels per unit, per axis); fades out where lines crowd closer than
+// a few pixels (density = units per pixel), so distant grids do not alias.
+float gridLine(vec2 coord, vec2 invW, float density) {
+  vec2 g = abs(fract(coord - 0.5) - 0.5) * invW;
+  return (1.0 - min(min(g.x, g.y), 1.0)) * clamp(2.0 - 4.0 * density, 0.0, 1.0);
 }
 #endif
 
@@ -112,9 +111,11 @@ void main() {
 #endif
   vec3 color = base.rgb * vLight;
 #ifdef GRID
-  vec2 w = fwidth(vGrid);  // metres per pixel
-  color *= 1.0 - max(gridLine(vGrid * uGrid.x, w * uGrid.x) * uGrid.z,
-                     gridLine(vGrid * uGrid.y, w * uGrid.y) * uGrid.w);
+  vec2 w = max(fwidth(vGrid), vec2(1e-6));  // metres per pixel
+  vec2 invW = 1.0 / w;                       // the one division per pixel
+  float density = max(w.x, w.y);
+  color *= 1.0 - max(gridLine(vGrid * uGrid.x, invW / uGrid.x, density * uGrid.x) * uGrid.z,
+                     gridLine(vGrid * uGrid.y, invW / uGrid.y, density * uGrid.y) * uGrid.w);
 #endif
   oColor = vec4(mix(color, uFogColor, vFog), base.a * uAlphaScale);
 }

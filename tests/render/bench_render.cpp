@@ -4,7 +4,7 @@
 // run, each including glReadPixels of the whole frame.
 //
 //   bench_render [--backend=auto|egl|osmesa] [--no-malloc-tuning] [--prepass]
-//                [--no-culling] [--without=grid,ground,fog,player,texture]
+//                [--no-culling] [--back-to-front] [--without=grid,ground,fog,player,texture]
 //                [benchmark flags]
 // The switches show what each renderer feature costs.
 //
@@ -253,10 +253,11 @@ void registerBenchmarks() {
 }
 
 void printSummary() {
-  std::printf("\n%zu triangles, backend %s%s%s%s; fps (process CPU ms per frame)\n",
+  std::printf("\n%zu triangles, backend %s%s%s%s%s; fps (process CPU ms per frame)\n",
               benchScene().triangleCount(), g_backend.c_str(),
               g_settings.depthPrepass ? ", depth pre-pass" : "",
               g_settings.frustumCulling ? "" : ", no culling",
+              g_settings.frontToBack ? "" : ", chunks in upload order",
               g_without.empty() ? "" : (", without " + g_without).c_str());
   std::printf("%-10s %18s %18s %18s %18s %12s %12s\n", "size", "floor", "bare draw", "scene",
               "scene+overlay", "scene/bare", "+ovl/bare");
@@ -306,6 +307,8 @@ int main(int argc, char** argv) {
       gamecam::render::g_backend = argv[i] + 10;
     } else if (std::strcmp(argv[i], "--prepass") == 0) {
       gamecam::render::g_settings.depthPrepass = true;
+    } else if (std::strcmp(argv[i], "--back-to-front") == 0) {
+      gamecam::render::g_settings.frontToBack = false;
     } else if (std::strcmp(argv[i], "--no-culling") == 0) {
       gamecam::render::g_settings.frustumCulling = false;
     } else if (std::strncmp(argv[i], "--without=", 10) == 0) {

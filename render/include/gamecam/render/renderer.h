@@ -38,6 +38,10 @@ struct RendererSettings {
   /// grid at upload) whose bounds lie outside a view's frustum. The pixels are the
   /// same either way.
   bool frustumCulling = true;
+  /// Draw each material's visible chunks nearest first, so llvmpipe's early depth
+  /// test skips shading what lies behind. Only where two surfaces tie exactly in
+  /// depth can the pixel differ from chunk order (deterministic either way).
+  bool frontToBack = true;
 };
 
 /// Draws Frames into `backend`'s framebuffer. Deterministic: the same SceneData
