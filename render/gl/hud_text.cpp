@@ -93,7 +93,7 @@ std::size_t appendHud(const Hud& hud, int width, int height, std::vector<ScreenV
 
 HudLayout layoutHud(const Hud& hud, int width, int height) {
   HudLayout layout;
-  layout.scale = hud.scale > 0 ? hud.scale : std::max(1, height / 180);
+  layout.scale = hud.scale > 0 ? hud.scale : std::max(1, (height + 120) / 240);
   const int s = layout.scale;
   if (hud.lines.empty()) return layout;
   const int margin = hud.margin >= 0 ? hud.margin : 3 * s;

@@ -547,7 +547,7 @@ struct Renderer::Impl {
       drawDebug(director.view, rect, frame);
       if (!director.title.empty()) {
         screenScratch.clear();
-        const int s = std::max(1, layoutHud(frame.hud, width, height).scale / 2);
+        const int s = std::max(1, (layoutHud(frame.hud, width, height).scale + 1) / 2);
         const PixelRect box{rect.x, rect.y, detail::textWidthUnits(director.title) * s + 3 * s,
                             (detail::kFontInkUnits + 3) * s};
         detail::appendRect(box, Eigen::Vector4f(0.0f, 0.0f, 0.0f, 0.55f), screenScratch);

@@ -62,8 +62,8 @@ TEST(HudLayout, ScalesTheFontWithTheFramebufferHeight) {
   Hud hud;
   hud.lines = {{"abc", {1, 1, 1, 1}}};
   EXPECT_EQ(layoutHud(hud, 640, 360).scale, 2);
-  EXPECT_EQ(layoutHud(hud, 1280, 720).scale, 4);
-  EXPECT_EQ(layoutHud(hud, 1920, 1080).scale, 6);
+  EXPECT_EQ(layoutHud(hud, 1280, 720).scale, 3);
+  EXPECT_EQ(layoutHud(hud, 1920, 1080).scale, 5);
   EXPECT_EQ(layoutHud(hud, 160, 90).scale, 1);
   hud.scale = 3;
   EXPECT_EQ(layoutHud(hud, 1920, 1080).scale, 3);
@@ -254,7 +254,7 @@ TEST(Overlay, RichFrameAt1280x720) {
   renderer.render(f, image);
   writePng(testing::outputPath("rich_frame_1280x720.png"), image);
   const HudLayout layout = layoutHud(f.hud, w, h);
-  EXPECT_EQ(layout.scale, 4);
+  EXPECT_EQ(layout.scale, 3);
   std::size_t white = 0, flag = 0;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {

@@ -26,7 +26,8 @@ struct Hud {
   std::vector<HudLine> lines;  ///< top to bottom; none: no HUD
   Corner corner = Corner::TopLeft;
   /// Pixels per font unit (a glyph is about 6 x 7 units, a line 12); 0: automatic,
-  /// max(1, framebuffer height / 180), i.e. 2 at 360 p, 4 at 720 p, 6 at 1080 p.
+  /// max(1, (framebuffer height + 120) / 240): 2 at 360 p, 3 at 720 p, 5 at 1080 p
+  /// (about 1/20 of the height per line).
   int scale = 0;
   /// Gap between the backdrop and the framebuffer edges, pixels; -1: 3 x scale.
   int margin = -1;
@@ -104,7 +105,9 @@ struct DirectorView {
   int borderWidth = 2;                                   ///< pixels, drawn outside the viewport
   Eigen::Vector4f borderColor{1.0f, 0.75f, 0.1f, 1.0f};  ///< linear RGBA
   bool showPlayer = true;                                ///< draw the player glyph here
-  std::string title;  ///< small label in the picture's top-left corner; empty: none
+  /// Small label in the picture's top-left corner, in the border colour at about half
+  /// the HUD's scale; empty: none.
+  std::string title;
   DebugPrimitives debug;
 };
 
