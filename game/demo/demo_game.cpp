@@ -125,6 +125,10 @@ void DemoGame::LoadContent() {
     fo.framesDir = options_.framesDir;
     output_ = std::make_unique<FrameOutput>(scene_, fo);
   }
+  // frame, fps, ETA on stderr when it is a terminal; --quiet silences it
+  progress_ = std::make_unique<render::ProgressLine>(
+      static_cast<int>(script_.frameCount()),
+      options_.quiet ? render::ProgressMode::Never : render::ProgressMode::Auto);
 }
 
 void DemoGame::setAvoidance(const std::string& name) {
@@ -214,6 +218,7 @@ void DemoGame::Update(const GameTime& gameTime) {
   row.sphereContacts = report.sphereContacts;
   rows_.push_back(row);
   whole.lap(timings_.total);
+  progress_->update(static_cast<int>(gameTime.Frame + 1));
 
   if (gameTime.Frame + 1 >= script_.frameCount()) Exit();
 }
@@ -265,6 +270,7 @@ PlayResult play(const PlayOptions& given) {
   }
   DemoGame game(script, options);
   game.Run();
+  game.finishProgress();
 
   PlayResult result;
   result.outDir = options.outDir;

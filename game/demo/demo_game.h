@@ -18,6 +18,7 @@
 #include <gamecam/game/script.h>
 #include <gamecam/game/script_events.h>
 #include <gamecam/game_camera.h>
+#include <gamecam/render/progress_line.h>
 #include <gamecam/render/scene_data.h>
 
 #include "avoidance.h"
@@ -46,6 +47,10 @@ class DemoGame : public Game {
   const std::vector<std::string>& screenshots() const { return screenshots_; }
   const FrameTimings& timings() const { return timings_; }
   double loadSeconds() const { return loadSeconds_; }
+  /// Ends the progress line (if one was shown).
+  void finishProgress() {
+    if (progress_) progress_->finish();
+  }
 
  protected:
   void Initialize() override;
@@ -73,6 +78,7 @@ class DemoGame : public Game {
   std::vector<std::string> screenshotsDue_;
   std::vector<std::string> screenshots_;
   FrameTimings timings_;
+  std::unique_ptr<render::ProgressLine> progress_;
   double loadSeconds_ = 0.0;
   std::unique_ptr<FrameOutput> output_;
 };

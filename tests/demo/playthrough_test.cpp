@@ -140,3 +140,33 @@ TEST(GamecamCli, HelpDocumentsEveryPlayOption) {
 
 }  // namespace
 }  // namespace gamecam::game
+
+namespace gamecam::game {
+namespace {
+
+// Screenshots land on the frame of their event: each PNG equals the frame of the
+// same run's PNG sequence at index round(at * frame_rate).
+TEST(Screenshots, LandOnTheFramesOfTheirEvents) {
+  const fs::path dir = tempDir("shots");
+  const fs::path p = dir / "shots.yaml";
+  std::ofstream(p) << "level: " << GAMECAM_SOURCE_DIR << "/assets/levels/tour.obj\n"
+                   << "frame_rate: 30\nduration: 2.0\nresolution: [160, 96]\n"
+                   << "timeline:\n  - {at: 0.0, left_stick: [0, 1]}\n"
+                   << "  - {at: 0.5, screenshot: half}\n  - {at: 1.5, screenshot: late}\n";
+  PlayOptions o;
+  o.script = p.string();
+  o.outDir = (dir / "out").string();
+  o.framesDir = (dir / "frames").string();
+  o.quiet = true;
+  const PlayResult r = play(o);
+  ASSERT_EQ(r.screenshots.size(), 2u);
+  const std::string half = slurp(dir / "out" / "half.png");
+  const std::string late = slurp(dir / "out" / "late.png");
+  EXPECT_EQ(half, slurp(dir / "frames" / "frame_00015.png"));
+  EXPECT_EQ(late, slurp(dir / "frames" / "frame_00045.png"));
+  EXPECT_NE(half, slurp(dir / "frames" / "frame_00014.png"));  // the player walks: frames differ
+  EXPECT_NE(half, late);
+}
+
+}  // namespace
+}  // namespace gamecam::game
