@@ -10,6 +10,7 @@
 namespace {
 bool counting = false;
 long allocations = 0;
+int* volatile escaped = nullptr;  // keeps the compiler from eliding new/delete pairs
 }  // namespace
 
 void* operator new(std::size_t n) {
@@ -48,10 +49,10 @@ TEST(GameCameraUpdate, AllocatesNothingInAnyMode) {
 TEST(GameCameraUpdate, TheAllocationCounterWorks) {
   counting = true;
   const long before = allocations;
-  int* p = new int(3);
+  escaped = new int(3);
   counting = false;
   EXPECT_EQ(allocations, before + 1);
-  delete p;
+  delete escaped;
 }
 
 }  // namespace
