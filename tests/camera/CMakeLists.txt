@@ -18,10 +18,13 @@ gtest_discover_tests(camera_tests DISCOVERY_TIMEOUT 60)
 
 # Counts heap allocations during update(): its own binary, since it replaces
 # the global operator new.
-add_executable(camera_allocation_test allocation_test.cpp)
-target_link_libraries(camera_allocation_test PRIVATE gamecam_camera GTest::gtest_main)
-gamecam_warnings(camera_allocation_test)
-gtest_discover_tests(camera_allocation_test DISCOVERY_TIMEOUT 60)
+# Not in the sanitizer build: ASan's own operator new takes the calls.
+if(NOT GAMECAM_SANITIZE)
+  add_executable(camera_allocation_test allocation_test.cpp)
+  target_link_libraries(camera_allocation_test PRIVATE gamecam_camera GTest::gtest_main)
+  gamecam_warnings(camera_allocation_test)
+  gtest_discover_tests(camera_allocation_test DISCOVERY_TIMEOUT 60)
+endif()
 
 # Installs the camera into a temporary prefix and builds a consumer project
 # that does find_package(gamecam) and links gamecam::camera.
