@@ -13,17 +13,17 @@ namespace gamecam::render {
 
 /// An RGBA8 image, rows top to bottom, 4 bytes per pixel.
 struct Image {
-  int width = 0;                  ///< pixels
-  int height = 0;                 ///< pixels
-  std::vector<std::uint8_t> rgba; ///< width * height * 4 bytes
-  std::string source;  ///< a file path, or "*N" for the model's N-th embedded image
+  int width = 0;                   ///< pixels
+  int height = 0;                  ///< pixels
+  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
+  std::string source;              ///< a file path, or "*N" for the model's N-th embedded image
 };
 
 /// A surface's look: a base colour, optionally modulated by a texture.
 struct Material {
   std::string name;
-  Eigen::Vector4f baseColor{1.0f, 1.0f, 1.0f, 1.0f}; ///< linear RGBA in [0, 1]
-  int textureIndex = -1;                            ///< into SceneData::textures, -1: none
+  Eigen::Vector4f baseColor{1.0f, 1.0f, 1.0f, 1.0f};  ///< linear RGBA in [0, 1]
+  int textureIndex = -1;                              ///< into SceneData::textures, -1: none
 };
 
 /// One triangle mesh, already transformed to world space.
