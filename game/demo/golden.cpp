@@ -21,6 +21,7 @@
 #include <gamecam/render/png_io.h>
 
 #include "play_options.h"
+#include "telemetry.h"
 
 namespace gamecam::game {
 
@@ -34,26 +35,17 @@ struct GoldenMeta {
   std::vector<std::string> shots;
 };
 
-std::string jsonEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o;
-}
-
 std::string metaJson(const GoldenMeta& m) {
   std::ostringstream o;
   o << "{\n  \"format\": \"gamecam-golden/1\",\n"
-    << "  \"script\": \"" << jsonEscape(m.script) << "\",\n"
-    << "  \"backend\": \"" << jsonEscape(m.backend) << "\",\n"
-    << "  \"gl_renderer\": \"" << jsonEscape(m.glRenderer) << "\",\n"
-    << "  \"gl_version\": \"" << jsonEscape(m.glVersion) << "\",\n"
+    << "  \"script\": " << jsonString(m.script) << ",\n"
+    << "  \"backend\": " << jsonString(m.backend) << ",\n"
+    << "  \"gl_renderer\": " << jsonString(m.glRenderer) << ",\n"
+    << "  \"gl_version\": " << jsonString(m.glVersion) << ",\n"
     << "  \"resolution\": [" << m.width << ", " << m.height << "],\n"
     << "  \"state_hash\": \"" << m.stateHash << "\",\n  \"shots\": [";
   for (size_t i = 0; i < m.shots.size(); ++i) {
-    o << (i ? ", " : "") << "\"" << jsonEscape(m.shots[i]) << "\"";
+    o << (i ? ", " : "") << jsonString(m.shots[i]);
   }
   o << "]\n}\n";
   return o.str();

@@ -126,7 +126,6 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   return s;
 }
 
-namespace {
 std::string jsonString(const std::string& v) {
   std::string out = "\"";
   for (char c : v) {
@@ -152,7 +151,6 @@ std::string jsonString(const std::string& v) {
   }
   return out + "\"";
 }
-}  // namespace
 
 std::string summaryJson(const Summary& s,
                         const std::vector<std::pair<std::string, std::string>>& fields) {

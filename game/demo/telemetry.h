@@ -67,6 +67,9 @@ struct Summary {
 /// Computes the summary of rows taken at a fixed step `dt` (s).
 Summary summarize(const std::vector<TelemetryRow>& rows, double dt,
                   const MetricThresholds& thresholds = MetricThresholds{});
+/// `v` as a quoted JSON string (quotes, backslashes and control characters escaped).
+std::string jsonString(const std::string& v);
+
 /// The summary as JSON (keys in snake_case, fixed precision), with extra
 /// string fields (script, level, avoidance, backend...) first.
 std::string summaryJson(const Summary& s,
