@@ -1,0 +1,301 @@
+// The thesis's hard situations (fig. 4.1 a-g and the same-height object) x every avoidance
+// strategy, played headless through play() on the real scripts and levels: each run's metrics
+// are checked against the expected outcome, so a regression in avoidance fails CI. The game's
+// half of the "smart" strategy, the Bullet sphere sweep, is pinned first against a known wall.
+//
+// Expected outcomes, as measured here (and where they agree with the thesis, ch. 4.3-4.5):
+// `none` is occluded or penetrates in every situation; `ray` never stays occluded but passes
+// through geometry at the ledge, under the roof, in the corner and at the crate (figs. 4.3 a-c),
+// fully resolves the backwards wall and the low angle (4.3 d, e), cannot help the isometric
+// camera behind the roof and penetrates the same-height lintel; `sphere` avoids penetration
+// where its penalty wins but gets stuck at the ledge and in the corner (4.5 c) and loses
+// against the servo inside big solids; `ray+sphere` bumps under the roof and sticks in the
+// corner; `smart` meets every goal of issue 6 everywhere.
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "box_scene.h"
+#include "camera_glue.h"
+#include "demo_game.h"
+#include "play_options.h"
+
+namespace gamecam::game {
+namespace {
+
+namespace fs = std::filesystem;
+
+// --- the game's sphere sweep against a wall whose near face is the plane x = -5 ---
+
+render::SceneData wallScene() {
+  render::SceneData s;
+  test::addBox(s, {-6, -10, -10}, {-5, 10, 10});
+  return s;
+}
+
+TEST(SphereSweep, FirstTouchesAWallWhenTheCentreIsOneRadiusOff) {
+  const render::SceneData scene = wallScene();
+  const CollisionWorld world(scene);
+  // along -X: the centre stops at x = -5 + 0.3, 4.7 m from the start
+  const std::optional<float> straight = sphereSweep(world, {0, 0, 0}, {-8, 0, 0}, 0.3f);
+  ASSERT_TRUE(straight);
+  EXPECT_NEAR(*straight, 4.7f, 1e-3f);
+  // obliquely to (-8, 0, 6), 10 m long: x reaches -4.7 after 4.7/8 of the path, 5.875 m
+  const std::optional<float> oblique = sphereSweep(world, {0, 0, 0}, {-8, 0, 6}, 0.3f);
+  ASSERT_TRUE(oblique);
+  EXPECT_NEAR(*oblique, 5.875f, 1e-3f);
+}
+
+TEST(SphereSweep, ReportsNothingWhenItStaysClearOrHasNothingToTest) {
+  const render::SceneData scene = wallScene();
+  const CollisionWorld world(scene);
+  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {-4.6f, 0, 0}, 0.3f));  // stops 0.1 m short
+  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {8, 0, 0}, 0.3f));      // away from it
+  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {0, 0, 0}, 0.3f));      // from == to
+  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {-8, 0, 0}, 0.0f));     // no radius
+  EXPECT_FALSE(
+      sphereSweep(world, {0, 0, 0}, {std::numeric_limits<float>::quiet_NaN(), 0, 0}, 0.3f));
+}
+
+TEST(SphereSweep, GivesZeroForASphereAlreadyTouchingAtTheStart) {
+  const render::SceneData scene = wallScene();
+  const CollisionWorld world(scene);
+  // the centre 0.2 m off the wall with radius 0.3, moving along it and towards it
+  const std::optional<float> along = sphereSweep(world, {-4.8f, 0, 0}, {-4.8f, 0, 5}, 0.3f);
+  ASSERT_TRUE(along);
+  EXPECT_NEAR(*along, 0.0f, 1e-3f);
+  const std::optional<float> into = sphereSweep(world, {-4.8f, 0, 0}, {-8, 0, 0}, 0.3f);
+  ASSERT_TRUE(into);
+  EXPECT_NEAR(*into, 0.0f, 1e-3f);
+}
+
+// A third-person camera at angle 0, distance 8, player at the origin: both sweeps run from the
+// origin along -X to (-8, 0, 0) and touch the wall 4.7 m (radius 0.3) and 4.8 m (0.2) out.
+TEST(CameraGlue, ReportsBothSweepsAndTheCameraPullsIn) {
+  const render::SceneData scene = wallScene();
+  const CollisionWorld world(scene);
+  CameraGlue glue(world);
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);  // near-plane sphere 0.138 m
+  camera.setTpcAngle(0.0f);
+  camera.setTpcDistance(8.0f);
+  camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
+  AvoidanceFlags smart = avoidanceFlags("smart");
+  EXPECT_TRUE(smart.sweep);
+  EXPECT_FALSE(smart.ray);
+  EXPECT_FALSE(smart.sphere);
+  const GlueReport r = glue.report(camera, smart);
+  EXPECT_EQ(r.sweepsTested, 2);
+  EXPECT_NEAR(r.desiredSweepContact, 4.7f, 1e-3f);
+  EXPECT_NEAR(r.currentSweepContact, 4.8f, 1e-3f);
+  EXPECT_EQ(r.rayHit, -1.0f);  // no ray cast
+  camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
+  EXPECT_NEAR(camera.lineOfSightLimit(), 4.7f, 1e-3f);
+  EXPECT_NEAR(camera.desiredPose().position.x(), -4.7f, 1e-3f);
+  // it started inside the wall (the first update placed it at (-8, 0, 0)); clamped out at
+  // once, its near-plane sphere at most touching the face: x >= -5 + 0.138
+  EXPECT_GE(camera.pose().position.x(), -5.0f + 0.138f - 1e-3f);
+}
+
+TEST(CameraGlue, ReportsClearSweepsAsTheirLength) {
+  render::SceneData scene;
+  test::addBox(scene, {50, -1, -1}, {51, 1, 1});  // far away
+  const CollisionWorld world(scene);
+  CameraGlue glue(world);
+  GameCamera camera;
+  camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
+  const GlueReport r = glue.report(camera, avoidanceFlags("smart"));
+  EXPECT_EQ(r.sweepsTested, 2);
+  EXPECT_EQ(r.desiredSweepContact, -1.0f);
+  EXPECT_EQ(r.currentSweepContact, -1.0f);
+  const CameraPose before = camera.desiredPose();
+  camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
+  EXPECT_EQ(camera.lineOfSightLimit(), std::numeric_limits<float>::infinity());
+  EXPECT_NEAR((camera.desiredPose().position - before.position).norm(), 0.0f, 1e-5f);
+  EXPECT_EQ(camera.diagnostics().rejectedInputs, 0u);
+}
+
+// --- situation x strategy ---
+
+/// Bounds on a run's summary; unset bounds are not checked.
+struct Outcome {
+  double occludedAtLeast = -1, occludedAtMost = std::numeric_limits<double>::infinity();
+  int penetratingAtLeast = -1, penetratingAtMost = std::numeric_limits<int>::max();
+  double maxPenetrationAtLeast = -1, maxPenetrationAtMost = std::numeric_limits<double>::infinity();
+  double stuckAtLeast = -1, stuckAtMost = std::numeric_limits<double>::infinity();
+  double reversalsAtLeast = -1, reversalsAtMost = std::numeric_limits<double>::infinity();
+
+  Outcome& occludedFor(double atLeastS) {
+    occludedAtLeast = atLeastS;
+    return *this;
+  }
+  Outcome& neverOccludedLongerThan(double s) {
+    occludedAtMost = s;
+    return *this;
+  }
+  Outcome& penetratesIn(int atLeastFrames) {
+    penetratingAtLeast = atLeastFrames;
+    return *this;
+  }
+  Outcome& penetratesDeeperThan(double m) {
+    maxPenetrationAtLeast = m;
+    return *this;
+  }
+  Outcome& neverPenetratesDeeperThan(double m) {
+    maxPenetrationAtMost = m;
+    return *this;
+  }
+  Outcome& neverPenetrates() {
+    penetratingAtMost = 0;
+    return *this;
+  }
+  Outcome& stuckFor(double atLeastS) {
+    stuckAtLeast = atLeastS;
+    return *this;
+  }
+  Outcome& neverStuck() {
+    stuckAtMost = 0.0;
+    return *this;
+  }
+  Outcome& bumps(double atLeastPerS) {
+    reversalsAtLeast = atLeastPerS;
+    return *this;
+  }
+  Outcome& reversesAtMost(double perS) {
+    reversalsAtMost = perS;
+    return *this;
+  }
+};
+
+/// Issue 6's goal for the new strategy, in every situation.
+Outcome meetsEveryGoal() {
+  return Outcome{}.neverOccludedLongerThan(0.25).neverPenetrates().neverStuck().reversesAtMost(1.0);
+}
+
+struct Case {
+  const char* situation;  ///< scripts/situations/<situation>.yaml
+  const char* strategy;
+  Outcome expected;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.situation << " with " << c.strategy; }
+
+std::string caseName(const testing::TestParamInfo<Case>& info) {
+  std::string name = std::string(info.param.situation) + "_" + info.param.strategy;
+  for (char& c : name) {
+    if (c == '+') c = '_';
+  }
+  return name;
+}
+
+Summary playHeadless(const std::string& script, const std::string& strategy) {
+  PlayOptions o;
+  o.script = script;
+  o.render = false;
+  o.quiet = true;
+  o.avoidance = strategy;
+  const fs::path out = fs::temp_directory_path() / "gamecam_situations" /
+                       (fs::path(script).stem().string() + "_" + strategy);
+  fs::remove_all(out);
+  o.outDir = out.string();
+  return play(o).summary;
+}
+
+class SituationOutcome : public testing::TestWithParam<Case> {};
+
+TEST_P(SituationOutcome, MatchesTheExpectedOutcome) {
+  const Case& c = GetParam();
+  const Summary s = playHeadless(
+      std::string(GAMECAM_SOURCE_DIR) + "/scripts/situations/" + c.situation + ".yaml", c.strategy);
+  const Outcome& e = c.expected;
+  ASSERT_GT(s.frames, 0);
+  EXPECT_GE(s.longestOccluded, e.occludedAtLeast) << "should stay occluded";
+  EXPECT_LE(s.longestOccluded, e.occludedAtMost) << "longest occluded stretch, s";
+  EXPECT_GE(s.penetratingFrames, e.penetratingAtLeast) << "should penetrate";
+  EXPECT_LE(s.penetratingFrames, e.penetratingAtMost) << "frames deeper than 1 cm";
+  EXPECT_GE(s.maxPenetration, e.maxPenetrationAtLeast) << "should penetrate deeper";
+  EXPECT_LE(s.maxPenetration, e.maxPenetrationAtMost) << "maximum penetration, m";
+  EXPECT_GE(s.stuckTime, e.stuckAtLeast) << "should get stuck";
+  EXPECT_LE(s.stuckTime, e.stuckAtMost) << "stuck time, s";
+  EXPECT_GE(s.distanceReversalsPerSecond, e.reversalsAtLeast) << "should bump";
+  EXPECT_LE(s.distanceReversalsPerSecond, e.reversalsAtMost) << "distance reversals per s";
+}
+
+const Case kCases[] = {
+    // a: off a 6 m brink
+    {"a_ledge", "none", Outcome{}.occludedFor(2.0).penetratesIn(100)},
+    {"a_ledge", "ray",
+     Outcome{}.neverOccludedLongerThan(1.0).penetratesIn(10).penetratesDeeperThan(0.2)},
+    {"a_ledge", "sphere", Outcome{}.occludedFor(2.0).stuckFor(2.0).neverPenetratesDeeperThan(0.05)},
+    {"a_ledge", "ray+sphere",
+     Outcome{}.neverOccludedLongerThan(1.0).neverPenetratesDeeperThan(0.2)},
+    {"a_ledge", "smart", meetsEveryGoal()},
+    // b: under a roof
+    {"b_under_object", "none", Outcome{}.occludedFor(2.0)},
+    {"b_under_object", "ray", Outcome{}.neverOccludedLongerThan(1.0).penetratesIn(10)},
+    {"b_under_object", "sphere", Outcome{}.occludedFor(2.0).neverPenetrates()},
+    {"b_under_object", "ray+sphere", Outcome{}.occludedFor(2.0).bumps(3.0)},
+    {"b_under_object", "smart", meetsEveryGoal()},
+    // c: under a block on stilts and out past its corner
+    {"c_corner", "none", Outcome{}.occludedFor(1.5).penetratesIn(50).penetratesDeeperThan(1.0)},
+    {"c_corner", "ray", Outcome{}.neverOccludedLongerThan(1.0).penetratesIn(10)},
+    {"c_corner", "sphere", Outcome{}.stuckFor(1.0)},
+    {"c_corner", "ray+sphere", Outcome{}.stuckFor(1.0)},
+    {"c_corner", "smart", meetsEveryGoal()},
+    // d: backing up to a crate
+    {"d_backwards_object", "none", Outcome{}.occludedFor(2.0)},
+    {"d_backwards_object", "ray", Outcome{}.neverOccludedLongerThan(1.0).penetratesIn(10)},
+    {"d_backwards_object", "sphere", Outcome{}.occludedFor(2.0).neverPenetrates()},
+    {"d_backwards_object", "ray+sphere",
+     Outcome{}.neverOccludedLongerThan(1.0).neverPenetratesDeeperThan(0.1)},
+    {"d_backwards_object", "smart", meetsEveryGoal()},
+    // e: backing up to a big wall
+    {"e_backwards_wall", "none", Outcome{}.penetratesIn(100).penetratesDeeperThan(3.0)},
+    {"e_backwards_wall", "ray", Outcome{}.neverOccludedLongerThan(0.0).neverPenetrates()},
+    {"e_backwards_wall", "sphere", Outcome{}.penetratesIn(100).penetratesDeeperThan(3.0)},
+    {"e_backwards_wall", "ray+sphere", Outcome{}.neverOccludedLongerThan(0.0).neverPenetrates()},
+    {"e_backwards_wall", "smart", meetsEveryGoal()},
+    // f: lowering the angle below the floor
+    {"f_angle_floor", "none", Outcome{}.penetratesIn(100).penetratesDeeperThan(3.0)},
+    {"f_angle_floor", "ray", Outcome{}.neverOccludedLongerThan(0.0).neverPenetrates()},
+    {"f_angle_floor", "sphere", Outcome{}.penetratesIn(100).penetratesDeeperThan(3.0)},
+    {"f_angle_floor", "ray+sphere", Outcome{}.neverOccludedLongerThan(0.0).neverPenetrates()},
+    {"f_angle_floor", "smart", meetsEveryGoal()},
+    // g: third person -> isometric under a roof
+    {"g_mode_switch", "none", Outcome{}.occludedFor(2.0).penetratesIn(1)},
+    {"g_mode_switch", "ray", Outcome{}.occludedFor(2.0)},
+    {"g_mode_switch", "sphere", Outcome{}.occludedFor(2.0)},
+    {"g_mode_switch", "ray+sphere", Outcome{}.occludedFor(2.0)},
+    {"g_mode_switch", "smart", meetsEveryGoal()},
+    // h: a lintel 5 cm above the camera
+    {"h_same_height", "none", Outcome{}.neverOccludedLongerThan(0.0).penetratesIn(50)},
+    {"h_same_height", "ray", Outcome{}.neverOccludedLongerThan(0.0).penetratesIn(50)},
+    {"h_same_height", "sphere", Outcome{}.neverPenetrates()},
+    {"h_same_height", "ray+sphere", Outcome{}.neverPenetrates()},
+    {"h_same_height", "smart", meetsEveryGoal()},
+};
+
+INSTANTIATE_TEST_SUITE_P(Situations, SituationOutcome, testing::ValuesIn(kCases), caseName);
+
+TEST(TourOutcome, SmartIsNoWorseThanRayInEveryGoalMetric) {
+  const std::string tour = std::string(GAMECAM_SOURCE_DIR) + "/scripts/tour.yaml";
+  const Summary ray = playHeadless(tour, "ray");
+  const Summary smart = playHeadless(tour, "smart");
+  EXPECT_LE(smart.longestOccluded, ray.longestOccluded);
+  EXPECT_LE(smart.penetratingFrames, ray.penetratingFrames);
+  EXPECT_LE(smart.maxPenetration, ray.maxPenetration);
+  EXPECT_LE(smart.stuckTime, ray.stuckTime);
+  EXPECT_LE(smart.distanceReversalsPerSecond, ray.distanceReversalsPerSecond);
+  // and the goals themselves, along the whole tour
+  EXPECT_LE(smart.longestOccluded, 0.25);
+  EXPECT_EQ(smart.penetratingFrames, 0);
+  EXPECT_LE(smart.distanceReversalsPerSecond, 1.0);
+}
+
+}  // namespace
+}  // namespace gamecam::game
