@@ -8,6 +8,7 @@ add_library(gamecam_camera
   src/collision_response.cpp
   src/control_routines.cpp
   src/game_camera.cpp
+  src/line_of_sight.cpp
   src/pad_controls.cpp
   src/ray_correction.cpp
   src/view_matrices.cpp

@@ -1,14 +1,16 @@
 // GameCamera: the controller loop of fig. 4.2 (right): validate, pad controls,
 // desired pose, ray correction, servo + penalty forces, leap-frog sub-steps,
-// publish the query shapes, rebuild the matrices.
+// swept-sphere line of sight (limit, clamp), publish the query shapes, rebuild the matrices.
 #include "gamecam/game_camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "angles.h"
 #include "collision_response.h"
 #include "control_routines.h"
 #include "leapfrog.h"
+#include "line_of_sight.h"
 #include "pad_controls.h"
 #include "ray_correction.h"
 #include "servo.h"
@@ -23,12 +25,13 @@ namespace {
 bool finite(float v) { return std::isfinite(v); }
 
 bool validSettings(const CameraSettings& s) {
-  const float all[] = {s.positionStiffness, s.yawStiffness,  s.pitchStiffness, s.stiffnessScale,
-                       s.dampingRatio,      s.maxSubstep,    s.maxElapsed,     s.sphereRadius,
-                       s.penaltyStiffness,  s.rayMargin,     s.icClearance,    s.tpcAngleRate,
-                       s.zoomRate,          s.tpcAngleMin,   s.tpcAngleMax,    s.tpcDistanceMin,
-                       s.tpcDistanceMax,    s.icDistanceMin, s.icDistanceMax,  s.nearPlane,
-                       s.farPlane};
+  const float all[] = {s.positionStiffness, s.yawStiffness,   s.pitchStiffness, s.stiffnessScale,
+                       s.dampingRatio,      s.maxSubstep,     s.maxElapsed,     s.sphereRadius,
+                       s.penaltyStiffness,  s.rayMargin,      s.icClearance,    s.tpcAngleRate,
+                       s.zoomRate,          s.tpcAngleMin,    s.tpcAngleMax,    s.tpcDistanceMin,
+                       s.tpcDistanceMax,    s.icDistanceMin,  s.icDistanceMax,  s.nearPlane,
+                       s.farPlane,          s.sweepRadius,    s.clampRadius,    s.releaseDelay,
+                       s.releaseRate,       s.sweepLookAhead, s.modeBlendTime};
   for (float v : all) {
     if (!finite(v)) return false;
   }
@@ -38,7 +41,9 @@ bool validSettings(const CameraSettings& s) {
          s.tpcAngleRate >= 0 && s.zoomRate >= 0 && s.tpcAngleMin <= s.tpcAngleMax &&
          s.tpcAngleMin >= -89.9f && s.tpcAngleMax <= 89.9f && s.tpcDistanceMin > 0 &&
          s.tpcDistanceMin <= s.tpcDistanceMax && s.icDistanceMin > 0 &&
-         s.icDistanceMin <= s.icDistanceMax && s.nearPlane > 0 && s.farPlane > s.nearPlane;
+         s.icDistanceMin <= s.icDistanceMax && s.nearPlane > 0 && s.farPlane > s.nearPlane &&
+         s.sweepRadius >= 0 && s.clampRadius >= 0 && s.releaseDelay >= 0 && s.releaseRate >= 0 &&
+         s.sweepLookAhead >= 0 && s.modeBlendTime >= 0;
 }
 
 }  // namespace
@@ -150,6 +155,23 @@ void GameCamera::setCollisionParameter(const Eigen::Vector3f& avgCollisionPoint,
   collisionSubstep_ = substepPosition.cast<double>();
 }
 
+void GameCamera::setSweepResult(SweepKind which, float contactDistance) {
+  const int i = static_cast<int>(which);
+  if (i < 0 || i >= kNumSweeps || !finite(contactDistance) || contactDistance < 0.0f) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  sweepPending_[i] = true;
+  sweepContact_[i] = contactDistance;
+}
+
+SphereSweep GameCamera::sphereSweep(SweepKind which) const {
+  const int i = static_cast<int>(which);
+  if (i < 0 || i >= kNumSweeps) return SphereSweep{};
+  return SphereSweep{sweepFrom_[i].cast<float>(), sweepTo_[i].cast<float>(),
+                     static_cast<float>(sweepRadius_[i])};
+}
+
 Ray GameCamera::intersectionRay() const {
   Ray r;
   r.position = rayPosition_.cast<float>();
@@ -258,6 +280,57 @@ void GameCamera::publish(const Eigen::Vector3d& player, const Pose& uncorrected)
   rayPosition_ = r.position;
   rayDirection_ = r.direction;
   rayMaxT_ = r.maxT;
+
+  sweepMode_ = mode_;
+  const int desired = static_cast<int>(SweepKind::Desired);
+  const int current = static_cast<int>(SweepKind::Current);
+  sweepRadius_[desired] = settings_.sweepRadius;
+  sweepRadius_[current] = settings_.clampRadius;
+  sweepFrom_[desired] = sweepFrom_[current] = player;
+  sweepTo_[desired] = uncorrected.position;
+  sweepTo_[current] = predictedPosition(limitAlongLine(player, uncorrected.position, losLimit_));
+}
+
+GameCamera::Pose GameCamera::blendedDesired(const Pose& target, const Eigen::Vector3d& player,
+                                            double dt) {
+  if (!blending_) return target;
+  blendElapsed_ += dt;
+  const double s = smoothstep(blendElapsed_ / settings_.modeBlendTime);
+  const Eigen::Vector3d offset = target.position - player;
+  const double distance = offset.norm();
+  if (s >= 1.0 || !(distance > 1e-6)) {
+    blending_ = false;
+    return target;
+  }
+  const Eigen::Vector3d u = slerpDirection(blendDirection_, offset / distance, s);
+  Pose blended;
+  blended.position = player + u * (blendDistance_ + (distance - blendDistance_) * s);
+  // looking at the player from there; the yaw kept next to the target's continuous yaw
+  const double yaw = std::atan2(-u.z(), -u.x()) * kRadToDeg;
+  blended.yawDeg = target.yawDeg + wrap180(yaw - target.yawDeg);
+  blended.pitchDeg =
+      clamp(std::asin(clamp(-u.y(), -1.0, 1.0)) * kRadToDeg, -kPitchLimitDeg, kPitchLimitDeg);
+  return blended;
+}
+
+Eigen::Vector3d GameCamera::predictedPosition(const Eigen::Vector3d& target) const {
+  Eigen::Vector3d p = position_;
+  Eigen::Vector3d v = velocity_;
+  if (step_.h > 0.0 && lastDt_ > 0.0) {  // one more update like the last, the target held
+    const int n = substepCount(lastDt_, settings_.maxSubstep);
+    for (int i = 0; i < n; ++i) {
+      leapfrogStep(p, v, positionForce(step_.kPos, target, p), step_.decayPos, step_.gPos, step_.h);
+    }
+  }
+  return p + v * settings_.sweepLookAhead;
+}
+
+void GameCamera::clampToLineOfSight(const FreeCapsule* capsules, int count) {
+  const Eigen::Vector3d clamped = clampIntoCapsules(position_, capsules, count);
+  if (clamped == position_) return;
+  velocity_ = velocityAfterClamp(velocity_, position_, clamped);
+  position_ = clamped;
+  ++diagnostics_.lineOfSightClamps;
 }
 
 bool GameCamera::rayReportApplies() const {
@@ -271,6 +344,7 @@ void GameCamera::rebuildView() {
 void GameCamera::rebuildProjection() {
   projection_ =
       perspective(fovYDeg_, aspect_, settings_.nearPlane, settings_.farPlane).cast<float>();
+  nearSphereRadius_ = nearPlaneSphereRadius(settings_.nearPlane, fovYDeg_, aspect_);
 }
 
 void GameCamera::updateStepCoefficients(double h) {
@@ -330,14 +404,28 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     playerYaw_ = playerYaw;
     if (modeChanged_) desiredYawCont_ = nearestEquivalent(desiredYawCont_, yaw_);
   }
+  const Eigen::Vector3d previousPlayer = lastPlayer_;
   lastPlayer_ = player;
   lastOrientation_ = orientation;
+  lastDt_ = dt;
   applyPadControls(dt, rightStick, pad);
-  const Pose newDesired = computeDesired(player);
+  const bool sweepsReported = sweepPending_[0] || sweepPending_[1];
+  if (initialized_ && modeChanged_ && sweepsReported && settings_.modeBlendTime > 0.0f &&
+      sweepMode_ != CamMode::FirstPerson && mode_ != CamMode::FirstPerson &&
+      (position_ - player).norm() > 1e-6) {  // pivot from where the camera is
+    blending_ = true;
+    blendElapsed_ = 0.0;
+    blendDistance_ = (position_ - player).norm();
+    blendDirection_ = (position_ - player) / blendDistance_;
+  } else if (!sweepsReported || (modeChanged_ && sweepMode_ != mode_)) {
+    blending_ = false;
+  }
+  const Pose newDesired = blendedDesired(computeDesired(player), player, dt);
 
   if (!initialized_) {  // the first update places the camera at its desired pose
     initialized_ = true;
     modeChanged_ = rayPending_ = collisionPending_ = false;
+    sweepPending_[0] = sweepPending_[1] = false;
     previousDesired_ = desiredUncorrected_ = desired_ = newDesired;
     position_ = newDesired.position;
     yaw_ = newDesired.yawDeg;
@@ -370,6 +458,46 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     }
     rayPending_ = false;
   }
+  // 3b. the swept-sphere line of sight: a desired sweep's contact limits the desired distance
+  //     (pulled in at once, released with hysteresis) at both ends of the interpolation; each
+  //     reported sweep proves a capsule free
+  const int desiredSweep = static_cast<int>(SweepKind::Desired);
+  FreeCapsule freeCapsules[kNumSweeps];
+  int freeCount = 0;
+  if (sweepPending_[desiredSweep]) {
+    sweepPending_[desiredSweep] = false;
+    const SweepD sweep{sweepFrom_[desiredSweep], sweepTo_[desiredSweep],
+                       sweepRadius_[desiredSweep]};
+    const double length = sweepLength(sweep);
+    const double contact = sweepContact_[desiredSweep];
+    const bool testable = length > 0.0 && sweep.radius > 0.0;
+    if (testable) freeCapsules[freeCount++] = freeCapsule(sweep, contact, nearSphereRadius_);
+    if (sweepMode_ != mode_) {  // the previous mode's line: hold still until this one answers
+      ++diagnostics_.ignoredReports;
+      losLimit_ = kNoLimit;
+      losHeldFor_ = 0.0;
+      from.position = to.position = desired_.position;
+    } else {
+      if (testable && blending_) {  // the line itself turns: follow its contact, no hysteresis
+        losLimit_ = sweepHit(contact, length) ? contact : kNoLimit;
+        losHeldFor_ = 0.0;
+      } else if (testable) {
+        const DistanceLimit limit = updatedDistanceLimit(
+            DistanceLimit{losLimit_, losHeldFor_}, sweepHit(contact, length) ? contact : kNoLimit,
+            (to.position - player).norm(), dt, settings_.releaseDelay, settings_.releaseRate);
+        losLimit_ = limit.limit;
+        losHeldFor_ = limit.heldFor;
+      } else {
+        ++diagnostics_.ignoredReports;
+      }
+      from.position = limitAlongLine(previousPlayer, from.position, losLimit_);
+      to.position = limitAlongLine(player, to.position, losLimit_);
+    }
+  } else {
+    losLimit_ = kNoLimit;  // no sweeps reported: the thesis's model
+    losHeldFor_ = 0.0;
+  }
+
   Eigen::Vector3d penalty = Eigen::Vector3d::Zero();
   if (collisionPending_) {
     penalty = penaltyForce(collisionAvg_, collisionSubstep_, settings_.sphereRadius,
@@ -398,6 +526,22 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
       pitchVelocity_ = 0.0;
     }
   }
+
+  // 4b. with sweeps reported the camera must end in the space they proved free: onto the free
+  //     part of its line of sight when that is about to be blocked
+  const int currentSweep = static_cast<int>(SweepKind::Current);
+  if (sweepPending_[currentSweep]) {
+    sweepPending_[currentSweep] = false;
+    const SweepD sweep{sweepFrom_[currentSweep], sweepTo_[currentSweep],
+                       sweepRadius_[currentSweep]};
+    if (sweepLength(sweep) > 0.0 && sweep.radius > 0.0) {
+      freeCapsules[freeCount++] =
+          freeCapsule(sweep, sweepContact_[currentSweep], nearSphereRadius_);
+    } else {
+      ++diagnostics_.ignoredReports;
+    }
+  }
+  if (freeCount > 0) clampToLineOfSight(freeCapsules, freeCount);
 
   // 5. publish the query shapes from the uncorrected desired pose; matrices
   previousDesired_ = desiredUncorrected_ = newDesired;

@@ -7,6 +7,7 @@ AvoidanceFlags avoidanceFlags(std::string_view name) {
   if (name == "ray") return {true, false};
   if (name == "sphere") return {false, true};
   if (name == "ray+sphere") return {true, true};
+  if (name == "smart") return {false, false, true};
   return {};
 }
 

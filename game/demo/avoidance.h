@@ -10,6 +10,7 @@ namespace gamecam::game {
 struct AvoidanceFlags {
   bool ray = false;     ///< cast intersectionRay(), report the closest hit
   bool sphere = false;  ///< contact-test boundingSphere(), report C_avg and P_sub
+  bool sweep = false;   ///< sweep both sphereSweep()s, report each first contact ("smart")
 };
 
 /// The flags of a strategy name from kAvoidanceNames (framework/avoidance.h);

@@ -1,7 +1,50 @@
-// The camera glue: Bullet answers the camera's ray and sphere.
+// The camera glue: Bullet answers the camera's ray, sphere and sphere sweeps.
 #include "camera_glue.h"
 
+#include <algorithm>
+#include <btBulletCollisionCommon.h>
+#include <cmath>
+
 namespace gamecam::game {
+
+std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vector3f& from,
+                                 const Eigen::Vector3f& to, float radius) {
+  if (!from.allFinite() || !to.allFinite() || !std::isfinite(radius) || !(radius > 0.0f)) {
+    return std::nullopt;
+  }
+  const float length = (to - from).norm();
+  if (!(length > 0.0f)) return std::nullopt;
+  const btVector3 a(from.x(), from.y(), from.z());
+  const btVector3 b(to.x(), to.y(), to.z());
+  btTransform start = btTransform::getIdentity();
+  btTransform end = btTransform::getIdentity();
+  start.setOrigin(a);
+  end.setOrigin(b);
+  // Bullet's convex cast misses a sphere that already touches geometry at the start when it
+  // moves along or away from it: test the start itself first.
+  SphereContacts atStart;
+  world.sphereContacts(from, radius, atStart);
+  if (atStart.count > 0) return 0.0f;
+  const btSphereShape shape(radius);
+  btCollisionWorld::ClosestConvexResultCallback callback(a, b);
+  world.bulletWorld().convexSweepTest(&shape, start, end, callback);
+  if (!callback.hasHit()) return std::nullopt;
+  return std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) * length;
+}
+
+void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {
+  for (const SweepKind kind : {SweepKind::Desired, SweepKind::Current}) {
+    const SphereSweep sweep = camera.sphereSweep(kind);
+    const float length = (sweep.to - sweep.from).norm();
+    if (!(sweep.radius > 0.0f) || !(length > 0.0f)) continue;
+    ++out.sweepsTested;
+    const std::optional<float> contact = sphereSweep(world_, sweep.from, sweep.to, sweep.radius);
+    camera.setSweepResult(kind, contact ? *contact : length);
+    if (contact) {
+      (kind == SweepKind::Desired ? out.desiredSweepContact : out.currentSweepContact) = *contact;
+    }
+  }
+}
 
 void CameraGlue::reportRay(GameCamera& camera, GlueReport& out) {
   const Ray ray = camera.intersectionRay();

@@ -1,6 +1,6 @@
 // CameraGlue: the game's half of the thesis interface (fig. 4.2, appendix A.3):
-// after each camera update, test the camera's ray and bounding sphere against
-// the level with Bullet and report the results for the next update.
+// after each camera update, test the camera's ray, bounding sphere and sphere
+// sweeps against the level with Bullet and report the results for the next update.
 #pragma once
 
 #include <optional>
@@ -23,7 +23,17 @@ struct GlueReport {
   Eigen::Vector3f avgPoint{0, 0, 0};  ///< C_avg reported, m
   Eigen::Vector3f substep{0, 0, 0};   ///< P_sub reported, m
   int substeps = 0;                   ///< sphere positions tested along the motion
+  int sweepsTested = 0;               ///< sphere sweeps with something to test (0..2)
+  float desiredSweepContact = -1.0f;  ///< m, first contact of the desired sweep; -1: clear
+  float currentSweepContact = -1.0f;  ///< m, first contact of the current sweep; -1: clear
 };
+
+/// The distance from `from` to the centre of a sphere of `radius` moving to `to` when it first
+/// touches the world's geometry (Bullet convexSweepTest with a btSphereShape, closest hit), m,
+/// in [0, |to - from|]; nullopt when it touches nothing, when from == to, radius <= 0 or an
+/// input is not finite. A sphere already touching geometry at `from` gives 0.
+std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vector3f& from,
+                                 const Eigen::Vector3f& to, float radius);
 
 /// Answers a GameCamera's queries against a CollisionWorld. The player is not in
 /// the world, so it is excluded from every query by construction.
@@ -35,15 +45,19 @@ class CameraGlue {
   /// when `flags.ray`; contact-tests boundingSphere() when `flags.sphere`, sub-stepping
   /// from the previous frame's centre when the camera moved more than a radius, and
   /// reports C_avg (the mean nearest point of the contacting triangles) and the
-  /// sub-step position where the contact was first found.
+  /// sub-step position where the contact was first found; sweeps both sphereSweep()s
+  /// and reports each first contact (or the sweep's length when clear) when `flags.sweep`.
   GlueReport report(GameCamera& camera, const AvoidanceFlags& flags) {
     GlueReport out;
     if (flags.ray) reportRay(camera, out);
+    if (flags.sweep) reportSweeps(camera, out);
     reportSphere(camera, flags.sphere, out);
     return out;
   }
   /// The ray half of report().
   void reportRay(GameCamera& camera, GlueReport& out);
+  /// The sweep part of report(): every sweep with something to test is reported, hit or not.
+  void reportSweeps(GameCamera& camera, GlueReport& out);
   /// The sphere half of report(); `test` false only remembers the sphere's position.
   void reportSphere(GameCamera& camera, bool test, GlueReport& out);
 

@@ -11,6 +11,8 @@ add_executable(camera_tests
   camera_properties_test.cpp
   frame_rate_invariance_test.cpp
   bad_input_test.cpp
+  line_of_sight_test.cpp
+  smart_camera_test.cpp
 )
 target_link_libraries(camera_tests PRIVATE gamecam_camera_private GTest::gtest_main)
 gamecam_warnings(camera_tests)
@@ -24,6 +26,10 @@ if(NOT GAMECAM_SANITIZE)
   target_link_libraries(camera_allocation_test PRIVATE gamecam_camera GTest::gtest_main)
   gamecam_warnings(camera_allocation_test)
   gtest_discover_tests(camera_allocation_test DISCOVERY_TIMEOUT 60)
+  add_executable(smart_camera_allocation_test smart_allocation_test.cpp)
+  target_link_libraries(smart_camera_allocation_test PRIVATE gamecam_camera GTest::gtest_main)
+  gamecam_warnings(smart_camera_allocation_test)
+  gtest_discover_tests(smart_camera_allocation_test DISCOVERY_TIMEOUT 60)
 endif()
 
 # Installs the camera into a temporary prefix and builds a consumer project
@@ -39,7 +45,7 @@ add_test(NAME CameraPackage.ConsumerProjectBuildsAgainstInstalledPackage
 
 if(GAMECAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(bench_camera bench_camera.cpp)
+  add_executable(bench_camera bench_camera.cpp bench_line_of_sight.cpp)
   target_link_libraries(bench_camera PRIVATE gamecam_camera_private benchmark::benchmark)
   gamecam_warnings(bench_camera)
 endif()

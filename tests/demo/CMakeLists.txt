@@ -4,6 +4,7 @@ add_executable(demo_tests
   camera_glue_test.cpp
   telemetry_test.cpp
   playthrough_test.cpp
+  situations_test.cpp
 )
 target_link_libraries(demo_tests PRIVATE gamecam_demo GTest::gtest_main)
 target_compile_definitions(demo_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

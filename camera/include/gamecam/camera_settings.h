@@ -1,5 +1,6 @@
 // Tuning of the game camera: servo stiffness and damping, integration step,
-// collision response, pad control rates and clamps, projection planes.
+// collision response, swept-sphere line of sight, pad control rates and clamps,
+// projection planes.
 // Every field: default, unit, typical range.
 #pragma once
 
@@ -37,6 +38,28 @@ struct CameraSettings {
                                     ///< 0 reproduces the thesis; typical 0 .. 1
   float icClearance = 5.0f;         ///< d_offset, m: clearance the isometric camera keeps along its
                                     ///< look direction (eqs. 4.5-4.8); typical 1 .. 20
+
+  // --- swept-sphere line of sight ("smart" strategy; active only while sweeps are reported) ---
+  float sweepRadius = 0.3f;     ///< m: radius of the desired sweep: the desired position keeps
+                                ///< this clearance from geometry; typical 0.2 .. 0.6
+  float clampRadius = 0.2f;     ///< m: radius of the current-position sweep; the camera is kept
+                                ///< within clampRadius - r_near of its tested line of sight
+                                ///< (r_near: the near-plane sphere, ~0.14 m here), so it must
+                                ///< exceed r_near; below sweepRadius so a camera at the desired
+                                ///< clearance does not graze it; typical 0.16 .. 0.4
+  float releaseDelay = 0.4f;    ///< s: a desired distance pulled in by a sweep contact is held
+                                ///< this long after the last pull-in (no flicker); typical 0.2 .. 1
+  float releaseRate = 4.0f;     ///< m/s: then it grows back at this rate; typical 1 .. 10
+  float sweepLookAhead = 0.0f;  ///< s: the current-position sweep ends this much further along
+                                ///< the predicted velocity than the predicted next position;
+                                ///< typical 0 .. 0.05
+  float modeBlendTime = 1.0f;   ///< s: with sweeps reported, a switch between third person and
+                                ///< isometric pivots the desired position around the player
+                                ///< over this time (direction along the great circle, distance
+                                ///< linearly, smoothstep in time; the distance limit follows the
+                                ///< desired sweep's contact without hysteresis meanwhile, as the
+                                ///< line itself turns); 0: the straight flight of the thesis;
+                                ///< typical 0.5 .. 2
 
   // --- pad controls (appendix A.2.5), per second, never per frame ---
   float tpcAngleRate = 78.0f;     ///< deg/s at full right-stick y (the thesis's 1.3 deg/frame at

@@ -1,5 +1,5 @@
 // Plain value types of the camera's interface: modes, pad input, the query
-// shapes the camera publishes (ray, sphere), poses and diagnostics.
+// shapes the camera publishes (ray, sphere, sphere sweeps), poses and diagnostics.
 // Units: metres, seconds, degrees.
 #pragma once
 
@@ -37,6 +37,22 @@ struct BoundingSphere {
   float radius = 0.0f;              ///< metres
 };
 
+/// The sphere sweeps the camera publishes after update() for the "smart" line of sight.
+enum class SweepKind {
+  Desired,  ///< from the player's focus to the uncorrected desired position
+  Current,  ///< from the player's focus to the camera's predicted next position
+};
+constexpr int kNumSweeps = 2;
+
+/// A sphere the game should sweep against its geometry after update(): from `from` to `to`
+/// with radius `radius`, reporting the distance from `from` at which the moving sphere's
+/// centre is when the sphere first touches geometry.
+struct SphereSweep {
+  Eigen::Vector3f from{0, 0, 0};  ///< start of the centre's path (the player's focus), metres
+  Eigen::Vector3f to{0, 0, 0};    ///< end of the centre's path, metres; == from: nothing to test
+  float radius = 0.0f;            ///< metres; 0: nothing to test
+};
+
 /// The 5 degrees of freedom: position, yaw (heading around +Y, 0 looks along +X,
 /// unbounded: it accumulates whole turns), pitch (positive looks up).
 struct CameraPose {
@@ -60,7 +76,11 @@ struct CameraDiagnostics {
   std::uint64_t clampedInputs = 0;   ///< out-of-range values clamped (stick beyond [-1, 1], ...)
   std::uint64_t cappedUpdates = 0;   ///< updates whose elapsed time exceeded maxElapsed
   std::uint64_t ignoredReports = 0;  ///< valid reports with nothing to act on (t >= maxT, first
-                                     ///< person, a report for the previous mode's ray)
+                                     ///< person, a report for the previous mode's ray or
+                                     ///< desired sweep, a report for an empty sweep)
+  std::uint64_t lineOfSightClamps = 0;  ///< updates in which the camera was moved into the space
+                                        ///< its reported sweeps proved free (onto the free part
+                                        ///< of its line of sight)
 };
 
 }  // namespace gamecam

@@ -15,13 +15,31 @@
 //   if (auto hit = world.sphereContacts(s)) camera.setCollisionParameter(hit->avg, hit->at);
 //   draw(camera.viewMatrix(), camera.projectionMatrix());
 //
+// The swept-sphere line of sight (beyond the thesis; the demo's "smart" strategy) asks the
+// game to sweep two spheres from the player's focus and to report every sweep every frame,
+// hit or not:
+//
+//   for (SweepKind k : {SweepKind::Desired, SweepKind::Current}) {
+//     SphereSweep s = camera.sphereSweep(k);
+//     camera.setSweepResult(k, world.firstContactDistance(s));  // |to - from| when clear
+//   }
+//
+// A contact of the desired sweep pulls the desired distance in at once; it is released after
+// releaseDelay at releaseRate (hysteresis). A contact of the current-position sweep clamps the
+// camera, after the next integration, into the free part of its line of sight to the player,
+// so it is neither occluded nor inside geometry. With no sweep reported the camera behaves
+// exactly as the thesis's (ray and sphere reports).
+//
 // Implemented: the three control routines (3.4), pad controls per second with
 // clamps (A.2.5), the servo with the yaw tie-break on the player's turn
 // direction (3.5.1), leap-frog with velocity friction, fixed sub-steps and a
 // dt cap (3.5.2), the first update placing the camera at its desired pose,
 // third-person and isometric ray corrections (4.4, 4.8, with a margin), the
-// bounding sphere and penalty force (4.12-4.13). update() allocates nothing.
+// bounding sphere and penalty force (4.12-4.13), and the swept-sphere line of sight
+// (src/line_of_sight.h). update() allocates nothing.
 #pragma once
+
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -29,6 +47,10 @@
 #include "gamecam/camera_types.h"
 
 namespace gamecam {
+
+namespace detail {
+struct FreeCapsule;
+}
 
 class GameCamera {
  public:
@@ -82,6 +104,24 @@ class GameCamera {
   void setCollisionParameter(const Eigen::Vector3f& avgCollisionPoint,
                              const Eigen::Vector3f& substepPosition);
 
+  /// The sphere sweep `which` to test after update() (the swept-sphere line of sight). Both
+  /// start at the player's focus: SweepKind::Desired ends at the uncorrected desired position,
+  /// SweepKind::Current at the camera's predicted next position (one more update of the last
+  /// dt towards the desired position, then sweepLookAhead further along the velocity). Radii:
+  /// CameraSettings::sweepRadius and clampRadius. A sweep whose from == to or radius == 0 has
+  /// nothing to test.
+  SphereSweep sphereSweep(SweepKind which) const;
+  /// Reports the sweep `which`: the distance from its `from` to the sphere's centre where the
+  /// sphere first touches geometry, metres (0 when it touches at the start); any value >= the
+  /// sweep's length (e.g. the length) means no contact. Report both sweeps every frame, hit or
+  /// not: the next update limits the desired distance and clamps the camera with them (ray and
+  /// sphere reports, if any, still apply as before); an update that received none runs the
+  /// thesis's model unchanged. Negative or non-finite distances are rejected and counted.
+  void setSweepResult(SweepKind which, float contactDistance);
+  /// The limit the desired sweeps currently put on the distance from the player to the
+  /// desired position, metres; +infinity when there is none.
+  float lineOfSightLimit() const { return static_cast<float>(losLimit_); }
+
   /// The current 5 degrees of freedom.
   CameraPose pose() const;
   /// The pose the camera is being driven to, after the ray correction.
@@ -113,6 +153,9 @@ class GameCamera {
   void rebuildProjection();
   void updateStepCoefficients(double h);
   bool rayReportApplies() const;
+  void clampToLineOfSight(const detail::FreeCapsule* capsules, int count);
+  Eigen::Vector3d predictedPosition(const Eigen::Vector3d& target) const;
+  Pose blendedDesired(const Pose& target, const Eigen::Vector3d& player, double dt);
 
   CameraSettings settings_;
   CameraDiagnostics diagnostics_;
@@ -160,6 +203,22 @@ class GameCamera {
   bool collisionPending_ = false;
   Eigen::Vector3d collisionAvg_{0, 0, 0};
   Eigen::Vector3d collisionSubstep_{0, 0, 0};
+
+  // swept-sphere line of sight: published sweeps, pending reports, the desired-distance limit
+  Eigen::Vector3d sweepFrom_[kNumSweeps] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d sweepTo_[kNumSweeps] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double sweepRadius_[kNumSweeps] = {0.0, 0.0};
+  CamMode sweepMode_ = CamMode::ThirdPerson;  // mode of the published desired sweep
+  bool sweepPending_[kNumSweeps] = {false, false};
+  double sweepContact_[kNumSweeps] = {0.0, 0.0};
+  double losLimit_ = std::numeric_limits<double>::infinity();  // m, +infinity: none
+  double losHeldFor_ = 0.0;
+  double lastDt_ = 0.0;
+  double nearSphereRadius_ = 0.0;
+  bool blending_ = false;  // pivoting around the player after a mode switch
+  double blendElapsed_ = 0.0;
+  Eigen::Vector3d blendDirection_{1, 0, 0};  // unit, player -> camera at the switch
+  double blendDistance_ = 0.0;               // m, at the switch
 
   // integrator coefficients for the last sub-step length (recomputed when it changes)
   struct StepCoefficients {

@@ -14,6 +14,7 @@ inline constexpr std::string_view kAvoidanceNames[] = {
     "ray",         // intersection ray only
     "sphere",      // bounding-sphere contacts only
     "ray+sphere",  // both
+    "smart",       // swept spheres along the line of sight, hysteresis, clamp onto it
 };
 
 /// True when `name` is one of kAvoidanceNames.

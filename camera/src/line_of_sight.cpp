@@ -1,0 +1,124 @@
+// Sweeps, the desired-distance hysteresis and the capsule clamp of the "smart" line of sight.
+#include "line_of_sight.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "angles.h"
+
+namespace gamecam::detail {
+
+double sweepLength(const SweepD& sweep) { return (sweep.to - sweep.from).norm(); }
+
+bool sweepHit(double contactDistance, double length) {
+  return contactDistance < length - std::max(1e-4, 1e-6 * length);
+}
+
+DistanceLimit updatedDistanceLimit(const DistanceLimit& current, double allowed,
+                                   double fullDistance, double dt, double releaseDelay,
+                                   double releaseRate) {
+  DistanceLimit d = current;
+  if (allowed <= d.limit) {  // pulled in, or the contact still at the limit: hold from now
+    d.limit = allowed;
+    d.heldFor = 0.0;
+    return d;
+  }
+  if (d.limit == kNoLimit) return d;
+  d.heldFor += dt;
+  if (d.heldFor < releaseDelay) return d;
+  d.limit = std::min(d.limit + releaseRate * dt, allowed);
+  if (allowed == kNoLimit && d.limit >= fullDistance) d.limit = kNoLimit;
+  return d;
+}
+
+Eigen::Vector3d limitAlongLine(const Eigen::Vector3d& focus, const Eigen::Vector3d& desired,
+                               double limit) {
+  const Eigen::Vector3d d = desired - focus;
+  const double length = d.norm();
+  if (!(length > limit)) return desired;  // also when limit is kNoLimit
+  return focus + d * (std::max(0.0, limit) / length);
+}
+
+Eigen::Vector3d clampIntoCapsule(const Eigen::Vector3d& point, const Eigen::Vector3d& a,
+                                 const Eigen::Vector3d& b, double radius) {
+  const Eigen::Vector3d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double s = length2 > 0.0 ? std::clamp((point - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  const Eigen::Vector3d nearest = a + ab * s;
+  const Eigen::Vector3d offset = point - nearest;
+  const double distance = offset.norm();
+  if (distance <= radius) return point;
+  return nearest + offset * (std::max(0.0, radius) / distance);
+}
+
+FreeCapsule freeCapsule(const SweepD& sweep, double contactDistance, double nearRadius) {
+  const double length = sweepLength(sweep);
+  FreeCapsule c;
+  c.a = sweep.from;
+  c.b = sweep.to;
+  if (length > 0.0 && sweepHit(contactDistance, length)) {
+    c.b = sweep.from + (sweep.to - sweep.from) * (std::max(0.0, contactDistance) / length);
+  }
+  c.radius = std::max(0.0, sweep.radius - nearRadius);
+  return c;
+}
+
+Eigen::Vector3d clampIntoCapsules(const Eigen::Vector3d& point, const FreeCapsule* capsules,
+                                  int count) {
+  Eigen::Vector3d best = point;
+  double bestDistance = kNoLimit;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d p =
+        clampIntoCapsule(point, capsules[i].a, capsules[i].b, capsules[i].radius);
+    if (p == point) return point;
+    const double d = (p - point).squaredNorm();
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = p;
+    }
+  }
+  return best;
+}
+
+Eigen::Vector3d velocityAfterClamp(const Eigen::Vector3d& velocity, const Eigen::Vector3d& before,
+                                   const Eigen::Vector3d& after) {
+  const Eigen::Vector3d out = before - after;
+  const double length = out.norm();
+  if (!(length > 0.0)) return velocity;
+  const Eigen::Vector3d n = out / length;
+  const double outward = velocity.dot(n);
+  return outward > 0.0 ? Eigen::Vector3d(velocity - n * outward) : velocity;
+}
+
+Eigen::Vector3d slerpDirection(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double s) {
+  const double c = std::clamp(from.dot(to), -1.0, 1.0);
+  Eigen::Vector3d axis = from.cross(to);
+  double sine = axis.norm();
+  if (sine < 1e-9) {
+    if (c > 0.0) return to;  // the same direction
+    // opposite: turn over +Y, or over +X for vertical vectors
+    const Eigen::Vector3d over =
+        std::abs(from.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+    axis = from.cross(over).normalized();
+    sine = 0.0;
+  } else {
+    axis /= sine;
+  }
+  const double angle = std::atan2(sine, c) * std::clamp(s, 0.0, 1.0);
+  // Rodrigues' rotation of `from` about `axis` (perpendicular to it) by `angle`
+  return from * std::cos(angle) + axis.cross(from) * std::sin(angle);
+}
+
+double smoothstep(double x) {
+  const double t = std::clamp(x, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+double nearPlaneSphereRadius(double nearPlane, double fovYDeg, double aspect) {
+  const double halfHeight = nearPlane * std::tan(0.5 * fovYDeg * kDegToRad);
+  return std::sqrt(nearPlane * nearPlane + halfHeight * halfHeight * (1.0 + aspect * aspect));
+}
+
+}  // namespace gamecam::detail

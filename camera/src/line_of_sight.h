@@ -1,0 +1,110 @@
+// The "smart" line of sight: swept spheres the camera publishes, the hysteresis of the
+// desired distance they limit, and the clamp that keeps the camera on the free part of its
+// line of sight to the player (beyond the thesis: ch. 5 asks for better visibility tests and
+// look-ahead).
+//
+// Two sweeps of a sphere start at the player's focus F each frame:
+//   desired: F -> the uncorrected desired position D (radius sweepRadius); its first contact
+//            at distance t0 limits the desired distance: pulled in at once, released after a
+//            delay at a rate (hysteresis);
+//   current: F -> the camera's predicted next position A (radius clampRadius), predicted by
+//            integrating one more update towards the desired position.
+// Each reported sweep proves a capsule free of geometry: the segment from F to the first
+// contact (or to the end when clear), with the sweep's radius. After the next integration the
+// camera must lie in one of the "free capsules": those segments with radius r - r_near, r_near
+// being the near-plane sphere's radius. If it does not (its line of sight is about to be
+// blocked, or it moved where nothing was tested) it is clamped to the nearest point of them
+// and its velocity loses the component that pushed it out, so it neither stays occluded nor
+// bounces. Every point of a free capsule has its near-plane sphere inside the swept sphere's
+// free volume, and a capsule is convex, so a camera inside one, framing a focus inside the
+// swept volume, is neither occluded nor penetrating (the geometry being static).
+#pragma once
+
+#include <limits>
+
+#include <Eigen/Core>
+
+namespace gamecam::detail {
+
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
+/// A sphere swept from `from` to `to` (metres).
+struct SweepD {
+  Eigen::Vector3d from{0, 0, 0};
+  Eigen::Vector3d to{0, 0, 0};
+  double radius = 0.0;
+};
+
+/// The sweep's length |to - from|, m.
+double sweepLength(const SweepD& sweep);
+
+/// Whether a reported first-contact distance means a contact: below the sweep's length by
+/// more than the float rounding of a report (max(0.1 mm, 1e-6 length)). A game that reports
+/// the length itself for "clear" may round it either way.
+bool sweepHit(double contactDistance, double length);
+
+/// The desired distance's limit along the line of sight and how long it has been held.
+struct DistanceLimit {
+  double limit = kNoLimit;  ///< m; kNoLimit: the desired distance is free
+  double heldFor = 0.0;     ///< s since the last pull-in
+};
+
+/// One update of the limit with hysteresis. `allowed` is the reported free distance (the
+/// desired sweep's first contact, kNoLimit when clear), `fullDistance` the uncorrected
+/// desired distance, both m; dt s, releaseDelay s, releaseRate m/s.
+///   allowed <= limit:         limit = allowed, heldFor = 0       (pull in at once; a contact
+///                                                                at the limit holds it)
+///   no limit:                 unchanged                          (free and clear)
+///   heldFor += dt; < delay:   limit kept                         (hold)
+///   else:                     limit = min(limit + rate dt, allowed); with a clear sweep
+///                             (allowed = kNoLimit) a limit at or past the full distance
+///                             is lifted (kNoLimit)               (release)
+DistanceLimit updatedDistanceLimit(const DistanceLimit& current, double allowed,
+                                   double fullDistance, double dt, double releaseDelay,
+                                   double releaseRate);
+
+/// The point at distance min(|desired - focus|, limit) from `focus` towards `desired`.
+Eigen::Vector3d limitAlongLine(const Eigen::Vector3d& focus, const Eigen::Vector3d& desired,
+                               double limit);
+
+/// A capsule proven free by a reported sweep: every point within `radius` of the segment a-b.
+struct FreeCapsule {
+  Eigen::Vector3d a{0, 0, 0};
+  Eigen::Vector3d b{0, 0, 0};
+  double radius = 0.0;
+};
+
+/// The free capsule of a reported sweep: from `from` to the first contact (the end when the
+/// report is not a hit), radius max(0, sweep.radius - nearRadius).
+FreeCapsule freeCapsule(const SweepD& sweep, double contactDistance, double nearRadius);
+
+/// `point` when it lies in one of the `count` capsules, else the nearest point of them (the
+/// first on a tie). count == 0: `point`.
+Eigen::Vector3d clampIntoCapsules(const Eigen::Vector3d& point, const FreeCapsule* capsules,
+                                  int count);
+
+/// The point of the capsule {x : dist(x, segment a-b) <= radius} nearest to `point` (the point
+/// itself when it is inside).
+Eigen::Vector3d clampIntoCapsule(const Eigen::Vector3d& point, const Eigen::Vector3d& a,
+                                 const Eigen::Vector3d& b, double radius);
+
+/// The velocity after the position was clamped from `before` to `after`: the component along
+/// n = (before - after) / |before - after| (the way out of the free capsule) is removed when it
+/// is positive, so the camera does not push on into the blocker and bounce back; the rest is
+/// kept. before == after: unchanged.
+Eigen::Vector3d velocityAfterClamp(const Eigen::Vector3d& velocity, const Eigen::Vector3d& before,
+                                   const Eigen::Vector3d& after);
+
+/// The unit vector a fraction s in [0, 1] of the way from unit `from` to unit `to` along the
+/// great circle (slerp): the direction of a camera pivoting around the player. Nearly opposite
+/// vectors turn over +Y (over +X when they are vertical).
+Eigen::Vector3d slerpDirection(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double s);
+
+/// 3x^2 - 2x^3 for x clamped to [0, 1]: 0 and 1 with zero slope at both ends.
+double smoothstep(double x);
+
+/// Radius of the sphere around the eye enclosing the near-plane rectangle, m:
+/// sqrt(n^2 + (n tan(fovY/2))^2 (1 + aspect^2)); 0.138 m for n = 0.1 m, 50 deg, 16:9.
+double nearPlaneSphereRadius(double nearPlane, double fovYDeg, double aspect);
+
+}  // namespace gamecam::detail
