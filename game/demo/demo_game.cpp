@@ -189,6 +189,7 @@ void DemoGame::Update(const GameTime& gameTime) {
   clock.lap(timings_.camera);
   GlueReport report;
   if (flags_.ray) glue_->reportRay(camera_, report);
+  if (flags_.sweep) glue_->reportSweeps(camera_, report);
   clock.lap(timings_.ray);
   glue_->reportSphere(camera_, flags_.sphere, report);
   clock.lap(timings_.sphere);

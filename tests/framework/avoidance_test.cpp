@@ -9,11 +9,12 @@
 namespace gamecam::game {
 namespace {
 
-TEST(Avoidance, KnowsTheFourStrategiesOfTheInterface) {
+TEST(Avoidance, KnowsTheFourStrategiesOfTheInterfaceAndSmart) {
   EXPECT_TRUE(IsAvoidanceName("none"));
   EXPECT_TRUE(IsAvoidanceName("ray"));
   EXPECT_TRUE(IsAvoidanceName("sphere"));
   EXPECT_TRUE(IsAvoidanceName("ray+sphere"));
+  EXPECT_TRUE(IsAvoidanceName("smart"));
   EXPECT_FALSE(IsAvoidanceName("Ray"));
   EXPECT_FALSE(IsAvoidanceName(""));
 }
@@ -29,8 +30,8 @@ TEST(Avoidance, XButtonCyclesThroughEveryNameAndWrapsAround) {
 }
 
 TEST(Avoidance, ListsNamesForHelpTexts) {
-  EXPECT_EQ(AvoidanceNameList(), "none|ray|sphere|ray+sphere");
-  EXPECT_EQ(AvoidanceNameList(", "), "none, ray, sphere, ray+sphere");
+  EXPECT_EQ(AvoidanceNameList(), "none|ray|sphere|ray+sphere|smart");
+  EXPECT_EQ(AvoidanceNameList(", "), "none, ray, sphere, ray+sphere, smart");
 }
 
 TEST(CameraMode, NamesRoundTrip) {
