@@ -7,6 +7,7 @@ add_library(gamecam_demo
   avoidance.cpp
   camera_glue.cpp
   demo_game.cpp
+  frame_composer.cpp
   frame_output.cpp
   golden.cpp
   ground_truth.cpp

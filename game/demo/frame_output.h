@@ -1,10 +1,9 @@
 // FrameOutput: the demo game's pictures. Owns the GL backend and renderer,
-// turns the game's state into a render::Frame (scene, player, HUD, director's
-// view with the camera rig and its trail) and writes screenshots, the video and
-// the PNG sequence.
+// turns the game's state into a render::Frame (through a FrameComposer: scene,
+// player, HUD, director's view with the camera rig and its trail) and writes
+// screenshots, the video and the PNG sequence.
 #pragma once
 
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +14,8 @@
 #include <gamecam/render/frame.h>
 #include <gamecam/render/scene_data.h>
 
+#include "frame_composer.h"
+
 namespace gamecam::render {
 class Backend;
 class Renderer;
@@ -23,21 +24,6 @@ class FrameSequence;
 }  // namespace gamecam::render
 
 namespace gamecam::game {
-
-/// What one frame shows, handed over by the game after its update.
-struct FrameState {
-  double time = 0.0;                    ///< s
-  const GameCamera* camera = nullptr;   ///< pose, matrices, ray, sphere, mode
-  Eigen::Vector3f playerFeet{0, 0, 0};  ///< m
-  Eigen::Vector3f focus{0, 0, 0};       ///< m, the point the camera frames
-  float playerYaw = 0.0f;               ///< deg
-  float playerRadius = 0.35f;           ///< m
-  float playerHeight = 1.8f;            ///< m
-  std::string avoidance;                ///< strategy name
-  bool occluded = false;                ///< ground truth
-  float penetration = 0.0f;             ///< m, ground truth
-  float rayHit = -1.0f;                 ///< m, the t reported this frame, -1: none
-};
 
 struct FrameOutputOptions {
   int width = 1280;              ///< pixels
@@ -79,12 +65,9 @@ class FrameOutput {
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::VideoWriter> video_;
   std::unique_ptr<render::FrameSequence> frames_;
-  std::deque<Eigen::Vector3f> trail_;
-  std::size_t trailLength_ = 180;
+  FrameComposer composer_;
   render::Image image_;
   std::string backendName_, glRenderer_, glVersion_;
-  render::Environment environment_;
-  float groundHeight_ = 0.0f;
 };
 
 }  // namespace gamecam::game
