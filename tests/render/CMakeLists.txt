@@ -26,10 +26,12 @@ add_dependencies(render_tests render_probe)
 gamecam_warnings(render_tests)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
-if(GAMECAM_BUILD_BENCHMARKS)
+# bench_render draws the tour as the demo game does, so it needs the game (demo part).
+if(GAMECAM_BUILD_BENCHMARKS AND TARGET gamecam_demo)
   find_package(benchmark REQUIRED)
-  add_executable(bench_render bench_render.cpp)
+  add_executable(bench_render bench_render.cpp tour_frames.cpp)
   target_link_libraries(bench_render PRIVATE render_test_support gamecam_render_internal
-                                             benchmark::benchmark)
+                                             gamecam_demo gamecam_output benchmark::benchmark)
+  target_compile_definitions(bench_render PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gamecam_warnings(bench_render)
 endif()

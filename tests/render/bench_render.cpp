@@ -1,21 +1,28 @@
-// bench_render: frames per second of the full scene renderer next to a bare draw
-// of the same triangles (one VBO, one minimal lit shader) and the clear +
-// read-back floor, at 640x360, 1280x720 and 1920x1080, all in one process and
-// run, each including glReadPixels of the whole frame.
+// bench_render: frames per second of the tour as the demo game draws it (the real
+// level, assets/levels/tour.obj, through the real renderer, along the real
+// playthrough), next to a bare draw of the same triangles (one VBO, one minimal
+// lit shader) and the clear + read-back floor, at 640x360, 1280x720 and 1920x1080,
+// all in one process and run, each including glReadPixels of the whole frame.
+// With the video rows the same frames are also piped to ffmpeg (H.264, as
+// `gamecam play --video` does): throughput against render-only, and against real
+// time at the script's frame rate.
 //
 //   bench_render [--backend=auto|egl|osmesa] [--no-malloc-tuning] [--prepass]
 //                [--no-culling] [--back-to-front] [--without=grid,ground,fog,player,texture]
+//                [--no-video] [--segments=N] [--segment-length=N] [--synthetic[=TRIANGLES]]
 //                [benchmark flags]
-// The switches show what each renderer feature costs.
-//
-// The scene is benchScene() below: change that one line to measure a real level.
+// The switches show what each renderer feature costs. --synthetic measures a
+// procedural level of about 100k triangles (one view) instead of the tour.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <map>
 #include <memory>
 #include <string>
+#include <sys/resource.h>
+#include <unistd.h>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -24,23 +31,69 @@
 #include <gamecam/render/backend.h>
 #include <gamecam/render/llvmpipe_tuning.h>
 #include <gamecam/render/renderer.h>
+#include <gamecam/render/video_writer.h>
 
 #include "shader_program.h"
 #include "test_scenes.h"
+#include "tour_frames.h"
+
+#ifndef GAMECAM_SOURCE_DIR
+#define GAMECAM_SOURCE_DIR "."
+#endif
 
 namespace gamecam::render {
 namespace {
 
-/// The level to measure (about 100k triangles for now).
-const SceneData& benchScene() {
-  static const SceneData scene = testing::benchmarkScene(100000);
-  return scene;
-}
-
 std::string g_backend = "auto";
 RendererSettings g_settings;
-/// Scene features switched off with --without=grid,ground,fog,player,texture,sky.
+/// Scene features switched off with --without=grid,ground,fog,player,texture.
 std::string g_without;
+bool g_video = true;
+std::size_t g_synthetic = 0;  // triangles of the procedural level; 0: the tour
+testing::TourSampling g_sampling;
+
+const std::pair<int, int> kSizes[] = {{640, 360}, {1280, 720}, {1920, 1080}};
+
+/// The level and the frames to draw at each size.
+struct Workload {
+  std::string name;
+  SceneData level;
+  double frameRate = 60.0;
+  std::map<int, testing::TourFrames> bySize;  // by height
+};
+Workload g_work;
+
+void loadWorkload() {
+  if (g_synthetic > 0) {
+    g_work.name = "procedural level, one view";
+    g_work.level = testing::benchmarkScene(g_synthetic);
+    for (const auto& [w, h] : kSizes) {
+      testing::TourFrames f;
+      f.width = w;
+      f.height = h;
+      f.scene.push_back(testing::benchmarkFrame(g_work.level, w, h));
+      Frame o = f.scene.back();
+      const Frame rich = testing::richFrame(w, h);
+      o.hud = rich.hud;
+      o.director = rich.director;
+      const Eigen::Vector3f p = o.player.feetPosition;
+      o.director.view.view = lookAt(p + Eigen::Vector3f(-9, 14, 14), p);
+      f.overlay.push_back(o);
+      g_work.bySize[h] = std::move(f);
+    }
+    return;
+  }
+  std::vector<std::pair<int, int>> sizes(std::begin(kSizes), std::end(kSizes));
+  testing::RecordedTour tour = testing::recordTour(
+      std::string(GAMECAM_SOURCE_DIR) + "/scripts/tour.yaml", sizes, g_sampling);
+  g_work.name = "the tour (" + std::to_string(tour.sizes[0].scene.size()) + " of its " +
+                std::to_string(tour.playthroughFrames) +
+                " frames: " + std::to_string(g_sampling.segments) + " stretches of " +
+                std::to_string(g_sampling.segmentLength) + ")";
+  g_work.level = std::move(tour.level);
+  g_work.frameRate = tour.frameRate;
+  for (testing::TourFrames& f : tour.sizes) g_work.bySize[f.height] = std::move(f);
+}
 
 constexpr const char* kBareVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
@@ -70,28 +123,31 @@ struct Rig {
   GLuint vao = 0, vbo = 0, ibo = 0;
   GLsizei indexCount = 0;
   GLint viewProj = -1;
-  Frame frame;         // scene only
-  Frame overlayFrame;  // plus HUD, director's view and debug primitives
+  std::vector<Frame> frames;         // scene only
+  std::vector<Frame> overlayFrames;  // plus HUD, director's view and debug primitives
+  std::size_t next = 0;              // the frame to draw next
   Image image;
 
   Rig(int w, int h) : backend(createBackend(g_backend, w, h)) {
     renderer = std::make_unique<Renderer>(*backend, g_settings);
-    SceneData scene = benchScene();
+    SceneData scene = g_work.level;
     if (g_without.find("texture") != std::string::npos) {
       for (Material& m : scene.materials) m.textureIndex = -1;
     }
     renderer->upload(scene);
-    frame = testing::benchmarkFrame(scene, w, h);
-    if (g_without.find("grid") != std::string::npos) frame.environment.grid.enabled = false;
-    if (g_without.find("ground") != std::string::npos) frame.environment.ground.enabled = false;
-    if (g_without.find("fog") != std::string::npos) frame.environment.fog.end = 0.0f;
-    if (g_without.find("player") != std::string::npos) frame.player.visible = false;
-    overlayFrame = frame;
-    const Frame rich = testing::richFrame(w, h);
-    overlayFrame.hud = rich.hud;
-    overlayFrame.director = rich.director;
-    const Eigen::Vector3f p = frame.player.feetPosition;
-    overlayFrame.director.view.view = lookAt(p + Eigen::Vector3f(-9, 14, 14), p);
+    const testing::TourFrames& tf = g_work.bySize.at(h);
+    frames = tf.scene;
+    overlayFrames = tf.overlay;
+    for (std::vector<Frame>* list : {&frames, &overlayFrames}) {
+      for (Frame& frame : *list) {
+        if (g_without.find("grid") != std::string::npos) frame.environment.grid.enabled = false;
+        if (g_without.find("ground") != std::string::npos) {
+          frame.environment.ground.enabled = false;
+        }
+        if (g_without.find("fog") != std::string::npos) frame.environment.fog.end = 0.0f;
+        if (g_without.find("player") != std::string::npos) frame.player.visible = false;
+      }
+    }
 
     backend->makeCurrent();
     bare = detail::ShaderProgram("bare", kBareVertex, nullptr, kBareFragment);
@@ -134,6 +190,13 @@ struct Rig {
     renderer.reset();
   }
 
+  /// The frame after the last one drawn (frames and overlayFrames have the same views).
+  std::size_t advance() {
+    const std::size_t i = next;
+    next = (next + 1) % frames.size();
+    return i;
+  }
+
   /// Clear and read back: what every frame costs at least.
   void floorFrame() {
     backend->makeCurrent();
@@ -144,8 +207,10 @@ struct Rig {
     backend->readPixels(image);
   }
 
-  /// The same triangles in one draw call with a minimal lit shader, read back.
+  /// The same triangles in one draw call with a minimal lit shader, from the same
+  /// view, read back.
   void bareFrame() {
+    const Frame& frame = frames[advance()];
     backend->makeCurrent();
     glViewport(0, 0, backend->width(), backend->height());
     glEnable(GL_FRAMEBUFFER_SRGB);
@@ -153,6 +218,7 @@ struct Rig {
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
     glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     bare.use();
@@ -163,9 +229,10 @@ struct Rig {
     glBindVertexArray(0);
     backend->readPixels(image);
   }
-};
 
-const std::pair<int, int> kSizes[] = {{640, 360}, {1280, 720}, {1920, 1080}};
+  void sceneFrame() { renderer->render(frames[advance()], image); }
+  void overlayFrame() { renderer->render(overlayFrames[advance()], image); }
+};
 
 /// Destroyed in main(), before Mesa's exit handlers run.
 std::map<std::pair<int, int>, std::unique_ptr<Rig>> g_rigs;
@@ -176,40 +243,64 @@ Rig& rig(int w, int h) {
   return *r;
 }
 
-/// Wall-clock fps and process CPU milliseconds per frame (all llvmpipe threads)
-/// of the last (longest) run of each benchmark, for the summary table. On a
-/// shared machine the CPU cost is the steadier figure.
+/// Wall-clock fps and CPU milliseconds per frame (all llvmpipe threads, plus
+/// ffmpeg's for the video rows) of the best run of each benchmark, for the summary
+/// table. On a shared machine the CPU cost is the steadier figure.
 struct Figures {
   double fps = 0.0;
   double cpuMs = 0.0;
 };
 std::map<std::string, std::map<int, Figures>> g_fps;
 
-double processCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+double cpuSeconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  auto s = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return s(u.ru_utime) + s(u.ru_stime);
 }
 
+/// Runs frameFn once per iteration (the frames in order: every run of every row
+/// draws the same frames); `video` also pipes each frame to ffmpeg and counts the
+/// time until ffmpeg has written the file, and ffmpeg's CPU.
 template <typename F>
-void measure(benchmark::State& state, const char* kind, F frameFn) {
+void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   Rig& r = rig(w, h);
+  r.next = 0;
   frameFn(r);  // warm up: shader variants, buffer residency
+  r.next = 0;
+  std::unique_ptr<VideoWriter> writer;
+  std::string path;
+  if (video) {
+    path = "/tmp/gamecam-bench-render-" + std::to_string(getpid()) + ".mp4";
+    VideoSettings vs;
+    vs.width = w;
+    vs.height = h;
+    vs.framesPerSecond = g_work.frameRate;
+    writer = std::make_unique<VideoWriter>(path, vs);
+  }
   const auto start = std::chrono::steady_clock::now();
-  const double cpuStart = processCpuSeconds();
+  const double cpuStart = cpuSeconds(RUSAGE_SELF), childStart = cpuSeconds(RUSAGE_CHILDREN);
   for (auto _ : state) {
     frameFn(r);
+    if (writer) writer->addFrame(r.image);
     benchmark::DoNotOptimize(r.image.rgba.data());
+  }
+  if (writer) {
+    writer->finish();
+    std::remove(path.c_str());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double frames = static_cast<double>(state.iterations());
-  const double cpuMs = 1000.0 * (processCpuSeconds() - cpuStart) / frames;
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  const double cpuMs =
+      1000.0 * (cpuSeconds(RUSAGE_SELF) - cpuStart + cpuSeconds(RUSAGE_CHILDREN) - childStart) /
+      frames;
+  state.counters["fps"] = frames / seconds;
   state.counters["cpu_ms"] = cpuMs;
-  state.counters["triangles"] = static_cast<double>(benchScene().triangleCount());
+  state.counters["triangles"] = static_cast<double>(g_work.level.triangleCount());
   state.SetLabel(r.backend->name());
   // Best of the repetitions: the run least disturbed by other processes.
   Figures& best = g_fps[kind][h];
@@ -218,85 +309,112 @@ void measure(benchmark::State& state, const char* kind, F frameFn) {
 }
 
 void BM_Floor(benchmark::State& s) {
-  measure(s, "floor", [](Rig& r) { r.floorFrame(); });
+  measure(s, "floor", false, [](Rig& r) { r.floorFrame(); });
 }
 void BM_BareDraw(benchmark::State& s) {
-  measure(s, "bare", [](Rig& r) { r.bareFrame(); });
+  measure(s, "bare", false, [](Rig& r) { r.bareFrame(); });
 }
 void BM_Scene(benchmark::State& s) {
-  measure(s, "scene", [](Rig& r) { r.renderer->render(r.frame, r.image); });
+  measure(s, "scene", false, [](Rig& r) { r.sceneFrame(); });
 }
 void BM_SceneWithOverlay(benchmark::State& s) {
-  measure(s, "overlay", [](Rig& r) { r.renderer->render(r.overlayFrame, r.image); });
+  measure(s, "overlay", false, [](Rig& r) { r.overlayFrame(); });
+}
+void BM_SceneVideo(benchmark::State& s) {
+  measure(s, "scene+video", true, [](Rig& r) { r.sceneFrame(); });
+}
+void BM_SceneWithOverlayVideo(benchmark::State& s) {
+  measure(s, "overlay+video", true, [](Rig& r) { r.overlayFrame(); });
 }
 
-/// Registers every kind for one size after the other, so the four figures of a
-/// table row are measured close together in time.
+/// Registers every kind for one size after the other.
 void registerBenchmarks() {
   for (const auto& [w, h] : kSizes) {
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
-    const std::pair<const char*, void (*)(benchmark::State&)> kinds[] = {
+    std::vector<std::pair<const char*, void (*)(benchmark::State&)>> kinds = {
         {"floor", BM_Floor},
         {"bare_draw", BM_BareDraw},
         {"scene", BM_Scene},
         {"scene_overlay", BM_SceneWithOverlay}};
+    if (g_video) {
+      kinds.push_back({"scene_video", BM_SceneVideo});
+      kinds.push_back({"scene_overlay_video", BM_SceneWithOverlayVideo});
+    }
+    const std::size_t frames = g_work.bySize.at(h).scene.size();
     for (const auto& [name, fn] : kinds) {
-      benchmark::RegisterBenchmark((std::string(name) + "/" + size).c_str(), fn)
-          ->Args({w, h})
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->MinTime(1.0)
-          ->Repetitions(3)
-          ->ReportAggregatesOnly(false);
+      auto* b = benchmark::RegisterBenchmark((std::string(name) + "/" + size).c_str(), fn);
+      b->Args({w, h})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3);
+      // The whole sample once per run, so every row draws the same frames.
+      if (frames > 1) {
+        b->Iterations(static_cast<benchmark::IterationCount>(frames));
+      } else {
+        b->MinTime(1.0);
+      }
     }
   }
 }
 
 void printSummary() {
-  std::printf("\n%zu triangles, backend %s%s%s%s%s; fps (process CPU ms per frame)\n",
-              benchScene().triangleCount(), g_backend.c_str(),
+  std::printf("\n%s, %zu triangles, backend %s%s%s%s%s\n", g_work.name.c_str(),
+              g_work.level.triangleCount(), g_backend.c_str(),
               g_settings.depthPrepass ? ", depth pre-pass" : "",
               g_settings.frustumCulling ? "" : ", no culling",
               g_settings.frontToBack ? "" : ", chunks in upload order",
               g_without.empty() ? "" : (", without " + g_without).c_str());
-  std::printf("%-10s %18s %18s %18s %18s %12s %12s\n", "size", "floor", "bare draw", "scene",
+  auto get = [](const char* k, int h) {
+    auto it = g_fps.find(k);
+    if (it == g_fps.end()) return Figures{};
+    auto jt = it->second.find(h);
+    return jt == it->second.end() ? Figures{} : jt->second;
+  };
+  auto cell = [](const Figures& f) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%7.1f (%6.2f)", f.fps, f.cpuMs);
+    return std::string(text);
+  };
+  // Throughput ratios from wall-clock fps and (in brackets) from the CPU cost.
+  auto ratio = [](const Figures& a, const Figures& b) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f (%.2f)", b.fps > 0 ? a.fps / b.fps : 0.0,
+                  a.cpuMs > 0 ? b.cpuMs / a.cpuMs : 0.0);
+    return std::string(text);
+  };
+  std::printf("fps (CPU ms per frame, all threads); ratios: throughput from fps (from CPU)\n");
+  std::printf("%-10s %17s %17s %17s %17s %12s %12s\n", "size", "floor", "bare draw", "scene",
               "scene+overlay", "scene/bare", "+ovl/bare");
   for (const auto& [w, h] : kSizes) {
-    auto get = [&](const char* k) {
-      auto it = g_fps.find(k);
-      if (it == g_fps.end()) return Figures{};
-      auto jt = it->second.find(h);
-      return jt == it->second.end() ? Figures{} : jt->second;
-    };
-    auto cell = [](const Figures& f) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%7.1f (%6.1f)", f.fps, f.cpuMs);
-      return std::string(text);
-    };
-    // Throughput ratios from the CPU cost (steady under load) and from wall time.
-    auto ratio = [](const Figures& a, const Figures& b) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.2f/%.2f", a.cpuMs > 0 ? b.cpuMs / a.cpuMs : 0.0,
-                    b.fps > 0 ? a.fps / b.fps : 0.0);
-      return std::string(text);
-    };
-    const Figures floor = get("floor"), bare = get("bare"), scene = get("scene"),
-                  ovl = get("overlay");
+    const Figures floor = get("floor", h), bare = get("bare", h), scene = get("scene", h),
+                  ovl = get("overlay", h);
     char size[32];
     std::snprintf(size, sizeof size, "%dx%d", w, h);
-    std::printf("%-10s %18s %18s %18s %18s %12s %12s\n", size, cell(floor).c_str(),
+    std::printf("%-10s %17s %17s %17s %17s %12s %12s\n", size, cell(floor).c_str(),
                 cell(bare).c_str(), cell(scene).c_str(), cell(ovl).c_str(),
                 ratio(scene, bare).c_str(), ratio(ovl, bare).c_str());
   }
-  std::printf(
-      "best of the repetitions; ratios: throughput relative to the bare draw, from\n"
-      "CPU cost / from wall-clock fps\n");
+  if (g_video) {
+    std::printf(
+        "\nwith the video (H.264 through ffmpeg; CPU includes ffmpeg's); real time at %g Hz\n",
+        g_work.frameRate);
+    std::printf("%-10s %17s %12s %9s %17s %12s %9s\n", "size", "scene+video", "/scene", "x real",
+                "overlay+video", "/overlay", "x real");
+    for (const auto& [w, h] : kSizes) {
+      const Figures scene = get("scene", h), ovl = get("overlay", h), sv = get("scene+video", h),
+                    ov = get("overlay+video", h);
+      char size[32];
+      std::snprintf(size, sizeof size, "%dx%d", w, h);
+      std::printf("%-10s %17s %12s %8.2fx %17s %12s %8.2fx\n", size, cell(sv).c_str(),
+                  ratio(sv, scene).c_str(), sv.fps / g_work.frameRate, cell(ov).c_str(),
+                  ratio(ov, ovl).c_str(), ov.fps / g_work.frameRate);
+    }
+  }
+  std::printf("best of the repetitions\n");
 }
 
 }  // namespace
 }  // namespace gamecam::render
 
 int main(int argc, char** argv) {
+  namespace r = gamecam::render;
   bool tune = true;
   std::vector<char*> rest;
   // Repetitions of all rows interleaved at random, so a burst of load elsewhere
@@ -304,30 +422,46 @@ int main(int argc, char** argv) {
   static char interleave[] = "--benchmark_enable_random_interleaving=true";
   for (int i = 0; i < argc; ++i) {
     if (std::strncmp(argv[i], "--backend=", 10) == 0) {
-      gamecam::render::g_backend = argv[i] + 10;
+      r::g_backend = argv[i] + 10;
     } else if (std::strcmp(argv[i], "--prepass") == 0) {
-      gamecam::render::g_settings.depthPrepass = true;
+      r::g_settings.depthPrepass = true;
     } else if (std::strcmp(argv[i], "--back-to-front") == 0) {
-      gamecam::render::g_settings.frontToBack = false;
+      r::g_settings.frontToBack = false;
     } else if (std::strcmp(argv[i], "--no-culling") == 0) {
-      gamecam::render::g_settings.frustumCulling = false;
+      r::g_settings.frustumCulling = false;
     } else if (std::strncmp(argv[i], "--without=", 10) == 0) {
-      gamecam::render::g_without = argv[i] + 10;
+      r::g_without = argv[i] + 10;
+    } else if (std::strcmp(argv[i], "--no-video") == 0) {
+      r::g_video = false;
+    } else if (std::strncmp(argv[i], "--segments=", 11) == 0) {
+      r::g_sampling.segments = std::max(1, std::atoi(argv[i] + 11));
+    } else if (std::strncmp(argv[i], "--segment-length=", 17) == 0) {
+      r::g_sampling.segmentLength = std::max(1, std::atoi(argv[i] + 17));
+    } else if (std::strcmp(argv[i], "--synthetic") == 0) {
+      r::g_synthetic = 100000;
+    } else if (std::strncmp(argv[i], "--synthetic=", 12) == 0) {
+      r::g_synthetic = static_cast<std::size_t>(std::max(12, std::atoi(argv[i] + 12)));
     } else if (std::strcmp(argv[i], "--no-malloc-tuning") == 0) {
       tune = false;
     } else {
       rest.push_back(argv[i]);
     }
   }
-  if (tune) gamecam::render::tuneMallocForLlvmpipe();
+  if (tune) r::tuneMallocForLlvmpipe();
   rest.insert(rest.begin() + 1, interleave);
   int n = static_cast<int>(rest.size());
-  gamecam::render::registerBenchmarks();
   benchmark::Initialize(&n, rest.data());
   if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 2;
+  try {
+    r::loadWorkload();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_render: %s\n", e.what());
+    return 2;
+  }
+  r::registerBenchmarks();
   benchmark::RunSpecifiedBenchmarks();
-  gamecam::render::printSummary();
-  gamecam::render::g_rigs.clear();
+  r::printSummary();
+  r::g_rigs.clear();
   benchmark::Shutdown();
   return 0;
 }
