@@ -6,12 +6,14 @@ find_package(yaml-cpp REQUIRED)
 add_library(gamecam_demo
   avoidance.cpp
   camera_glue.cpp
+  compare_play.cpp
   demo_game.cpp
   frame_composer.cpp
   frame_output.cpp
   golden.cpp
   ground_truth.cpp
   level_assets.cpp
+  split_screen.cpp
   telemetry.cpp
 )
 target_include_directories(gamecam_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,11 +1,14 @@
 // gamecam: the demo program. Subcommands: play (a scripted playthrough,
-// headless, with screenshots, video and telemetry), compare (the golden-image
-// comparator). With no arguments it plays the tour with the overlay and writes
-// out/tour/tour.mp4, its screenshots, telemetry and summary.
+// headless, with screenshots, video and telemetry; --compare plays it under several
+// avoidance strategies as a split screen), compare (the golden-image comparator). With no arguments
+// it plays the tour with the overlay and writes out/tour/tour.mp4, its screenshots, telemetry and
+// summary.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,6 +20,7 @@
 #include <gamecam/render/llvmpipe_tuning.h>
 
 #include "bench.h"
+#include "compare_play.h"
 #include "golden.h"
 #include "play_options.h"
 
@@ -59,6 +63,41 @@ int runPlay(PlayOptions options) {
     std::fprintf(stderr, "gamecam play: %s\n", e.what());
   } catch (const gamecam::render::BackendError& e) {
     std::fprintf(stderr, "gamecam play: %s\n", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gamecam play: %s\n", e.what());
+  }
+  return 2;
+}
+
+// `gamecam play SCRIPT --compare A,B,...`: the split screen, then each strategy's figures.
+int runCompare(const PlayOptions& options, const std::vector<std::string>& strategies) {
+  gamecam::render::tuneMallocForLlvmpipe();
+  try {
+    const gamecam::game::CompareResult r = gamecam::game::comparePlay(options, strategies);
+    if (!options.quiet) {
+      std::printf("rendered with %s (%s), %dx%d split screen of %zu strategies\n",
+                  r.backendName.c_str(), r.glRenderer.c_str(), r.width, r.height,
+                  r.strategies.size());
+      for (std::size_t i = 0; i < r.plays.size(); ++i) {
+        const auto& s = r.plays[i].summary;
+        std::printf(
+            "%-10s %d frames: occluded %.1f %% (longest %.2f s), penetrating %.1f %% "
+            "(max %.3f m)\n",
+            r.strategies[i].c_str(), s.frames, 100 * s.occludedFraction, s.longestOccluded,
+            100 * s.penetratingFraction, s.maxPenetration);
+      }
+      const char* lead = "wrote";
+      for (const auto& p : r.plays) {
+        std::printf("%s %s\n      %s\n", lead, p.telemetryPath.c_str(), p.summaryPath.c_str());
+        lead = "     ";
+      }
+      for (const auto& p : r.screenshots) std::printf("      %s\n", p.c_str());
+      if (!r.framesDir.empty()) std::printf("      %s/frame_*.png\n", r.framesDir.c_str());
+      if (!r.videoPath.empty()) std::printf("      %s\n", r.videoPath.c_str());
+    }
+    return 0;
+  } catch (const gamecam::game::ScriptError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gamecam play: %s\n", e.what());
   }
@@ -112,6 +151,14 @@ int main(int argc, char** argv) {
   play->add_option(
       "--avoidance", avoidance,
       "Camera avoidance: " + gamecam::game::AvoidanceNameList() + " (overrides the script)");
+  std::string compare;
+  play->add_option(
+      "--compare", compare,
+      "Side by side: 2 to 4 strategies (e.g. none,ray,smart) play the script in lockstep, "
+      "drawn as a labelled split screen (each tile: its picture, the director's view, the "
+      "occluded flag; --overlay adds the whole HUD) into --video, --frames and the "
+      "screenshots; telemetry.csv and summary.json per strategy in OUT/<strategy>/ "
+      "(default OUT: out/<script>/compare)");
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
   app.add_subcommand("bench",
                      "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
@@ -140,6 +187,27 @@ int main(int argc, char** argv) {
     if (!o.render && (!o.video.empty() || !o.framesDir.empty())) {
       std::fprintf(stderr, "gamecam play: --video and --frames need rendering; drop --no-render\n");
       return 2;
+    }
+    if (play->count("--compare") > 0) {
+      if (play->count("--avoidance") > 0) {
+        std::fprintf(stderr,
+                     "gamecam play: --compare sets each tile's avoidance; drop --avoidance\n");
+        return 2;
+      }
+      if (!o.render) {
+        std::fprintf(stderr,
+                     "gamecam play: --compare draws a split screen; drop --no-render (for "
+                     "figures alone run --avoidance NAME --no-render per strategy)\n");
+        return 2;
+      }
+      std::vector<std::string> strategies;
+      try {
+        strategies = gamecam::game::parseStrategyList(compare);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "gamecam play: %s\n", e.what());
+        return 2;
+      }
+      return runCompare(o, strategies);
     }
     return runPlay(o);
   }

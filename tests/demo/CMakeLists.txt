@@ -1,7 +1,9 @@
 # Demo game tests: the camera glue against real Bullet worlds, ground truth,
-# telemetry and summary, playthroughs of the real scripts, the gamecam CLI.
+# telemetry and summary, playthroughs of the real scripts, the gamecam CLI, the
+# --compare split screen.
 add_executable(demo_tests
   camera_glue_test.cpp
+  compare_test.cpp
   telemetry_test.cpp
   playthrough_test.cpp
   situations_test.cpp
