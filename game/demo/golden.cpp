@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <gamecam/game/avoidance.h>
 #include <gamecam/game/script.h>
 #include <gamecam/game/script_error.h>
 #include <gamecam/render/atomic_file.h>
@@ -31,6 +33,7 @@ namespace {
 
 struct GoldenMeta {
   std::string script, backend, glRenderer, glVersion, stateHash;
+  std::string avoidance;  ///< the --avoidance the set was played under; empty: the script's
   int width = 0, height = 0;
   std::vector<std::string> shots;
 };
@@ -38,8 +41,9 @@ struct GoldenMeta {
 std::string metaJson(const GoldenMeta& m) {
   std::ostringstream o;
   o << "{\n  \"format\": \"gamecam-golden/1\",\n"
-    << "  \"script\": " << jsonString(m.script) << ",\n"
-    << "  \"backend\": " << jsonString(m.backend) << ",\n"
+    << "  \"script\": " << jsonString(m.script) << ",\n";
+  if (!m.avoidance.empty()) o << "  \"avoidance\": " << jsonString(m.avoidance) << ",\n";
+  o << "  \"backend\": " << jsonString(m.backend) << ",\n"
     << "  \"gl_renderer\": " << jsonString(m.glRenderer) << ",\n"
     << "  \"gl_version\": " << jsonString(m.glVersion) << ",\n"
     << "  \"resolution\": [" << m.width << ", " << m.height << "],\n"
@@ -56,6 +60,7 @@ bool readMeta(const fs::path& path, GoldenMeta& m, std::string& error) {
   try {
     const YAML::Node n = YAML::LoadFile(path.string());
     m.script = n["script"].as<std::string>("");
+    m.avoidance = n["avoidance"].as<std::string>("");
     m.backend = n["backend"].as<std::string>("");
     m.glRenderer = n["gl_renderer"].as<std::string>("");
     m.glVersion = n["gl_version"].as<std::string>("");
@@ -87,13 +92,14 @@ std::string hashHex(std::uint64_t h) {
 }
 
 // Plays the script into a fresh temporary folder, rendering only the screenshots.
-PlayResult playForGolden(const std::string& script, const std::string& backend,
+PlayResult playForGolden(const std::string& script, const GoldenOptions& opt,
                          const fs::path& outDir) {
   fs::remove_all(outDir);
   PlayOptions o;
   o.script = script;
   o.outDir = outDir.string();
-  o.backend = backend;
+  o.backend = opt.backend;
+  if (!opt.avoidance.empty()) o.avoidance = opt.avoidance;
   o.quiet = true;
   return play(o);
 }
@@ -101,22 +107,24 @@ PlayResult playForGolden(const std::string& script, const std::string& backend,
 fs::path tempOut(const std::string& name) {
   std::string slug = name;
   for (char& c : slug) {
-    if (c == '/') c = '_';
+    if (c == '/' || c == '@' || c == '+') c = '_';
   }
   return fs::temp_directory_path() / ("gamecam-golden-" + slug + "-" + std::to_string(::getpid()));
 }
 
-std::string updateCommand(const std::string& script) {
-  return "gamecam golden update " + script + "   (or: cmake --build build --target update-goldens)";
+std::string updateCommand(const std::string& script, const GoldenOptions& opt) {
+  const std::string strategy = opt.avoidance.empty() ? "" : " --avoidance " + opt.avoidance;
+  return "gamecam golden update " + script + strategy +
+         "   (or: cmake --build build --target update-goldens)";
 }
 
 // One script's check. Returns 0, 1 or 2.
 int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
-  const std::string name = goldenName(scriptPath);
+  const std::string name = goldenName(scriptPath, opt.avoidance);
   const Script script = LoadScript(scriptPath);
   const fs::path dir = fs::path(opt.goldenRoot) / name;
   const fs::path out = tempOut(name);
-  const PlayResult r = playForGolden(scriptPath, opt.backend, out);
+  const PlayResult r = playForGolden(scriptPath, opt, out);
   const std::string hash = hashHex(r.summary.stateHash);
 
   GoldenMeta meta;
@@ -124,7 +132,7 @@ int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
   fs::path goldenDir = dir;
   if (!fs::exists(dir / "golden.json")) {
     std::printf("FAIL %s: no goldens in %s\n  create them with: %s\n", name.c_str(),
-                dir.string().c_str(), updateCommand(scriptPath).c_str());
+                dir.string().c_str(), updateCommand(scriptPath, opt).c_str());
     fs::remove_all(out);
     return 1;
   }
@@ -143,10 +151,11 @@ int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
     } else {
       std::printf(
           "FAIL %s: the goldens were made with '%s', this run renders with '%s' and "
-          "has no alternates in %s\n  create them with: gamecam golden update %s "
+          "has no alternates in %s\n  create them with: gamecam golden update %s%s "
           "--alternate\n",
           name.c_str(), meta.glRenderer.c_str(), r.glRenderer.c_str(), alt.string().c_str(),
-          scriptPath.c_str());
+          scriptPath.c_str(),
+          opt.avoidance.empty() ? "" : (" --avoidance " + opt.avoidance).c_str());
       fs::remove_all(out);
       return 1;
     }
@@ -171,7 +180,7 @@ int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
     if (!fs::exists(golden)) {
       ++failures;
       std::printf("FAIL %s/%s: no golden %s\n  create it with: %s\n", name.c_str(), shot.c_str(),
-                  golden.string().c_str(), updateCommand(scriptPath).c_str());
+                  golden.string().c_str(), updateCommand(scriptPath, opt).c_str());
       continue;
     }
     const render::Image actual = render::readPng(actualPath.string());
@@ -188,7 +197,7 @@ int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
     d.name = shot;
     d.group = name;
     d.goldenPath = golden.string();
-    d.note = "update with: " + updateCommand(scriptPath);
+    d.note = "update with: " + updateCommand(scriptPath, opt);
     render::writeFailureArtefacts(opt.reportDir, d, actual, expected, c, tolerance);
     std::printf("FAIL %s/%s: %s\n%s", name.c_str(), shot.c_str(), c.reason.c_str(),
                 render::describeFigures(c, tolerance).c_str());
@@ -207,10 +216,10 @@ int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
 }
 
 int updateOne(const std::string& scriptPath, const GoldenOptions& opt) {
-  const std::string name = goldenName(scriptPath);
+  const std::string name = goldenName(scriptPath, opt.avoidance);
   const Script script = LoadScript(scriptPath);
   const fs::path out = tempOut(name);
-  const PlayResult r = playForGolden(scriptPath, opt.backend, out);
+  const PlayResult r = playForGolden(scriptPath, opt, out);
   fs::path dir = fs::path(opt.goldenRoot) / name;
   if (opt.alternate) dir = dir / "alt" / rendererSlug(r.glRenderer);
   fs::create_directories(dir);
@@ -220,6 +229,7 @@ int updateOne(const std::string& scriptPath, const GoldenOptions& opt) {
       fs::absolute(opt.goldenRoot).lexically_normal().parent_path().parent_path();
   const fs::path rel = fs::absolute(scriptPath).lexically_normal().lexically_relative(source);
   meta.script = (rel.empty() || *rel.begin() == "..") ? scriptPath : rel.generic_string();
+  meta.avoidance = opt.avoidance;
   meta.backend = r.backendName;
   meta.glRenderer = r.glRenderer;
   meta.glVersion = r.glVersion;
@@ -279,6 +289,10 @@ std::string goldenName(const std::string& scriptPath) {
   return p.stem().string();
 }
 
+std::string goldenName(const std::string& scriptPath, const std::string& avoidance) {
+  return avoidance.empty() ? goldenName(scriptPath) : goldenName(scriptPath) + "@" + avoidance;
+}
+
 std::string rendererSlug(const std::string& glRenderer) {
   std::string s;
   for (char c : glRenderer) {
@@ -312,6 +326,11 @@ int goldenMain(int argc, char** argv, const std::string& defaultGoldenRoot) {
     sub->add_option("scripts", o.scripts, "Playthrough scripts")->required();
     sub->add_option("--goldens", o.goldenRoot, "Golden folder (default: the source tree's)");
     sub->add_option("--backend", o.backend, "GL backend: auto, egl, osmesa");
+    sub->add_option("--avoidance", o.avoidance,
+                    "Play under this avoidance strategy (" + AvoidanceNameList() +
+                        "); its goldens are the set <name>@<strategy>")
+        ->check(CLI::IsMember(
+            std::vector<std::string>(std::begin(kAvoidanceNames), std::end(kAvoidanceNames))));
     sub->add_flag("-q,--quiet", o.quiet, "Print failures only");
     if (std::string(verb) == "check") {
       sub->add_option("--report", o.reportDir,

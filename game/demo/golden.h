@@ -6,8 +6,10 @@
 // script's path below scripts/ without .yaml (scripts/situations/a_ledge.yaml ->
 // situations/a_ledge). golden.json records the renderer the goldens were made
 // with (GL_RENDERER, GL_VERSION, backend, resolution) and the state hash. Goldens
-// of another renderer live in tests/golden/<name>/alt/<renderer-slug>/. Goldens
-// are written only by `gamecam golden update`, never by a check.
+// of another renderer live in tests/golden/<name>/alt/<renderer-slug>/. A script
+// played under another avoidance strategy (`--avoidance ray`) is its own golden set,
+// tests/golden/<name>@<strategy>/. Goldens are written only by `gamecam golden
+// update`, never by a check.
 #pragma once
 
 #include <string>
@@ -21,12 +23,17 @@ struct GoldenOptions {
   std::string reportDir;             ///< failure artefacts + report.html (check only)
   std::string backend = "auto";      ///< GL backend
   bool alternate = false;            ///< update: write goldens for this renderer under alt/
+  std::string avoidance;             ///< play under this strategy (golden set <name>@<it>);
+                                     ///< empty: the script's own
   bool quiet = false;
 };
 
 /// The golden name of a script: its path below a `scripts` folder without the
 /// extension, else its file name without the extension.
 std::string goldenName(const std::string& scriptPath);
+/// The golden set of a script played under `avoidance` (empty: the script's own):
+/// goldenName(script), plus "@" + avoidance when given (situations/a_ledge@ray).
+std::string goldenName(const std::string& scriptPath, const std::string& avoidance);
 
 /// A renderer string as a folder name: "llvmpipe (LLVM 15.0.6, 256 bits)" ->
 /// "llvmpipe_LLVM_15.0.6_256_bits".
