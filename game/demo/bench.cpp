@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli_parse.h"
 #include "play_options.h"
 
 namespace gamecam::game {
@@ -24,7 +25,7 @@ int benchMain(int argc, char** argv, const char* defaultScript) {
   app.add_option("script", script, "Playthrough script (default: the tour)");
   app.add_option("--repeat", repeat, "Runs; the median is reported")->check(CLI::Range(1, 100));
   app.add_option("--avoidance", avoidance, "Avoidance during the benchmark (default ray+sphere)");
-  CLI11_PARSE(app, argc, argv);
+  GAMECAM_PARSE_OR_RETURN(app, argc, argv);
 
   struct Run {
     double wall;  // s of Update, all frames

@@ -22,6 +22,7 @@
 #include <gamecam/render/image_compare.h>
 #include <gamecam/render/png_io.h>
 
+#include "cli_parse.h"
 #include "play_options.h"
 #include "telemetry.h"
 
@@ -343,7 +344,7 @@ int goldenMain(int argc, char** argv, const std::string& defaultGoldenRoot) {
   CLI::App* report = app.add_subcommand(
       "report", "Rebuild report.html from the failure files in the report folder (run last)");
   report->add_option("--report", o.reportDir, "The report folder (default out/golden-report)");
-  CLI11_PARSE(app, argc, argv);
+  GAMECAM_PARSE_OR_RETURN(app, argc, argv);
   if (report->parsed()) {
     if (!fs::exists(o.reportDir)) return 0;  // nothing failed
     const std::vector<render::FailureRecord> failures = render::readFailureRecords(o.reportDir);

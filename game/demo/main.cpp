@@ -20,6 +20,7 @@
 #include <gamecam/render/llvmpipe_tuning.h>
 
 #include "bench.h"
+#include "cli_parse.h"
 #include "compare_play.h"
 #include "golden.h"
 #include "play_options.h"
@@ -168,7 +169,7 @@ int main(int argc, char** argv) {
   app.add_subcommand("compare",
                      "Compare two PNGs with the golden tolerance: gamecam compare ACTUAL EXPECTED "
                      "[--diff DIFF] (see gamecam compare --help)");
-  CLI11_PARSE(app, argc, argv);
+  GAMECAM_PARSE_OR_RETURN(app, argc, argv);
 
   if (play->parsed()) {
     o.render = play->count("--no-render") == 0;

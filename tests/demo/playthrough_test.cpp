@@ -129,6 +129,22 @@ TEST(GamecamCli, RejectsAnUnknownAvoidanceAndABadSize) {
   EXPECT_NE(out.find("WxH"), std::string::npos) << out;
 }
 
+TEST(GamecamCli, EveryUsageErrorExitsWithTwoAndSaysWhatIsWrong) {
+  // CLI11's own codes (105 validation, 106 conversion, 109 extras) would break the contract.
+  std::string out;
+  EXPECT_EQ(runGamecam("play x.yaml --bogus", &out), 2);
+  EXPECT_NE(out.find("--bogus"), std::string::npos) << out;
+  EXPECT_EQ(runGamecam("play", &out), 2);
+  EXPECT_NE(out.find("script is required"), std::string::npos) << out;
+  EXPECT_EQ(runGamecam("bench --bogus", &out), 2);
+  EXPECT_NE(out.find("--bogus"), std::string::npos) << out;
+  EXPECT_EQ(runGamecam("golden check x.yaml --avoidance teleport", &out), 2);
+  EXPECT_NE(out.find("teleport"), std::string::npos) << out;
+  EXPECT_EQ(runGamecam("golden", &out), 2);
+  EXPECT_EQ(runGamecam("golden check --help", &out), 0);
+  EXPECT_NE(out.find("--avoidance"), std::string::npos) << out;
+}
+
 TEST(GamecamCli, HelpDocumentsEveryPlayOption) {
   std::string out;
   EXPECT_EQ(runGamecam("play --help", &out), 0);
