@@ -137,14 +137,9 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
   const Script script = LoadScript(options.script);
   if (options.outDir.empty()) options.outDir = defaultCompareOutDir(options.script);
   const Eigen::Vector2i size = options.size.value_or(script.resolution);
-  SplitScreen screen(
-      strategies,
-      [&] {
-        std::vector<Eigen::Vector3f> colors;
-        for (const std::string& s : strategies) colors.push_back(strategyColor(s));
-        return colors;
-      }(),
-      size.x(), size.y());
+  std::vector<Eigen::Vector3f> colors;
+  for (const std::string& s : strategies) colors.push_back(strategyColor(s));
+  SplitScreen screen(strategies, colors, size.x(), size.y());
   CompareResult result;
   result.outDir = options.outDir;
   result.strategies = strategies;
@@ -195,8 +190,9 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
     co.frameRate = script.frameRate;
     co.overlay = true;  // the director's view and the occluded flag are the point
     co.hudDetails = options.overlay;
-    // the flag alone is short: twice the size it has in a single picture of this height
-    if (!options.overlay) co.hudScale = std::max(1, screen.tileHeight() / 160);
+    // two short lines: about twice the size a single picture of this height has (2 in
+    // 360-pixel tiles, 1 below 270)
+    if (!options.overlay) co.hudScale = std::max(1, (screen.tileHeight() + 90) / 180);
     composers.emplace_back(scene, co);
   }
   std::unique_ptr<render::VideoWriter> video;

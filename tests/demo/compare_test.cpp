@@ -168,6 +168,66 @@ TEST(SplitScreenLayout, KeepsThePicturesAspectInEveryTileWithLabelsInside) {
   EXPECT_THROW(splitScreenLayout({"none", "ray"}, 40, 40), std::invalid_argument);
 }
 
+render::Image solidImage(int width, int height, std::uint8_t grey) {
+  render::Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.assign(std::size_t(width) * height * 4, grey);
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  return image;
+}
+
+const std::uint8_t* pixel(const render::Image& image, int x, int y) {
+  return image.rgba.data() + (std::size_t(y) * image.width + x) * 4;
+}
+
+TEST(SplitScreen, CopiesEachTileIntoItsPlaceAndPaintsItsLabelAndCaption) {
+  SplitScreen screen({"none", "smart"}, {{1, 0, 0}, {0, 1, 0}}, 640, 360);
+  ASSERT_EQ(screen.tileWidth(), 320);
+  ASSERT_EQ(screen.tileHeight(), 180);
+  screen.place(0, solidImage(320, 180, 100));
+  screen.place(1, solidImage(320, 180, 200));
+  screen.setCaption({"a_ledge", "t 1.00 s"});
+  const render::Image& image = screen.image();
+  const SplitScreenLayout& l = screen.layout();
+  const render::PixelRect& t0 = l.tiles[0];
+  const render::PixelRect& t1 = l.tiles[1];
+  EXPECT_EQ(pixel(image, t0.x + t0.width / 2, t0.y + t0.height / 2)[0], 100);
+  EXPECT_EQ(pixel(image, t1.x + t1.width / 2, t1.y + t1.height / 2)[1], 200);
+  EXPECT_EQ(pixel(image, 320, 5)[0], 0) << "black outside the tiles";
+  // each label in its colour: pure red / pure green text on the dark backdrop
+  auto count = [&](const render::PixelRect& r, int channel) {
+    int n = 0;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      for (int x = r.x; x < r.x + r.width; ++x) {
+        const std::uint8_t* p = pixel(image, x, y);
+        n += p[channel] == 255 && p[(channel + 1) % 3] == 0 && p[(channel + 2) % 3] == 0;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(count(l.labels[0], 0), 20);
+  EXPECT_EQ(count(l.labels[0], 1), 0);
+  EXPECT_GT(count(l.labels[1], 1), 20);
+  // the caption: light text in the band below the tiles
+  ASSERT_FALSE(l.caption.empty());
+  int light = 0;
+  for (int y = l.caption.y; y < l.caption.y + l.caption.height; ++y) {
+    for (int x = l.caption.x; x < l.caption.x + l.caption.width; ++x)
+      light += pixel(image, x, y)[0] > 150;
+  }
+  EXPECT_GT(light, 20);
+  EXPECT_TRUE(splitScreenLayout({"a", "b", "c", "d"}, 640, 360).caption.empty());
+  // a tile of the wrong size is refused, naming both sizes
+  try {
+    screen.place(0, solidImage(100, 100, 0));
+    ADD_FAILURE() << "accepted a 100x100 tile";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("100x100, the tiles are 320x180"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(GamecamCompare, BadStrategyListsAndConflictingOptionsExitWith2AndSayWhy) {
   const fs::path dir = tempDir("cli");
   const std::string script = writeShortWallScript(dir).string();
