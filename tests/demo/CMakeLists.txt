@@ -6,6 +6,7 @@ add_executable(demo_tests
   compare_test.cpp
   telemetry_test.cpp
   playthrough_test.cpp
+  situation_scripts_test.cpp
   situations_test.cpp
 )
 target_link_libraries(demo_tests PRIVATE gamecam_demo GTest::gtest_main)
