@@ -25,13 +25,16 @@ namespace {
 bool finite(float v) { return std::isfinite(v); }
 
 bool validSettings(const CameraSettings& s) {
-  const float all[] = {s.positionStiffness, s.yawStiffness,   s.pitchStiffness, s.stiffnessScale,
-                       s.dampingRatio,      s.maxSubstep,     s.maxElapsed,     s.sphereRadius,
-                       s.penaltyStiffness,  s.rayMargin,      s.icClearance,    s.tpcAngleRate,
-                       s.zoomRate,          s.tpcAngleMin,    s.tpcAngleMax,    s.tpcDistanceMin,
-                       s.tpcDistanceMax,    s.icDistanceMin,  s.icDistanceMax,  s.nearPlane,
-                       s.farPlane,          s.sweepRadius,    s.clampRadius,    s.releaseDelay,
-                       s.releaseRate,       s.sweepLookAhead, s.modeBlendTime};
+  const float all[] = {s.positionStiffness, s.yawStiffness,    s.pitchStiffness,
+                       s.stiffnessScale,    s.dampingRatio,    s.maxSubstep,
+                       s.maxElapsed,        s.sphereRadius,    s.penaltyStiffness,
+                       s.rayMargin,         s.icClearance,     s.tpcAngleRate,
+                       s.zoomRate,          s.tpcAngleMin,     s.tpcAngleMax,
+                       s.tpcDistanceMin,    s.tpcDistanceMax,  s.icDistanceMin,
+                       s.icDistanceMax,     s.nearPlane,       s.farPlane,
+                       s.sweepRadius,       s.clampRadius,     s.releaseDelay,
+                       s.releaseRate,       s.sweepLookAhead,  s.modeBlendTime,
+                       s.lookAheadTime,     s.pullInFrequency, s.pullInMaxAcceleration};
   for (float v : all) {
     if (!finite(v)) return false;
   }
@@ -43,7 +46,8 @@ bool validSettings(const CameraSettings& s) {
          s.tpcDistanceMin <= s.tpcDistanceMax && s.icDistanceMin > 0 &&
          s.icDistanceMin <= s.icDistanceMax && s.nearPlane > 0 && s.farPlane > s.nearPlane &&
          s.sweepRadius >= 0 && s.clampRadius >= 0 && s.releaseDelay >= 0 && s.releaseRate >= 0 &&
-         s.sweepLookAhead >= 0 && s.modeBlendTime >= 0;
+         s.sweepLookAhead >= 0 && s.modeBlendTime >= 0 && s.lookAheadTime >= 0 &&
+         s.pullInFrequency > 0 && s.pullInMaxAcceleration > 0;
 }
 
 }  // namespace
@@ -289,6 +293,19 @@ void GameCamera::publish(const Eigen::Vector3d& player, const Pose& uncorrected)
   sweepFrom_[desired] = sweepFrom_[current] = player;
   sweepTo_[desired] = uncorrected.position;
   sweepTo_[current] = predictedPosition(limitAlongLine(player, uncorrected.position, losLimit_));
+  // the look-ahead: where the focus and the desired position will be in lookAheadTime
+  const int ahead = static_cast<int>(SweepKind::Ahead);
+  const double lookAhead = settings_.lookAheadTime;
+  const int path = static_cast<int>(SweepKind::Path);
+  const Eigen::Vector3d predicted =
+      limitedDisplacement(playerVelocity_ * lookAhead, kMaxPrediction);
+  sweepRadius_[ahead] = sweepRadius_[path] = lookAhead > 0.0 ? double(settings_.sweepRadius) : 0.0;
+  sweepFrom_[path] = player;
+  sweepTo_[path] = player + predicted;
+  // as far along it as the last path report proved free (a player walking into a wall stops)
+  aheadStart_ = predicted.norm() * aheadPathFraction_;
+  sweepFrom_[ahead] = player + predicted * aheadPathFraction_;
+  sweepTo_[ahead] = sweepFrom_[ahead] + predictedOffset_;
 }
 
 GameCamera::Pose GameCamera::blendedDesired(const Pose& target, const Eigen::Vector3d& player,
@@ -328,6 +345,7 @@ Eigen::Vector3d GameCamera::predictedPosition(const Eigen::Vector3d& target) con
 void GameCamera::clampToLineOfSight(const FreeCapsule* capsules, int count) {
   const Eigen::Vector3d clamped = clampIntoCapsules(position_, capsules, count);
   if (clamped == position_) return;
+  if ((clamped - position_).norm() > kCutDistance) ++diagnostics_.lineOfSightCuts;
   velocity_ = velocityAfterClamp(velocity_, position_, clamped);
   position_ = clamped;
   ++diagnostics_.lineOfSightClamps;
@@ -409,7 +427,8 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   lastOrientation_ = orientation;
   lastDt_ = dt;
   applyPadControls(dt, rightStick, pad);
-  const bool sweepsReported = sweepPending_[0] || sweepPending_[1];
+  const bool sweepsReported =
+      sweepPending_[0] || sweepPending_[1] || sweepPending_[2] || sweepPending_[3];
   if (initialized_ && modeChanged_ && sweepsReported && settings_.modeBlendTime > 0.0f &&
       sweepMode_ != CamMode::FirstPerson && mode_ != CamMode::FirstPerson &&
       (position_ - player).norm() > 1e-6) {  // pivot from where the camera is
@@ -421,12 +440,21 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     blending_ = false;
   }
   const Pose newDesired = blendedDesired(computeDesired(player), player, dt);
+  if (initialized_) {  // the velocities the look-ahead extrapolates
+    playerVelocity_ = (player - previousPlayer) / dt;
+    const Eigen::Vector3d offset = newDesired.position - player;
+    predictedOffset_ = modeChanged_
+                           ? offset
+                           : extrapolatedOffset(previousDesired_.position - previousPlayer, offset,
+                                                double(settings_.lookAheadTime) / dt);
+  }
 
   if (!initialized_) {  // the first update places the camera at its desired pose
     initialized_ = true;
     modeChanged_ = rayPending_ = collisionPending_ = false;
-    sweepPending_[0] = sweepPending_[1] = false;
+    for (bool& pending : sweepPending_) pending = false;
     previousDesired_ = desiredUncorrected_ = desired_ = newDesired;
+    predictedOffset_ = newDesired.position - player;
     position_ = newDesired.position;
     yaw_ = newDesired.yawDeg;
     pitch_ = newDesired.pitchDeg;
@@ -462,8 +490,49 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   //     (pulled in at once, released with hysteresis) at both ends of the interpolation; each
   //     reported sweep proves a capsule free
   const int desiredSweep = static_cast<int>(SweepKind::Desired);
+  const int aheadSweep = static_cast<int>(SweepKind::Ahead);
   FreeCapsule freeCapsules[kNumSweeps];
   int freeCount = 0;
+  // the look-ahead's contact, when it has one for this mode's line (a sphere touching already at
+  // its start, e.g. a predicted focus inside a wall the player will stop at, tells nothing)
+  double aheadAllowed = kNoLimit;
+  const int pathSweep = static_cast<int>(SweepKind::Path);
+  bool aheadReachable = true;  // the look-ahead's start lies on the free part of the focus's path
+  if (sweepPending_[pathSweep]) {
+    sweepPending_[pathSweep] = false;
+    const SweepD sweep{sweepFrom_[pathSweep], sweepTo_[pathSweep], sweepRadius_[pathSweep]};
+    const double length = sweepLength(sweep);
+    const double contact = sweepContact_[pathSweep];
+    if (length > 0.0 && sweep.radius > 0.0) {
+      const double free = sweepHit(contact, length) ? contact : length;
+      aheadReachable = aheadStart_ <= free + std::max(1e-4, 1e-6 * length);
+      aheadPathFraction_ = free / length;
+    } else {
+      ++diagnostics_.ignoredReports;
+      aheadPathFraction_ = 1.0;
+    }
+  }
+  if (sweepPending_[aheadSweep]) {
+    sweepPending_[aheadSweep] = false;
+    const SweepD sweep{sweepFrom_[aheadSweep], sweepTo_[aheadSweep], sweepRadius_[aheadSweep]};
+    const double length = sweepLength(sweep);
+    const double contact = sweepContact_[aheadSweep];
+    if (length > 0.0 && sweep.radius > 0.0) {
+      if (sweepMode_ == mode_ && aheadReachable && contact > 0.0 && sweepHit(contact, length)) {
+        // a player backing towards the camera brings its contact closer without the line
+        // moving onto anything new (the desired sweep measures that blocker now): that part of
+        // the prediction is added back
+        const int d = static_cast<int>(SweepKind::Desired);
+        const Eigen::Vector3d line = sweepTo_[d] - sweepFrom_[d];
+        const double towards =
+            line.norm() > 0.0 ? (sweep.from - sweepFrom_[d]).dot(line) / line.norm() : 0.0;
+        aheadAllowed = contact + std::max(0.0, towards);
+      }
+    } else {
+      ++diagnostics_.ignoredReports;
+    }
+  }
+  bool lineTracked = false;  // this update limits the distance along this mode's line
   if (sweepPending_[desiredSweep]) {
     sweepPending_[desiredSweep] = false;
     const SweepD sweep{sweepFrom_[desiredSweep], sweepTo_[desiredSweep],
@@ -472,19 +541,33 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     const double contact = sweepContact_[desiredSweep];
     const bool testable = length > 0.0 && sweep.radius > 0.0;
     if (testable) freeCapsules[freeCount++] = freeCapsule(sweep, contact, nearSphereRadius_);
+    const double allowed = std::min(sweepHit(contact, length) ? contact : kNoLimit, aheadAllowed);
     if (sweepMode_ != mode_) {  // the previous mode's line: hold still until this one answers
       ++diagnostics_.ignoredReports;
       losLimit_ = kNoLimit;
       losHeldFor_ = 0.0;
       from.position = to.position = desired_.position;
     } else {
-      if (testable && blending_) {  // the line itself turns: follow its contact, no hysteresis
-        losLimit_ = sweepHit(contact, length) ? contact : kNoLimit;
-        losHeldFor_ = 0.0;
+      lineTracked = true;
+      if (testable && blending_) {  // the line itself turns: follow its contact without a hold,
+        // released at the pivot's mean distance rate (a ramp: the spring's force stays smooth)
+        const double pivotRate = std::max(double(settings_.releaseRate),
+                                          std::abs(blendDistance_ - (to.position - player).norm()) /
+                                              double(settings_.modeBlendTime));
+        const DistanceLimit limit =
+            updatedDistanceLimit(DistanceLimit{losLimit_, losHeldFor_}, allowed,
+                                 (to.position - player).norm(), dt, 0.0, pivotRate);
+        losLimit_ = limit.limit;
+        losHeldFor_ = limit.heldFor;
+        pivotReleaseRate_ = losLimit_ != kNoLimit ? pivotRate : 0.0;
       } else if (testable) {
+        // a release begun in a pivot goes on at its rate; a new pull-in restores the hysteresis
+        const bool pivotRelease = pivotReleaseRate_ > 0.0;
         const DistanceLimit limit = updatedDistanceLimit(
-            DistanceLimit{losLimit_, losHeldFor_}, sweepHit(contact, length) ? contact : kNoLimit,
-            (to.position - player).norm(), dt, settings_.releaseDelay, settings_.releaseRate);
+            DistanceLimit{losLimit_, losHeldFor_}, allowed, (to.position - player).norm(), dt,
+            pivotRelease ? 0.0 : double(settings_.releaseDelay),
+            pivotRelease ? pivotReleaseRate_ : double(settings_.releaseRate));
+        if (allowed <= losLimit_ || limit.limit == kNoLimit) pivotReleaseRate_ = 0.0;
         losLimit_ = limit.limit;
         losHeldFor_ = limit.heldFor;
       } else {
@@ -497,6 +580,15 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     losLimit_ = kNoLimit;  // no sweeps reported: the thesis's model
     losHeldFor_ = 0.0;
   }
+  // the pull-in: the camera's distance to the focus is kept within a limit that follows the
+  // distance limit with a fast, acceleration-bounded spring; while the camera is inside it, it
+  // starts over from the camera's own distance and rate (a shadow), so binding is smooth
+  const bool pulling = lineTracked && losLimit_ != kNoLimit;
+  if (!pulling) {
+    pullIn_ = kNoLimit;
+    pullInRate_ = 0.0;
+    pinned_ = false;
+  }
 
   Eigen::Vector3d penalty = Eigen::Vector3d::Zero();
   if (collisionPending_) {
@@ -505,30 +597,7 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     collisionPending_ = false;
   }
 
-  // 4. servo forces and leap-frog over equal sub-steps, the target moving from the
-  //    previous to the new desired pose (sampled at each sub-step's start time)
-  const int n = substepCount(dt, settings_.maxSubstep);
-  const double h = dt / n;
-  updateStepCoefficients(h);
-  const StepCoefficients& c = step_;
-  for (int i = 0; i < n; ++i) {
-    const double s = static_cast<double>(i) / n;
-    const Eigen::Vector3d targetPos = from.position + (to.position - from.position) * s;
-    const double targetYaw = from.yawDeg + (to.yawDeg - from.yawDeg) * s;
-    const double targetPitch = from.pitchDeg + (to.pitchDeg - from.pitchDeg) * s;
-    const Eigen::Vector3d force = positionForce(c.kPos, targetPos, position_) + penalty;
-    leapfrogStep(position_, velocity_, force, c.decayPos, c.gPos, h);
-    leapfrogStep(yaw_, yawVelocity_, yawForce(c.kYaw, targetYaw, yaw_), c.decayYaw, c.gYaw, h);
-    leapfrogStep(pitch_, pitchVelocity_, pitchForce(c.kPitch, targetPitch, pitch_), c.decayPitch,
-                 c.gPitch, h);
-    if (pitch_ > kPitchLimitDeg || pitch_ < -kPitchLimitDeg) {
-      pitch_ = clamp(pitch_, -kPitchLimitDeg, kPitchLimitDeg);
-      pitchVelocity_ = 0.0;
-    }
-  }
-
-  // 4b. with sweeps reported the camera must end in the space they proved free: onto the free
-  //     part of its line of sight when that is about to be blocked
+  // the current-position sweep proves the camera's own line free
   const int currentSweep = static_cast<int>(SweepKind::Current);
   if (sweepPending_[currentSweep]) {
     sweepPending_[currentSweep] = false;
@@ -541,6 +610,66 @@ void GameCamera::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
       ++diagnostics_.ignoredReports;
     }
   }
+
+  // 4. servo forces and leap-frog over equal sub-steps, the target moving from the
+  //    previous to the new desired pose (sampled at each sub-step's start time)
+  const int n = substepCount(dt, settings_.maxSubstep);
+  const double h = dt / n;
+  updateStepCoefficients(h);
+  const StepCoefficients& c = step_;
+  const double omega = settings_.pullInFrequency;
+  const double maxPullIn = settings_.pullInMaxAcceleration;
+  for (int i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    const Eigen::Vector3d targetPos = from.position + (to.position - from.position) * s;
+    if (pulling) {
+      const Eigen::Vector3d focus = previousPlayer + (player - previousPlayer) * s;
+      const Eigen::Vector3d offset = position_ - focus;
+      const double r = offset.norm();
+      // the spring's target inside the limit: the camera is free to follow it inwards
+      if (pinned_ && (targetPos - focus).norm() < std::min(pullIn_, losLimit_) - kPinTolerance)
+        pinned_ = false;
+      if (!pinned_ && !(pullIn_ <= r)) {  // inactive or ahead of the camera: shadow it
+        pullIn_ = r;
+        pullInRate_ = r > 0.0 ? (velocity_ - playerVelocity_).dot(offset / r) : 0.0;
+      }
+      const PullIn p = pulledIn(PullIn{pullIn_, pullInRate_}, losLimit_, omega, maxPullIn, h);
+      pullIn_ = p.distance;
+      pullInRate_ = p.rate;
+    }
+    const double targetYaw = from.yawDeg + (to.yawDeg - from.yawDeg) * s;
+    const double targetPitch = from.pitchDeg + (to.pitchDeg - from.pitchDeg) * s;
+    const Eigen::Vector3d force = positionForce(c.kPos, targetPos, position_) + penalty;
+    leapfrogStep(position_, velocity_, force, c.decayPos, c.gPos, h);
+    leapfrogStep(yaw_, yawVelocity_, yawForce(c.kYaw, targetYaw, yaw_), c.decayYaw, c.gYaw, h);
+    leapfrogStep(pitch_, pitchVelocity_, pitchForce(c.kPitch, targetPitch, pitch_), c.decayPitch,
+                 c.gPitch, h);
+    if (pitch_ > kPitchLimitDeg || pitch_ < -kPitchLimitDeg) {
+      pitch_ = clamp(pitch_, -kPitchLimitDeg, kPitchLimitDeg);
+      pitchVelocity_ = 0.0;
+    }
+    if (pulling) {
+      const Eigen::Vector3d focus =
+          previousPlayer + (player - previousPlayer) * (static_cast<double>(i + 1) / n);
+      // held at the distance only where that stays in a free capsule (a camera lagging off its
+      // tested lines would be pushed sideways)
+      if (pinned_) {
+        const double r = (position_ - focus).norm();
+        const Eigen::Vector3d held =
+            r > 0.0 ? Eigen::Vector3d(focus + (position_ - focus) * (pullIn_ / r)) : position_;
+        if (clampIntoCapsules(held, freeCapsules, freeCount) != held) pinned_ = false;
+      }
+      if (pinned_) {
+        keepAtDistance(position_, velocity_, focus, playerVelocity_, pullIn_, pullInRate_);
+      } else if (keepWithinDistance(position_, velocity_, focus, playerVelocity_, pullIn_,
+                                    pullInRate_)) {
+        pinned_ = (targetPos - focus).norm() >= std::min(pullIn_, losLimit_) - kPinTolerance;
+      }
+    }
+  }
+
+  // 4b. with sweeps reported the camera must end in the space they proved free: onto the free
+  //     part of its line of sight when that is about to be blocked
   if (freeCount > 0) clampToLineOfSight(freeCapsules, freeCount);
 
   // 5. publish the query shapes from the uncorrected desired pose; matrices

@@ -111,6 +111,63 @@ Eigen::Vector3d slerpDirection(const Eigen::Vector3d& from, const Eigen::Vector3
   return from * std::cos(angle) + axis.cross(from) * std::sin(angle);
 }
 
+PullIn pulledIn(const PullIn& current, double target, double omega, double maxAcceleration,
+                double h) {
+  if (current.distance == kNoLimit) return current;
+  const double a =
+      std::clamp(omega * omega * (target - current.distance) - 2.0 * omega * current.rate,
+                 -maxAcceleration, maxAcceleration);
+  PullIn p;
+  p.rate = current.rate + a * h;
+  p.distance = current.distance + p.rate * h;
+  return p;
+}
+
+bool keepWithinDistance(Eigen::Vector3d& position, Eigen::Vector3d& velocity,
+                        const Eigen::Vector3d& focus, const Eigen::Vector3d& focusVelocity,
+                        double limit, double limitRate) {
+  const Eigen::Vector3d offset = position - focus;
+  const double distance = offset.norm();
+  if (!(distance > limit) || !(distance > 0.0)) return false;
+  const Eigen::Vector3d u = offset / distance;
+  position = focus + u * std::max(0.0, limit);
+  const double outward = (velocity - focusVelocity).dot(u);
+  if (outward > limitRate) velocity -= u * (outward - limitRate);
+  return true;
+}
+
+void keepAtDistance(Eigen::Vector3d& position, Eigen::Vector3d& velocity,
+                    const Eigen::Vector3d& focus, const Eigen::Vector3d& focusVelocity,
+                    double distance, double rate) {
+  const Eigen::Vector3d offset = position - focus;
+  const double r = offset.norm();
+  if (!(r > 0.0)) return;
+  const Eigen::Vector3d u = offset / r;
+  position = focus + u * std::max(0.0, distance);
+  velocity += u * (rate - (velocity - focusVelocity).dot(u));
+}
+
+Eigen::Vector3d limitedDisplacement(const Eigen::Vector3d& displacement, double maxLength) {
+  const double length = displacement.norm();
+  if (!(length > maxLength)) return displacement;
+  return displacement * (maxLength / length);
+}
+
+Eigen::Vector3d extrapolatedOffset(const Eigen::Vector3d& previous, const Eigen::Vector3d& current,
+                                   double ratio) {
+  const double lp = previous.norm();
+  const double lc = current.norm();
+  if (!(lp > 0.0) || !(lc > 0.0)) return current;
+  const double length = std::max(0.0, lc + (lc - lp) * ratio);
+  const Eigen::Vector3d axis = previous.cross(current);
+  const double sine = axis.norm();
+  const Eigen::Vector3d u = current / lc;
+  if (!(sine > 1e-12 * lp * lc)) return u * length;
+  const double angle = std::min(std::atan2(sine, previous.dot(current)) * ratio, 0.5 * kPi);
+  const Eigen::Vector3d k = axis / sine;
+  return (u * std::cos(angle) + k.cross(u) * std::sin(angle)) * length;
+}
+
 double smoothstep(double x) {
   const double t = std::clamp(x, 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);

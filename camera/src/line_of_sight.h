@@ -27,6 +27,8 @@
 namespace gamecam::detail {
 
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+/// The look-ahead extrapolates no further than this, m (a teleported player is no velocity).
+constexpr double kMaxPrediction = 10.0;
 
 /// A sphere swept from `from` to `to` (metres).
 struct SweepD {
@@ -99,6 +101,52 @@ Eigen::Vector3d velocityAfterClamp(const Eigen::Vector3d& velocity, const Eigen:
 /// great circle (slerp): the direction of a camera pivoting around the player. Nearly opposite
 /// vectors turn over +Y (over +X when they are vertical).
 Eigen::Vector3d slerpDirection(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double s);
+
+/// The smoothed limit on the camera's distance from the player: it follows the hysteresis limit
+/// with a critically damped spring whose acceleration is bounded, so the camera pulled in by it
+/// moves fast but continuously (no cut) and its acceleration changes by at most the bound.
+struct PullIn {
+  double distance = kNoLimit;  ///< m; kNoLimit: inactive (the camera's distance is free)
+  double rate = 0.0;           ///< m/s
+};
+
+/// One sub-step h (s) of the pull-in towards `target` (m): acceleration
+/// clamp(omega^2 (target - distance) - 2 omega rate, -maxAcceleration, maxAcceleration),
+/// then rate += a h, distance += rate h (semi-implicit Euler). omega 1/s, maxAcceleration m/s^2.
+/// An inactive pull-in is returned unchanged.
+PullIn pulledIn(const PullIn& current, double target, double omega, double maxAcceleration,
+                double h);
+
+/// Keeps `position` within `limit` (m) of `focus`: beyond it, it is moved towards the focus along
+/// its own line to the focus (the direction a clear sweep from the focus proved free), and the
+/// velocity's component away from the focus, relative to the focus's `focusVelocity`, is cut to
+/// `limitRate` (m/s) when larger, so it follows the limit without pushing against it.
+/// Returns whether it moved the position.
+bool keepWithinDistance(Eigen::Vector3d& position, Eigen::Vector3d& velocity,
+                        const Eigen::Vector3d& focus, const Eigen::Vector3d& focusVelocity,
+                        double limit, double limitRate);
+
+/// Places `position` at `distance` (m) from `focus` along its own line to it and sets the
+/// velocity's component along that line, relative to `focusVelocity`, to `rate` (m/s): a camera
+/// held on a spring arm whose length the pull-in sets. position == focus: unchanged.
+void keepAtDistance(Eigen::Vector3d& position, Eigen::Vector3d& velocity,
+                    const Eigen::Vector3d& focus, const Eigen::Vector3d& focusVelocity,
+                    double distance, double rate);
+
+/// A camera held at the pull-in distance is let go once the spring's target is this much
+/// closer to the focus, m.
+constexpr double kPinTolerance = 0.01;
+
+/// `displacement` shortened to at most `maxLength` (m); a prediction no further than that.
+Eigen::Vector3d limitedDisplacement(const Eigen::Vector3d& displacement, double maxLength);
+
+/// The offset `current` carried on by `ratio` times the change from `previous` (both m): turned
+/// about the axis previous x current by ratio times their angle (at most 90 deg), its length
+/// changed by ratio times the length change (never below 0). The desired position's offset from
+/// the player a look-ahead of ratio updates later: a turning player's camera swings on its
+/// circle instead of flying off along the tangent.
+Eigen::Vector3d extrapolatedOffset(const Eigen::Vector3d& previous, const Eigen::Vector3d& current,
+                                   double ratio);
 
 /// 3x^2 - 2x^3 for x clamped to [0, 1]: 0 and 1 with zero slope at both ends.
 double smoothstep(double x);

@@ -33,7 +33,8 @@ std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vecto
 }
 
 void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {
-  for (const SweepKind kind : {SweepKind::Desired, SweepKind::Current}) {
+  for (const SweepKind kind :
+       {SweepKind::Desired, SweepKind::Current, SweepKind::Ahead, SweepKind::Path}) {
     const SphereSweep sweep = camera.sphereSweep(kind);
     const float length = (sweep.to - sweep.from).norm();
     if (!(sweep.radius > 0.0f) || !(length > 0.0f)) continue;
@@ -41,7 +42,20 @@ void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {
     const std::optional<float> contact = sphereSweep(world_, sweep.from, sweep.to, sweep.radius);
     camera.setSweepResult(kind, contact ? *contact : length);
     if (contact) {
-      (kind == SweepKind::Desired ? out.desiredSweepContact : out.currentSweepContact) = *contact;
+      switch (kind) {
+        case SweepKind::Desired:
+          out.desiredSweepContact = *contact;
+          break;
+        case SweepKind::Current:
+          out.currentSweepContact = *contact;
+          break;
+        case SweepKind::Ahead:
+          out.aheadSweepContact = *contact;
+          break;
+        case SweepKind::Path:
+          out.pathSweepContact = *contact;
+          break;
+      }
     }
   }
 }

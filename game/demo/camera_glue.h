@@ -23,9 +23,11 @@ struct GlueReport {
   Eigen::Vector3f avgPoint{0, 0, 0};  ///< C_avg reported, m
   Eigen::Vector3f substep{0, 0, 0};   ///< P_sub reported, m
   int substeps = 0;                   ///< sphere positions tested along the motion
-  int sweepsTested = 0;               ///< sphere sweeps with something to test (0..2)
+  int sweepsTested = 0;               ///< sphere sweeps with something to test (0..4)
   float desiredSweepContact = -1.0f;  ///< m, first contact of the desired sweep; -1: clear
   float currentSweepContact = -1.0f;  ///< m, first contact of the current sweep; -1: clear
+  float aheadSweepContact = -1.0f;    ///< m, first contact of the look-ahead sweep; -1: clear
+  float pathSweepContact = -1.0f;     ///< m, first contact of the focus-path sweep; -1: clear
 };
 
 /// The distance from `from` to the centre of a sphere of `radius` moving to `to` when it first

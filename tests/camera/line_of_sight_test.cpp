@@ -1,11 +1,14 @@
 // The swept-sphere line of sight's equations with numbers worked by hand: sweep hits, the
 // desired-distance hysteresis, the limit along the line, the free capsules and their clamp,
-// the velocity after a clamp, the pivot's slerp and smoothstep, the near-plane sphere.
+// the velocity after a clamp, the pivot's slerp and smoothstep, the near-plane sphere, the
+// pull-in spring, the distance it keeps and the look-ahead's extrapolation.
 #include "line_of_sight.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
+
+#include "angles.h"
 
 namespace gamecam {
 namespace {
@@ -153,3 +156,62 @@ TEST(NearPlaneSphere, EnclosesTheNearPlaneRectangle) {
 
 }  // namespace
 }  // namespace gamecam
+
+namespace gamecam::detail {
+namespace {
+
+// 6 m pulled in at omega 15 with at most 800 m/s^2, sub-steps of 1/240 s.
+TEST(PullIn, ReachesItsTargetFastWithBoundedAccelerationAndNoOvershoot) {
+  PullIn p{9.0, 0.0};
+  const double h = 1.0 / 240.0;
+  double previousRate = 0.0, t = 0.0, reached = -1.0;
+  for (int i = 0; i < 240; ++i, t += h) {
+    p = pulledIn(p, 3.0, 15.0, 800.0, h);
+    ASSERT_LE(std::abs(p.rate - previousRate) / h, 800.0 + 1e-9) << "step " << i;
+    ASSERT_GE(p.distance, 3.0 - 1e-9) << "step " << i;  // critically damped: no overshoot
+    previousRate = p.rate;
+    if (reached < 0.0 && p.distance < 3.01) reached = t;
+  }
+  EXPECT_GT(reached, 0.0);
+  EXPECT_LT(reached, 0.65);  // 6 m to within 1 cm in 0.61 s
+  const PullIn inactive = pulledIn(PullIn{}, 3.0, 15.0, 800.0, h);
+  EXPECT_EQ(inactive.distance, kNoLimit);
+}
+
+TEST(KeepWithinDistance, MovesTheCameraTowardsTheFocusAndCutsItsOutwardVelocity) {
+  Eigen::Vector3d p(-5, 0, 0), v(-3, 1, 0);
+  EXPECT_TRUE(keepWithinDistance(p, v, {0, 0, 0}, {0, 0, 0}, 4.0, -2.0));
+  EXPECT_TRUE(p.isApprox(Eigen::Vector3d(-4, 0, 0)));
+  EXPECT_TRUE(v.isApprox(Eigen::Vector3d(2, 1, 0)));  // outward (-x) rate cut to -2 m/s
+  EXPECT_FALSE(keepWithinDistance(p, v, {0, 0, 0}, {0, 0, 0}, 4.5, 0.0));  // inside: unchanged
+  EXPECT_TRUE(p.isApprox(Eigen::Vector3d(-4, 0, 0)));
+}
+
+TEST(KeepAtDistance, HoldsTheCameraOnAnArmOfTheGivenLengthAndRate) {
+  Eigen::Vector3d p(0, 3, 0), v(1, 0, 0);
+  keepAtDistance(p, v, {0, 1, 0}, {0, 2, 0}, 1.5, 0.5);  // the focus rises at 2 m/s
+  EXPECT_TRUE(p.isApprox(Eigen::Vector3d(0, 2.5, 0)));
+  EXPECT_TRUE(v.isApprox(Eigen::Vector3d(1, 2.5, 0)));  // along the arm: 2 + 0.5 m/s
+}
+
+TEST(ExtrapolatedOffset, SwingsATurningOffsetOnItsCircle) {
+  // 10 deg per update, 3 updates ahead: 30 deg further, the length growing 0.1 m per update
+  const double a = 10.0 * kDegToRad;
+  const Eigen::Vector3d previous(-8, 0, 0);
+  const Eigen::Vector3d current = Eigen::Vector3d(-std::cos(a), 0, -std::sin(a)) * 8.1;
+  const Eigen::Vector3d e = extrapolatedOffset(previous, current, 3.0);
+  const double b = 40.0 * kDegToRad;
+  EXPECT_TRUE(e.isApprox(Eigen::Vector3d(-std::cos(b), 0, -std::sin(b)) * 8.4, 1e-9));
+  EXPECT_TRUE(extrapolatedOffset(current, current, 3.0).isApprox(current));  // at rest
+  // at most a quarter turn
+  const Eigen::Vector3d q = extrapolatedOffset(previous, current, 100.0);
+  EXPECT_NEAR(std::acos(q.normalized().dot(current.normalized())), 0.5 * kPi, 1e-9);
+}
+
+TEST(LimitedDisplacement, ShortensOnlyLongerDisplacements) {
+  EXPECT_TRUE(limitedDisplacement({3, 4, 0}, 10.0).isApprox(Eigen::Vector3d(3, 4, 0)));
+  EXPECT_TRUE(limitedDisplacement({30, 40, 0}, 10.0).isApprox(Eigen::Vector3d(6, 8, 0)));
+}
+
+}  // namespace
+}  // namespace gamecam::detail

@@ -62,6 +62,55 @@ TEST(SmartCamera, PredictsTheCurrentSweepsEndOneUpdateAhead) {
   EXPECT_NEAR(predicted.x(), camera.pose().position.x(), 0.002f);  // ...where it then is
 }
 
+// A player walking +X at 5 m/s (0.078125 m per update): the look-ahead starts lookAheadTime
+// (0.3 s) ahead of the focus, 1.5 m, and ends as far ahead of the desired position.
+TEST(SmartCamera, PublishesTheLookAheadFromWhereThePlayerWillBe) {
+  GameCamera camera = flatCamera();
+  camera.update(kDt, {0.078125f, 0, 0}, headingVector(0), PadInput{});
+  const SphereSweep path = camera.sphereSweep(SweepKind::Path);
+  expectNear(path.from, {0.078125f, 0, 0}, 1e-5f);
+  expectNear(path.to, {0.078125f + 1.5f, 0, 0}, 1e-4f);
+  const SphereSweep ahead = camera.sphereSweep(SweepKind::Ahead);
+  expectNear(ahead.from, {0.078125f + 1.5f, 0, 0}, 1e-4f);
+  expectNear(ahead.to, {0.078125f + 1.5f - 8.0f, 0, 0}, 1e-4f);
+  EXPECT_FLOAT_EQ(ahead.radius, 0.3f);
+}
+
+// The line now is clear, but the look-ahead meets a roof 4 m out: the distance is pulled in
+// before the line is blocked, smoothly (no update moves the camera 0.5 m) and fast.
+TEST(SmartCamera, PullsInSmoothlyBeforeTheLineOfSightIsBlocked) {
+  GameCamera camera = flatCamera();
+  const std::uint64_t cuts = camera.diagnostics().lineOfSightCuts;
+  Eigen::Vector3f before = camera.pose().position;
+  for (int k = 0; k < 40; ++k) {  // 0.625 s
+    reportClear(camera);
+    camera.setSweepResult(SweepKind::Ahead, 4.0f);
+    camera.setSweepResult(SweepKind::Path, length(camera.sphereSweep(SweepKind::Path)));
+    camera.update(kDt, kOrigin, headingVector(0), PadInput{});
+    ASSERT_FLOAT_EQ(camera.lineOfSightLimit(), 4.0f) << "update " << k;
+    ASSERT_LT((camera.pose().position - before).norm(), 0.5f) << "update " << k;
+    before = camera.pose().position;
+  }
+  EXPECT_NEAR(camera.pose().position.x(), -4.0f, 0.01f);  // there within 0.625 s
+  EXPECT_EQ(camera.diagnostics().lineOfSightCuts, cuts);
+}
+
+// Walking into a wall 1 m ahead: the predicted focus lies beyond it, where the player will never
+// be, so a look-ahead that started there tells nothing.
+TEST(SmartCamera, IgnoresALookAheadFromPastWhereThePlayersPathIsBlocked) {
+  GameCamera camera = flatCamera();
+  camera.update(kDt, {0.078125f, 0, 0}, headingVector(0), PadInput{});
+  camera.setSweepResult(SweepKind::Desired, length(camera.sphereSweep(SweepKind::Desired)));
+  camera.setSweepResult(SweepKind::Current, length(camera.sphereSweep(SweepKind::Current)));
+  camera.setSweepResult(SweepKind::Path, 0.7f);    // the path meets the wall
+  camera.setSweepResult(SweepKind::Ahead, 0.05f);  // back through the wall
+  camera.update(kDt, {0.15625f, 0, 0}, headingVector(0), PadInput{});
+  EXPECT_EQ(camera.lineOfSightLimit(), std::numeric_limits<float>::infinity());
+  // the next look-ahead starts no further than the path was free (0.7 of 1.5 m)
+  const SphereSweep ahead = camera.sphereSweep(SweepKind::Ahead);
+  EXPECT_NEAR(ahead.from.x() - 0.15625f, 0.7f, 1e-3f);
+}
+
 TEST(SmartCamera, PullsTheDesiredDistanceInAtOnceOnAContact) {
   GameCamera camera = flatCamera();
   camera.setSweepResult(SweepKind::Desired, 5.0f);  // blocked 5 m behind the player
@@ -134,7 +183,7 @@ TEST(SmartCamera, TheClampNeverLeavesTheCameraBehindAReportedBlockerAndDoesNotBo
     camera.update(kDt, kOrigin, headingVector(0), PadInput{});
   }
   ASSERT_LT(camera.velocity().linear.x(), -5.0f);  // flying out fast
-  float previous = camera.pose().position.x();
+  float innermost = -100.0f;
   bool clamped = false;
   for (int k = 0; k < 128; ++k) {
     camera.setSweepResult(SweepKind::Desired, 9.0f);
@@ -144,9 +193,10 @@ TEST(SmartCamera, TheClampNeverLeavesTheCameraBehindAReportedBlockerAndDoesNotBo
     ASSERT_GE(x, -9.0f - 0.162f - 1e-5f) << "update " << k;  // inside a free capsule
     clamped = clamped || camera.diagnostics().lineOfSightClamps > 0;
     if (camera.diagnostics().lineOfSightClamps > 0 && k > 0) {
-      ASSERT_GE(x, previous - 1e-6f) << "update " << k;  // never back out: no bounce
+      innermost = std::max(innermost, x);
+      // never back out: no bounce (the pull-in's spring settles within 5 mm of its limit)
+      ASSERT_GE(x, innermost - 0.005f) << "update " << k;
     }
-    previous = x;
   }
   EXPECT_TRUE(clamped);
   EXPECT_NEAR(camera.pose().position.x(), -9.0f, 0.01f);  // settled at the limit
@@ -251,10 +301,12 @@ TEST(SmartCamera, WhilePivotingTheLimitFollowsTheContactWithoutHolding) {
   camera.setSweepResult(SweepKind::Current, length(camera.sphereSweep(SweepKind::Current)));
   camera.update(kDt, kOrigin, headingVector(0), PadInput{});
   EXPECT_FLOAT_EQ(camera.lineOfSightLimit(), 3.0f);
-  reportClear(camera);  // ...and clear again one update later: no hold while pivoting
-  camera.update(kDt, kOrigin, headingVector(0), PadInput{});
-  EXPECT_EQ(camera.lineOfSightLimit(), std::numeric_limits<float>::infinity());
-  // the same out of a pivot holds (releaseDelay 0.4 s)
+  reportClear(camera);  // ...and clear again one update later: no hold while pivoting, the
+  camera.update(kDt, kOrigin, headingVector(0), PadInput{});  // release ramps at once at the
+  // pivot's mean distance rate, here releaseRate (4 m/s: both ends are 8 m out): a ramp, so the
+  // spring's force never steps
+  EXPECT_FLOAT_EQ(camera.lineOfSightLimit(), 3.0f + 4.0f * kDt);
+  // the same out of a pivot holds (releaseDelay)
   GameCamera still = flatCamera();
   still.setSweepResult(SweepKind::Desired, 3.0f);
   still.update(kDt, kOrigin, headingVector(0), PadInput{});

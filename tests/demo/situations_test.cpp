@@ -10,7 +10,8 @@
 // camera behind the roof and penetrates the same-height lintel; `sphere` avoids penetration
 // where its penalty wins but gets stuck at the ledge and in the corner (4.5 c) and loses
 // against the servo inside big solids; `ray+sphere` bumps under the roof and sticks in the
-// corner; `smart` meets every goal of issue 6 everywhere.
+// corner; `smart` meets every goal of issue 6 everywhere, without a cut (its largest jerk is
+// bounded, and in the tour no larger than ray's).
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -90,8 +91,9 @@ TEST(CameraGlue, ReportsBothSweepsAndTheCameraPullsIn) {
   EXPECT_FALSE(smart.ray);
   EXPECT_FALSE(smart.sphere);
   const GlueReport r = glue.report(camera, smart);
-  EXPECT_EQ(r.sweepsTested, 2);
+  EXPECT_EQ(r.sweepsTested, 3);  // desired, current, look-ahead (a player at rest: no path)
   EXPECT_NEAR(r.desiredSweepContact, 4.7f, 1e-3f);
+  EXPECT_NEAR(r.aheadSweepContact, 4.7f, 1e-3f);  // at rest: the desired line itself
   EXPECT_NEAR(r.currentSweepContact, 4.8f, 1e-3f);
   EXPECT_EQ(r.rayHit, -1.0f);  // no ray cast
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
@@ -110,7 +112,7 @@ TEST(CameraGlue, ReportsClearSweepsAsTheirLength) {
   GameCamera camera;
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
   const GlueReport r = glue.report(camera, avoidanceFlags("smart"));
-  EXPECT_EQ(r.sweepsTested, 2);
+  EXPECT_EQ(r.sweepsTested, 3);
   EXPECT_EQ(r.desiredSweepContact, -1.0f);
   EXPECT_EQ(r.currentSweepContact, -1.0f);
   const CameraPose before = camera.desiredPose();
@@ -206,6 +208,10 @@ Summary playHeadless(const std::string& script, const std::string& strategy) {
   return play(o).summary;
 }
 
+/// The smart strategy's bound on the camera's largest jerk in a situation, m/s^3: its pull-in
+/// is smooth (before it, a one-frame cut gave 0.6-1.5 million).
+constexpr double kSmartMaxJerk = 40000.0;
+
 class SituationOutcome : public testing::TestWithParam<Case> {};
 
 TEST_P(SituationOutcome, MatchesTheExpectedOutcome) {
@@ -224,6 +230,9 @@ TEST_P(SituationOutcome, MatchesTheExpectedOutcome) {
   EXPECT_LE(s.stuckTime, e.stuckAtMost) << "stuck time, s";
   EXPECT_GE(s.distanceReversalsPerSecond, e.reversalsAtLeast) << "should bump";
   EXPECT_LE(s.distanceReversalsPerSecond, e.reversalsAtMost) << "distance reversals per s";
+  if (std::string(c.strategy) == "smart") {
+    EXPECT_LE(s.maxJerk, kSmartMaxJerk) << "maximum jerk, m/s^3: a cut?";
+  }
 }
 
 const Case kCases[] = {
@@ -291,6 +300,7 @@ TEST(TourOutcome, SmartIsNoWorseThanRayInEveryGoalMetric) {
   EXPECT_LE(smart.maxPenetration, ray.maxPenetration);
   EXPECT_LE(smart.stuckTime, ray.stuckTime);
   EXPECT_LE(smart.distanceReversalsPerSecond, ray.distanceReversalsPerSecond);
+  EXPECT_LE(smart.maxJerk, ray.maxJerk);  // no cut: ray's own maximum is a mode switch's
   // and the goals themselves, along the whole tour
   EXPECT_LE(smart.longestOccluded, 0.25);
   EXPECT_EQ(smart.penetratingFrames, 0);

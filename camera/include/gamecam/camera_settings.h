@@ -47,19 +47,31 @@ struct CameraSettings {
                                 ///< (r_near: the near-plane sphere, ~0.14 m here), so it must
                                 ///< exceed r_near; below sweepRadius so a camera at the desired
                                 ///< clearance does not graze it; typical 0.16 .. 0.4
-  float releaseDelay = 0.4f;    ///< s: a desired distance pulled in by a sweep contact is held
+  float releaseDelay = 0.8f;    ///< s: a desired distance pulled in by a sweep contact is held
                                 ///< this long after the last pull-in (no flicker); typical 0.2 .. 1
   float releaseRate = 4.0f;     ///< m/s: then it grows back at this rate; typical 1 .. 10
   float sweepLookAhead = 0.0f;  ///< s: the current-position sweep ends this much further along
                                 ///< the predicted velocity than the predicted next position;
                                 ///< typical 0 .. 0.05
-  float modeBlendTime = 1.0f;   ///< s: with sweeps reported, a switch between third person and
-                                ///< isometric pivots the desired position around the player
-                                ///< over this time (direction along the great circle, distance
-                                ///< linearly, smoothstep in time; the distance limit follows the
-                                ///< desired sweep's contact without hysteresis meanwhile, as the
-                                ///< line itself turns); 0: the straight flight of the thesis;
-                                ///< typical 0.5 .. 2
+  float lookAheadTime = 0.3f;   ///< s: the look-ahead sweep starts where the player's focus
+                                ///< will be this much later and ends where the desired
+                                ///< position will be (velocities extrapolated); its contact
+                                ///< limits the desired distance like the desired sweep's, so
+                                ///< the camera pulls in before its line of sight is blocked;
+                                ///< 0: no look-ahead; typical 0.2 .. 0.5
+  float pullInFrequency = 15.0f;         ///< 1/s: omega of the critically damped spring the
+                                         ///< camera's distance limit follows the hysteresis limit
+                                         ///< with (the camera is kept within it); typical 10 .. 40
+  float pullInMaxAcceleration = 800.0f;  ///< m/s^2: bound on that spring's acceleration (the
+                                         ///< largest change of the camera's acceleration a
+                                         ///< pull-in causes); typical 200 .. 1500
+  float modeBlendTime = 1.0f;  ///< s: with sweeps reported, a switch between third person and
+                               ///< isometric pivots the desired position around the player
+                               ///< over this time (direction along the great circle, distance
+                               ///< linearly, smoothstep in time; the distance limit follows the
+                               ///< desired sweep's contact without hysteresis meanwhile, as the
+                               ///< line itself turns); 0: the straight flight of the thesis;
+                               ///< typical 0.5 .. 2
 
   // --- pad controls (appendix A.2.5), per second, never per frame ---
   float tpcAngleRate = 78.0f;     ///< deg/s at full right-stick y (the thesis's 1.3 deg/frame at

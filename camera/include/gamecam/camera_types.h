@@ -41,8 +41,14 @@ struct BoundingSphere {
 enum class SweepKind {
   Desired,  ///< from the player's focus to the uncorrected desired position
   Current,  ///< from the player's focus to the camera's predicted next position
+  Ahead,    ///< look-ahead: from where the player's focus will be in lookAheadTime (as far
+            ///< as the last Path report proved free) to where the desired position will be
+            ///< then (both extrapolated from their velocities)
+  Path,     ///< the focus's predicted path: from the player's focus to where it will be in
+            ///< lookAheadTime; where it is blocked the player will stop, so the look-ahead
+            ///< starts no further
 };
-constexpr int kNumSweeps = 2;
+constexpr int kNumSweeps = 4;
 
 /// A sphere the game should sweep against its geometry after update(): from `from` to `to`
 /// with radius `radius`, reporting the distance from `from` at which the moving sphere's
@@ -81,6 +87,12 @@ struct CameraDiagnostics {
   std::uint64_t lineOfSightClamps = 0;  ///< updates in which the camera was moved into the space
                                         ///< its reported sweeps proved free (onto the free part
                                         ///< of its line of sight)
+  std::uint64_t lineOfSightCuts = 0;    ///< of those, the clamps that moved it farther than
+                                        ///< kCutDistance (5 cm): a visible cut, the line of
+                                        ///< sight blocked too suddenly for the pull-in
 };
+
+/// A line-of-sight clamp moving the camera farther than this in one update counts as a cut, m.
+constexpr float kCutDistance = 0.05f;
 
 }  // namespace gamecam

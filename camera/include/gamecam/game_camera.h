@@ -205,14 +205,24 @@ class GameCamera {
   Eigen::Vector3d collisionSubstep_{0, 0, 0};
 
   // swept-sphere line of sight: published sweeps, pending reports, the desired-distance limit
-  Eigen::Vector3d sweepFrom_[kNumSweeps] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  Eigen::Vector3d sweepTo_[kNumSweeps] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  double sweepRadius_[kNumSweeps] = {0.0, 0.0};
+  Eigen::Vector3d sweepFrom_[kNumSweeps] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                            Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d sweepTo_[kNumSweeps] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double sweepRadius_[kNumSweeps] = {0.0, 0.0, 0.0, 0.0};
   CamMode sweepMode_ = CamMode::ThirdPerson;  // mode of the published desired sweep
-  bool sweepPending_[kNumSweeps] = {false, false};
-  double sweepContact_[kNumSweeps] = {0.0, 0.0};
+  bool sweepPending_[kNumSweeps] = {false, false, false, false};
+  double sweepContact_[kNumSweeps] = {0.0, 0.0, 0.0, 0.0};
   double losLimit_ = std::numeric_limits<double>::infinity();  // m, +infinity: none
   double losHeldFor_ = 0.0;
+  double pullIn_ = std::numeric_limits<double>::infinity();  // m, the smoothed limit; +inf: none
+  double pullInRate_ = 0.0;                                  // m/s
+  bool pinned_ = false;  // held at the pull-in distance (a spring arm) while the limit holds it
+  Eigen::Vector3d playerVelocity_{0, 0, 0};   // m/s, over the last update
+  Eigen::Vector3d predictedOffset_{0, 0, 0};  // m, focus -> uncorrected desired in lookAheadTime
+  double aheadPathFraction_ = 1.0;  // of the predicted focus path the last Path report proved free
+  double pivotReleaseRate_ = 0.0;   // m/s, a release begun in a pivot; 0: the hysteresis's
+  double aheadStart_ = 0.0;         // m along it, where the published look-ahead starts
   double lastDt_ = 0.0;
   double nearSphereRadius_ = 0.0;
   bool blending_ = false;  // pivoting around the player after a mode switch
