@@ -155,11 +155,8 @@ int main(int argc, char** argv) {
   std::string compare;
   play->add_option(
       "--compare", compare,
-      "Side by side: 2 to 4 strategies (e.g. none,ray,smart) play the script in lockstep, "
-      "drawn as a labelled split screen (each tile: its picture, the director's view, the "
-      "occluded flag; --overlay adds the whole HUD) into --video, --frames and the "
-      "screenshots; telemetry.csv and summary.json per strategy in OUT/<strategy>/ "
-      "(default OUT: out/<script>/compare)");
+      "A,B,...: 2 to 4 strategies side by side in a labelled split screen (README 'Comparing "
+      "strategies'); OUT/<strategy>/ gets each one's telemetry (default OUT out/<script>/compare)");
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
   app.add_subcommand("bench",
                      "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
