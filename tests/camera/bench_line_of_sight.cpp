@@ -24,7 +24,8 @@ void BM_UpdateWithSweeps(benchmark::State& state) {
     player.x() += 0.05f;
     yaw += 0.01f;
     camera.update(dt, player, {std::cos(yaw), 0.0f, std::sin(yaw)}, pad);
-    for (gamecam::SweepKind k : {gamecam::SweepKind::Desired, gamecam::SweepKind::Current}) {
+    for (gamecam::SweepKind k : {gamecam::SweepKind::Desired, gamecam::SweepKind::Current,
+                                 gamecam::SweepKind::Ahead, gamecam::SweepKind::Path}) {
       const gamecam::SphereSweep s = camera.sphereSweep(k);
       camera.setSweepResult(k, (frame % 3 == 0 ? 0.8f : 1.0f) * (s.to - s.from).norm());
     }

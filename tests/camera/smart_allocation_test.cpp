@@ -34,7 +34,8 @@ TEST(SmartCameraUpdate, AllocatesNothingInAnyModeWithSweepsReported) {
     if (i % 500 == 0) camera.setMode(static_cast<CamMode>((i / 500) % kNumModes));
     const Eigen::Vector3f player(0.01f * i, 1.0f, 0.0f);
     camera.update(1.0f / 60 + 0.001f * (i % 7), player, {1.0f, 0.1f, 0.01f * i}, pad);
-    for (SweepKind k : {SweepKind::Desired, SweepKind::Current}) {
+    for (SweepKind k :
+         {SweepKind::Desired, SweepKind::Current, SweepKind::Ahead, SweepKind::Path}) {
       const SphereSweep s = camera.sphereSweep(k);
       camera.setSweepResult(k, (i % 3 == 0 ? 0.5f : 1.0f) * (s.to - s.from).norm());
     }

@@ -16,18 +16,21 @@
 //   draw(camera.viewMatrix(), camera.projectionMatrix());
 //
 // The swept-sphere line of sight (beyond the thesis; the demo's "smart" strategy) asks the
-// game to sweep two spheres from the player's focus and to report every sweep every frame,
-// hit or not:
+// game to sweep four spheres (the desired line, the camera's own line, the player's predicted
+// path and the look-ahead line) and to report every sweep every frame, hit or not:
 //
-//   for (SweepKind k : {SweepKind::Desired, SweepKind::Current}) {
+//   for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Ahead,
+//                       SweepKind::Path}) {
 //     SphereSweep s = camera.sphereSweep(k);
 //     camera.setSweepResult(k, world.firstContactDistance(s));  // |to - from| when clear
 //   }
 //
-// A contact of the desired sweep pulls the desired distance in at once; it is released after
-// releaseDelay at releaseRate (hysteresis). A contact of the current-position sweep clamps the
-// camera, after the next integration, into the free part of its line of sight to the player,
-// so it is neither occluded nor inside geometry. With no sweep reported the camera behaves
+// A contact of the desired or look-ahead sweep limits the desired distance at once; it is
+// released after releaseDelay at releaseRate (hysteresis). The camera's distance follows the
+// limit with a fast spring of bounded acceleration (no cut), started early by the look-ahead.
+// A contact of the current-position sweep clamps the camera, after the next integration, into
+// the free part of its line of sight to the player, so it is neither occluded nor inside
+// geometry. With no sweep reported the camera behaves
 // exactly as the thesis's (ray and sphere reports).
 //
 // Implemented: the three control routines (3.4), pad controls per second with
@@ -104,12 +107,14 @@ class GameCamera {
   void setCollisionParameter(const Eigen::Vector3f& avgCollisionPoint,
                              const Eigen::Vector3f& substepPosition);
 
-  /// The sphere sweep `which` to test after update() (the swept-sphere line of sight). Both
-  /// start at the player's focus: SweepKind::Desired ends at the uncorrected desired position,
-  /// SweepKind::Current at the camera's predicted next position (one more update of the last
-  /// dt towards the desired position, then sweepLookAhead further along the velocity). Radii:
-  /// CameraSettings::sweepRadius and clampRadius. A sweep whose from == to or radius == 0 has
-  /// nothing to test.
+  /// The sphere sweep `which` to test after update() (the swept-sphere line of sight).
+  /// SweepKind::Desired runs from the player's focus to the uncorrected desired position,
+  /// SweepKind::Current from the focus to the camera's predicted next position (one more update
+  /// of the last dt towards the desired position, then sweepLookAhead further along the
+  /// velocity), SweepKind::Path from the focus to where it will be in lookAheadTime and
+  /// SweepKind::Ahead from there (as far as the last Path report was free) to where the desired
+  /// position will be. Radii: sweepRadius (clampRadius for Current). A sweep whose from == to or
+  /// radius == 0 has nothing to test.
   SphereSweep sphereSweep(SweepKind which) const;
   /// Reports the sweep `which`: the distance from its `from` to the sphere's centre where the
   /// sphere first touches geometry, metres (0 when it touches at the start); any value >= the
