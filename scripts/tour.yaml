@@ -19,7 +19,7 @@ camera:
   ic_distance: 60
   ic_look_dir: [-1, -1, -1]
   fpc_offset: [0, 1.5, 0]
-  avoidance: ray
+  avoidance: smart
 timeline:
   - {at: 0.5, screenshot: tour_start}
   # Lane 1 (z = -22), forward: colonnade x -20..-8, tunnel x 0..10, into the 60 deg corner.

@@ -97,7 +97,7 @@ void DemoGame::Initialize() {
   if (c.icDistance) camera_.setIcDistance(*c.icDistance);
   if (c.icLookDir) camera_.setIcLookDir(*c.icLookDir);
   if (c.fpcOffset) camera_.setFpcOffset(*c.fpcOffset);
-  setAvoidance(options_.avoidance.value_or(c.avoidance.value_or("ray")));
+  setAvoidance(options_.avoidance.value_or(c.avoidance.value_or("smart")));
   nearRadius_ =
       nearPlaneSphereRadius(camera_.settings().nearPlane, 50.0f, float(res.x()) / float(res.y()));
   GamePad::SetSource(std::make_shared<SimulatedPad>(script_));

@@ -70,7 +70,7 @@ class DemoGame : public Game {
   std::unique_ptr<PlayerController> player_;
   std::unique_ptr<CameraGlue> glue_;
   GameCamera camera_;
-  std::string avoidance_ = "ray";
+  std::string avoidance_ = "smart";
   AvoidanceFlags flags_;
   GamePadState previousPad_;
   float nearRadius_ = 0.0f;

@@ -8,8 +8,9 @@ file(GLOB_RECURSE GAMECAM_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/script
 file(GLOB GAMECAM_SITUATION_SCRIPTS CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/scripts/situations/*.yaml)
 # The situation scripts play under `none` (their own setting); each is also a golden set
-# under these strategies, so each thesis situation is pinned at its key moments both ways.
-set(GAMECAM_GOLDEN_SITUATION_STRATEGIES ray)
+# under these strategies, so each thesis situation is pinned at its key moments under the
+# thesis's best setting and under smart, the default.
+set(GAMECAM_GOLDEN_SITUATION_STRATEGIES ray smart)
 
 set(report ${CMAKE_BINARY_DIR}/golden-report)
 set(golden_tests)
