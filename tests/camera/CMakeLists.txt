@@ -26,10 +26,6 @@ if(NOT GAMECAM_SANITIZE)
   target_link_libraries(camera_allocation_test PRIVATE gamecam_camera GTest::gtest_main)
   gamecam_warnings(camera_allocation_test)
   gtest_discover_tests(camera_allocation_test DISCOVERY_TIMEOUT 60)
-  add_executable(smart_camera_allocation_test smart_allocation_test.cpp)
-  target_link_libraries(smart_camera_allocation_test PRIVATE gamecam_camera GTest::gtest_main)
-  gamecam_warnings(smart_camera_allocation_test)
-  gtest_discover_tests(smart_camera_allocation_test DISCOVERY_TIMEOUT 60)
 endif()
 
 # Installs the camera into a temporary prefix and builds a consumer project

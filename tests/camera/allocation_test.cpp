@@ -1,4 +1,5 @@
-// update() and the report calls allocate nothing: the global operator new is
+// update() and the report calls allocate nothing, with the ray and sphere reports and with
+// the swept-sphere line of sight (smart) and its sweeps: the global operator new is
 // replaced by a counting one for this binary.
 #include <cstdlib>
 #include <new>
@@ -30,6 +31,7 @@ TEST(GameCameraUpdate, AllocatesNothingInAnyMode) {
   PadInput pad;
   pad.rightStick = {0.2f, 0.3f};
   pad.dpadDown = true;
+  const long before = allocations;  // counted by earlier tests of this binary
   counting = true;
   for (int i = 0; i < 3000; ++i) {
     if (i % 1000 == 0) camera.setMode(static_cast<CamMode>((i / 1000) % kNumModes));
@@ -43,7 +45,31 @@ TEST(GameCameraUpdate, AllocatesNothingInAnyMode) {
     (void)camera.desiredPose();
   }
   counting = false;
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(allocations - before, 0);
+}
+
+TEST(GameCameraUpdate, AllocatesNothingInAnyModeWithSmartSweepsReported) {
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  PadInput pad;
+  pad.rightStick = {0.2f, 0.3f};
+  const long before = allocations;  // counted by earlier tests of this binary
+  counting = true;
+  for (int i = 0; i < 3000; ++i) {
+    if (i % 500 == 0) camera.setMode(static_cast<CamMode>((i / 500) % kNumModes));
+    const Eigen::Vector3f player(0.01f * i, 1.0f, 0.0f);
+    camera.update(1.0f / 60 + 0.001f * (i % 7), player, {1.0f, 0.1f, 0.01f * i}, pad);
+    for (SweepKind k :
+         {SweepKind::Desired, SweepKind::Current, SweepKind::Ahead, SweepKind::Path}) {
+      const SphereSweep s = camera.sphereSweep(k);
+      camera.setSweepResult(k, (i % 3 == 0 ? 0.5f : 1.0f) * (s.to - s.from).norm());
+    }
+    (void)camera.viewMatrix();
+    (void)camera.desiredPose();
+  }
+  counting = false;
+  EXPECT_EQ(allocations - before, 0);
+  EXPECT_GT(camera.diagnostics().lineOfSightClamps, 0u);  // the clamp ran too
 }
 
 TEST(GameCameraUpdate, TheAllocationCounterWorks) {

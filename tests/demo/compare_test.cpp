@@ -13,6 +13,7 @@
 #include <gamecam/render/png_io.h>
 
 #include "compare_play.h"
+#include "demo_test_support.h"
 #include "play_options.h"
 #include "split_screen.h"
 
@@ -20,35 +21,10 @@ namespace gamecam::game {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path tempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("gamecam_compare_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// Runs a shell command, returns its exit status and (stdout + stderr) in `output`.
-int run(const std::string& command, std::string* output) {
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof(buf), p)) out.append(buf, n);
-  const int status = pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-int runGamecam(const std::string& args, std::string* output) {
-  return run(std::string(GAMECAM_EXE) + " " + args, output);
-}
+using test::run;
+using test::runGamecam;
+using test::slurp;
+using test::tempDir;
 
 std::string messageOf(const std::string& list) {
   try {

@@ -12,26 +12,17 @@
 #include <gamecam/game/script.h>
 
 #include "demo_game.h"
+#include "demo_test_support.h"
 #include "play_options.h"
 
 namespace gamecam::game {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path tempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("gamecam_demo_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using test::run;
+using test::runGamecam;
+using test::slurp;
+using test::tempDir;
 
 // A script on the tour level that presses Y three times and X twice.
 fs::path writeCyclingScript(const fs::path& dir) {
@@ -84,17 +75,6 @@ TEST(DemoGame, TheSameScriptTwiceGivesByteIdenticalTelemetry) {
   EXPECT_EQ(ta, tb);
   EXPECT_EQ(a.summary.stateHash, b.summary.stateHash);
   EXPECT_TRUE(fs::exists(a.summaryPath));
-}
-
-int runGamecam(const std::string& args, std::string* output) {
-  const std::string cmd = std::string(GAMECAM_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof(buf), p)) out.append(buf, n);
-  const int status = pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 TEST(GamecamCli, ABadScriptExitsWith2NamingFileLineAndColumn) {
