@@ -45,24 +45,6 @@ class LockstepGame : public DemoGame {
     Update(time);
     Draw(time);
   }
-
-  /// What the last frame shows, filled as DemoGame::Draw fills it.
-  FrameState frameState() const {
-    const TelemetryRow& row = telemetry().back();
-    FrameState s;
-    s.time = row.time;
-    s.camera = &camera();
-    s.playerFeet = row.player;
-    s.focus = row.focus;
-    s.playerYaw = row.playerYaw;
-    s.playerRadius = player().settings().radius;
-    s.playerHeight = player().settings().height;
-    s.avoidance = avoidance();
-    s.occluded = row.occluded;
-    s.penetration = row.penetration;
-    s.rayHit = row.rayHit;
-    return s;
-  }
 };
 
 std::string exampleList() { return "e.g. --compare none,ray,smart"; }

@@ -224,9 +224,7 @@ void DemoGame::Update(const GameTime& gameTime) {
   if (gameTime.Frame + 1 >= script_.frameCount()) Exit();
 }
 
-void DemoGame::Draw(const GameTime& gameTime) {
-  (void)gameTime;
-  if (!output_) return;
+FrameState DemoGame::frameState() const {
   const TelemetryRow& row = rows_.back();
   FrameState s;
   s.time = row.time;
@@ -240,6 +238,13 @@ void DemoGame::Draw(const GameTime& gameTime) {
   s.occluded = row.occluded;
   s.penetration = row.penetration;
   s.rayHit = row.rayHit;
+  return s;
+}
+
+void DemoGame::Draw(const GameTime& gameTime) {
+  (void)gameTime;
+  if (!output_) return;
+  const FrameState s = frameState();
   output_->record(s);
   if (!output_->drawsEveryFrame() && screenshotsDue_.empty()) return;
   std::vector<std::string> paths;

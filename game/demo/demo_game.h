@@ -43,6 +43,8 @@ class DemoGame : public Game {
   const GameCamera& camera() const { return camera_; }
   const PlayerController& player() const { return *player_; }
   const std::string& avoidance() const { return avoidance_; }
+  /// What the frame of the last Update shows (for the renderer): camera, player, flags.
+  FrameState frameState() const;
   FrameOutput* output() { return output_.get(); }
   const std::vector<std::string>& screenshots() const { return screenshots_; }
   const FrameTimings& timings() const { return timings_; }
