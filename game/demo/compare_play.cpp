@@ -246,21 +246,9 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
     const LockstepGame& g = *games[i];
     PlayResult r;
     r.outDir = (fs::path(options.outDir) / strategies[i]).string();
-    std::string csv = telemetryHeader() + "\n";
-    for (const TelemetryRow& row : g.telemetry()) csv += telemetryLine(row) + "\n";
-    r.telemetryPath = (fs::path(r.outDir) / "telemetry.csv").string();
-    render::writeFileAtomically(r.telemetryPath, csv);
-    r.summary = summarize(g.telemetry(), 1.0 / script.frameRate);
-    r.summary.wallTime = wallTime;
-    r.summaryPath = (fs::path(r.outDir) / "summary.json").string();
-    const std::vector<std::pair<std::string, std::string>> fields = {
-        {"script", options.script},
-        {"level", script.level},
-        {"avoidance", g.avoidance()},
-        {"backend", result.backendName}};
-    render::writeFileAtomically(r.summaryPath, summaryJson(r.summary, fields));
     r.backendName = result.backendName;
     r.glRenderer = result.glRenderer;
+    writeRunRecord(g, options.script, script, wallTime, r);
     result.plays.push_back(std::move(r));
   }
   return result;

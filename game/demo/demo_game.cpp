@@ -290,21 +290,27 @@ PlayResult play(const PlayOptions& given) {
   result.screenshots = game.screenshots();
   result.timings = game.timings();
   result.loadSeconds = game.loadSeconds();
+  writeRunRecord(
+      game, options.script, script,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(), result);
+  return result;
+}
+
+void writeRunRecord(const DemoGame& game, const std::string& scriptPath, const Script& script,
+                    double wallTime, PlayResult& result) {
   std::string csv = telemetryHeader() + "\n";
   for (const TelemetryRow& r : game.telemetry()) csv += telemetryLine(r) + "\n";
-  result.telemetryPath = (std::filesystem::path(options.outDir) / "telemetry.csv").string();
+  result.telemetryPath = (std::filesystem::path(result.outDir) / "telemetry.csv").string();
   render::writeFileAtomically(result.telemetryPath, csv);
   result.summary = summarize(game.telemetry(), 1.0 / script.frameRate);
-  result.summary.wallTime =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  result.summaryPath = (std::filesystem::path(options.outDir) / "summary.json").string();
-  std::vector<std::pair<std::string, std::string>> fields = {
-      {"script", options.script},
+  result.summary.wallTime = wallTime;
+  result.summaryPath = (std::filesystem::path(result.outDir) / "summary.json").string();
+  const std::vector<std::pair<std::string, std::string>> fields = {
+      {"script", scriptPath},
       {"level", script.level},
       {"avoidance", game.avoidance()},
       {"backend", result.backendName.empty() ? "none" : result.backendName}};
   render::writeFileAtomically(result.summaryPath, summaryJson(result.summary, fields));
-  return result;
 }
 
 }  // namespace gamecam::game

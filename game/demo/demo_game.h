@@ -88,4 +88,10 @@ class DemoGame : public Game {
 /// The script's camera mode name for a camera mode.
 const char* modeName(CamMode mode);
 
+/// Writes what a finished run leaves in result.outDir: telemetry.csv (every frame) and
+/// summary.json (its metrics, the script, level, avoidance and result.backendName, "none"
+/// when empty); fills result's paths and summary. wallTime: s the run took.
+void writeRunRecord(const DemoGame& game, const std::string& scriptPath, const Script& script,
+                    double wallTime, PlayResult& result);
+
 }  // namespace gamecam::game
