@@ -1,13 +1,18 @@
-// VideoWriter: spawns ffmpeg with posix_spawnp (no shell) and pipes raw RGBA frames to it.
+// VideoWriter: spawns ffmpeg with posix_spawnp (no shell) and pipes raw RGBA frames to it
+// from a writer thread.
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <fcntl.h>
+#include <mutex>
 #include <signal.h>
 #include <spawn.h>
 #include <stdexcept>
 #include <sys/mman.h>
 #include <sys/wait.h>
+#include <thread>
 #include <time.h>
 #include <unistd.h>
 #include <vector>
@@ -94,6 +99,76 @@ std::string tailOf(std::string text, std::size_t maxChars) {
 }
 
 }  // namespace
+
+/// Two frame buffers passed between the caller (fills a spare one) and the writer thread
+/// (sends pending ones to the pipe, in order). After a failed write the thread drops what
+/// is left, and the caller's next push() reports the error.
+struct VideoWriter::Queue {
+  int fd;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<std::uint8_t> buffers[2];
+  std::deque<int> pending;  // buffers to send, oldest first
+  std::vector<int> spare{1, 0};
+  bool closing = false;
+  int error = 0;         // errno of the first failed write
+  int failedFrame = -1;  // the frame it happened on
+  int sent = 0;          // frames written completely
+  std::thread thread;
+
+  explicit Queue(int pipeFd) : fd(pipeFd) {
+    thread = std::thread([this] { run(); });
+  }
+  ~Queue() { close(); }
+
+  void run() {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (;;) {
+      changed.wait(lock, [&] { return closing || !pending.empty(); });
+      if (pending.empty()) return;  // closing, everything sent
+      const int b = pending.front();
+      const bool skip = error != 0;
+      lock.unlock();
+      const int err = skip ? 0 : writeAllNoSigpipe(fd, buffers[b].data(), buffers[b].size());
+      lock.lock();
+      pending.pop_front();
+      spare.push_back(b);
+      if (err != 0) {
+        error = err;
+        failedFrame = sent;
+      } else if (!skip) {
+        ++sent;
+      }
+      changed.notify_all();
+    }
+  }
+
+  /// Copies `frame` into a spare buffer (waiting for one) and queues it; the errno of a
+  /// failed earlier write instead.
+  int push(const Image& frame) {
+    std::unique_lock<std::mutex> lock(mutex);
+    changed.wait(lock, [&] { return !spare.empty() || error != 0; });
+    if (error != 0) return error;
+    const int b = spare.back();
+    spare.pop_back();
+    lock.unlock();
+    buffers[b].assign(frame.rgba.begin(), frame.rgba.end());
+    lock.lock();
+    pending.push_back(b);
+    changed.notify_all();
+    return 0;
+  }
+
+  /// Sends what is queued (or drops it after a failure) and ends the thread.
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      closing = true;
+    }
+    changed.notify_all();
+    if (thread.joinable()) thread.join();
+  }
+};
 
 VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
     : path_(std::move(path)), settings_(settings) {
@@ -213,6 +288,7 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
                              settings.ffmpeg + "' (" + std::strerror(rc) + ")");
   }
   pipeFd_ = pipeFds[1];
+  queue_ = std::make_unique<Queue>(pipeFd_);
 }
 
 VideoWriter::~VideoWriter() {
@@ -223,11 +299,16 @@ VideoWriter::~VideoWriter() {
   if (stderrFd_ >= 0) ::close(stderrFd_);
 }
 
+void VideoWriter::stopWriter() {
+  if (queue_) queue_->close();
+}
+
 void VideoWriter::stopChild() {
+  if (pid_ > 0) ::kill(pid_, SIGKILL);  // first: a write blocked on the pipe then fails
+  stopWriter();
   if (pipeFd_ >= 0) ::close(pipeFd_);
   pipeFd_ = -1;
   if (pid_ > 0) {
-    ::kill(pid_, SIGKILL);
     int status = 0;
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
@@ -236,6 +317,7 @@ void VideoWriter::stopChild() {
 }
 
 int VideoWriter::reap() {
+  stopWriter();
   if (pipeFd_ >= 0) ::close(pipeFd_);
   pipeFd_ = -1;
   if (pid_ <= 0) return -1;
@@ -279,10 +361,12 @@ void VideoWriter::addFrame(const Image& frame) {
                                 std::to_string(settings_.width) + "x" +
                                 std::to_string(settings_.height) + " RGBA8");
   }
-  const int err = writeAllNoSigpipe(pipeFd_, frame.rgba.data(), frame.rgba.size());
+  const int err = queue_->push(frame);
   if (err != 0) {
-    fail("sending frame " + std::to_string(frames_) + " failed (" + std::strerror(err) + "); ",
-         reap());
+    const int failed = queue_->failedFrame;
+    const int status = reap();
+    fail("sending frame " + std::to_string(failed) + " failed (" + std::strerror(err) + "); ",
+         status);
   }
   ++frames_;
 }
@@ -301,6 +385,11 @@ void VideoWriter::finish() {
   }
   const int raw = reap();
   if (raw < 0 || !WIFEXITED(raw) || WEXITSTATUS(raw) != 0) fail("", raw);
+  if (queue_->error != 0) {
+    fail("sending frame " + std::to_string(queue_->failedFrame) + " failed (" +
+             std::strerror(queue_->error) + "); ",
+         raw);
+  }
   finished_ = true;
   if (::rename(tempPath_.c_str(), path_.c_str()) != 0) {
     const int e = errno;

@@ -1,6 +1,7 @@
 // MP4 (H.264) video writing: RGBA frames piped to an ffmpeg child process.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <sys/types.h>
 
@@ -35,6 +36,11 @@ struct VideoSettings {
 /// destroyed without finish(), ffmpeg is stopped and the temporary file removed, so `path`
 /// is never a half-written video. ffmpeg's stderr is captured and quoted in errors.
 /// A dead ffmpeg never raises SIGPIPE in this process: the write fails and throws.
+///
+/// Frames go to ffmpeg from a writer thread: addFrame() copies the frame into one of two
+/// buffers and returns, so the caller renders the next frame while ffmpeg takes this one
+/// (it waits only when both buffers are still queued). A failed write is reported by the
+/// next addFrame() or by finish().
 class VideoWriter {
  public:
   /// Starts ffmpeg. Throws std::invalid_argument for bad settings, std::runtime_error when
@@ -46,8 +52,9 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  /// Sends one frame (must be settings.width x settings.height). Throws std::invalid_argument
-  /// on a size mismatch, std::runtime_error when ffmpeg has failed (with its stderr).
+  /// Queues one frame (must be settings.width x settings.height) for ffmpeg. Throws
+  /// std::invalid_argument on a size mismatch, std::runtime_error when ffmpeg has failed
+  /// (with its stderr).
   void addFrame(const Image& frame);
 
   /// Ends the stream, waits for ffmpeg and renames the file into place. Throws
@@ -62,8 +69,10 @@ class VideoWriter {
   const std::string& commandLine() const { return commandLine_; }
 
  private:
-  int reap();        // closes the pipe, waits for ffmpeg; its wait status, or -1
-  void stopChild();  // kills and reaps ffmpeg
+  struct Queue;       // the writer thread and its two frame buffers
+  void stopWriter();  // lets the writer thread send what is queued, then joins it
+  int reap();         // stops the writer, closes the pipe, waits for ffmpeg; its status or -1
+  void stopChild();   // kills and reaps ffmpeg
   [[noreturn]] void fail(const std::string& what, int rawStatus);  // cleans up, throws
 
   std::string path_;
@@ -76,6 +85,7 @@ class VideoWriter {
   int frames_ = 0;
   bool finished_ = false;
   bool failed_ = false;
+  std::unique_ptr<Queue> queue_;
 };
 
 }  // namespace gamecam::render
