@@ -343,7 +343,7 @@ void registerBenchmarks() {
     const std::size_t frames = g_work.bySize.at(h).scene.size();
     for (const auto& [name, fn] : kinds) {
       auto* b = benchmark::RegisterBenchmark((std::string(name) + "/" + size).c_str(), fn);
-      b->Args({w, h})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3);
+      b->Args({w, h})->Unit(benchmark::kMillisecond)->UseRealTime();
       // The whole sample once per run, so every row draws the same frames.
       if (frames > 1) {
         b->Iterations(static_cast<benchmark::IterationCount>(frames));
@@ -419,7 +419,9 @@ int main(int argc, char** argv) {
   std::vector<char*> rest;
   // Repetitions of all rows interleaved at random, so a burst of load elsewhere
   // does not land on one row only (override with the flag itself).
+  // Three repetitions by default (best of them counts).
   static char interleave[] = "--benchmark_enable_random_interleaving=true";
+  static char repetitions[] = "--benchmark_repetitions=3";
   for (int i = 0; i < argc; ++i) {
     if (std::strncmp(argv[i], "--backend=", 10) == 0) {
       r::g_backend = argv[i] + 10;
@@ -448,7 +450,7 @@ int main(int argc, char** argv) {
     }
   }
   if (tune) r::tuneMallocForLlvmpipe();
-  rest.insert(rest.begin() + 1, interleave);
+  rest.insert(rest.begin() + 1, {interleave, repetitions});
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());
   if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 2;
