@@ -46,7 +46,7 @@ GLuint uploadTexture(const Image& image) {
 /// Reorders `indices` so the triangles of each cell of a horizontal grid are
 /// contiguous (cells in row order, triangles in their original order), and
 /// describes each cell's run and bounds.
-void groupIntoChunks(const std::vector<SurfaceVertex>& vertices,
+void groupIntoChunks(const std::vector<ColoredSurfaceVertex>& vertices,
                      std::vector<std::uint32_t>& indices, std::vector<Chunk>& chunks) {
   const std::size_t triangles = indices.size() / 3;
   auto position = [&](std::uint32_t i) {
@@ -164,47 +164,59 @@ void GpuScene::upload(const SceneData& scene) {
   validateScene(scene);
   clear();
   for (const Image& img : scene.textures) textures_.push_back(uploadTexture(img));
-  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
-    std::vector<SurfaceVertex> vertices;
+  // One batch per texture, untextured first; materials and meshes in scene order.
+  for (int texture = -1; texture < static_cast<int>(scene.textures.size()); ++texture) {
+    std::vector<ColoredSurfaceVertex> vertices;
     std::vector<std::uint32_t> indices;
-    for (const MeshData& mesh : scene.meshes) {
-      if (mesh.materialIndex != static_cast<int>(m) || mesh.indices.empty()) continue;
-      const auto base = static_cast<std::uint32_t>(vertices.size());
-      for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
-        const Eigen::Vector3f& p = mesh.positions[k];
-        const Eigen::Vector3f& nrm = mesh.normals[k];
-        const Eigen::Vector2f uv = mesh.uvs.empty() ? Eigen::Vector2f::Zero() : mesh.uvs[k];
-        vertices.push_back({{p.x(), p.y(), p.z()}, {nrm.x(), nrm.y(), nrm.z()}, {uv.x(), uv.y()}});
+    for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+      const Material& material = scene.materials[m];
+      if (material.textureIndex != texture) continue;
+      const Eigen::Vector4f& c = material.baseColor;
+      for (const MeshData& mesh : scene.meshes) {
+        if (mesh.materialIndex != static_cast<int>(m) || mesh.indices.empty()) continue;
+        const auto base = static_cast<std::uint32_t>(vertices.size());
+        for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+          const Eigen::Vector3f& p = mesh.positions[k];
+          const Eigen::Vector3f& nrm = mesh.normals[k];
+          const Eigen::Vector2f uv = mesh.uvs.empty() ? Eigen::Vector2f::Zero() : mesh.uvs[k];
+          vertices.push_back({{p.x(), p.y(), p.z()},
+                              {nrm.x(), nrm.y(), nrm.z()},
+                              {uv.x(), uv.y()},
+                              {c[0], c[1], c[2], c[3]}});
+        }
+        for (std::uint32_t idx : mesh.indices) indices.push_back(base + idx);
       }
-      for (std::uint32_t idx : mesh.indices) indices.push_back(base + idx);
     }
     if (indices.empty()) continue;
     MaterialBatch b;
     groupIntoChunks(vertices, indices, b.chunks);
-    b.baseColor = scene.materials[m].baseColor;
-    b.textureIndex = scene.materials[m].textureIndex;
+    b.textureIndex = texture;
     b.indexCount = static_cast<GLsizei>(indices.size());
     glGenVertexArrays(1, &b.vao);
     glGenBuffers(1, &b.vbo);
     glGenBuffers(1, &b.ibo);
     glBindVertexArray(b.vao);
     glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(SurfaceVertex)),
+    glBufferData(GL_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(vertices.size() * sizeof(ColoredSurfaceVertex)),
                  vertices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                  GL_STATIC_DRAW);
-    const GLsizei stride = sizeof(SurfaceVertex);
+    const GLsizei stride = sizeof(ColoredSurfaceVertex);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offsetof(SurfaceVertex, position)));
+                          reinterpret_cast<const void*>(offsetof(ColoredSurfaceVertex, position)));
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offsetof(SurfaceVertex, normal)));
+                          reinterpret_cast<const void*>(offsetof(ColoredSurfaceVertex, normal)));
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offsetof(SurfaceVertex, uv)));
+                          reinterpret_cast<const void*>(offsetof(ColoredSurfaceVertex, uv)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(ColoredSurfaceVertex, color)));
     glBindVertexArray(0);
     triangles_ += indices.size() / 3;
     batches_.push_back(b);

@@ -1,5 +1,5 @@
-// The uploaded level: one static VAO/VBO/IBO per material and the textures
-// (private to gamecam_render).
+// The uploaded level: one static VAO/VBO/IBO per texture (all untextured
+// materials share one) and the textures (private to gamecam_render).
 #pragma once
 
 #include <cstddef>
@@ -21,16 +21,19 @@ struct Chunk {
   Eigen::Vector3f boundsMax{0.0f, 0.0f, 0.0f};  ///< metres
 };
 
-/// Every mesh of one material, merged into one vertex and index buffer whose
-/// triangles are grouped by chunk (each chunk keeps the scene's triangle order).
+/// Every mesh of the materials that share one texture (or have none), merged
+/// into one vertex and index buffer whose triangles are grouped by chunk (each
+/// chunk keeps the scene's triangle order, materials in scene order). Vertices
+/// are ColoredSurfaceVertex carrying their material's base colour, so the whole
+/// batch is one draw call and its chunks can be drawn nearest first across
+/// materials.
 struct MaterialBatch {
   GLuint vao = 0;
   GLuint vbo = 0;
   GLuint ibo = 0;
   GLsizei indexCount = 0;
-  std::vector<Chunk> chunks;                          ///< cover [0, indexCount) in order
-  Eigen::Vector4f baseColor{1.0f, 1.0f, 1.0f, 1.0f};  ///< linear RGBA
-  int textureIndex = -1;                              ///< into GpuScene's textures, -1: none
+  std::vector<Chunk> chunks;  ///< cover [0, indexCount) in order
+  int textureIndex = -1;      ///< into GpuScene's textures, -1: none
 };
 
 /// Triangles a chunk aims for: small enough to cull usefully, large enough to

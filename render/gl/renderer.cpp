@@ -75,14 +75,17 @@ void requireFinite(bool ok, const char* what) {
 }
 
 /// Which optional parts a surface program variant has (see shaders.h).
-constexpr unsigned kTexture = 1, kGrid = 2, kVertexColor = 4, kModel = 8, kDepthOnly = 16;
-constexpr unsigned kSurfaceVariants = 32;
+constexpr unsigned kTexture = 1, kGrid = 2, kVertexColor = 4, kModel = 8, kDepthOnly = 16,
+                   kFlatColor = 32;
+constexpr unsigned kSurfaceVariants = 64;
+/// The level: each vertex carries its material's base colour (constant per triangle).
+constexpr unsigned kLevel = kVertexColor | kFlatColor;
 
 /// One compiled surface variant and its uniform locations (-1 where absent).
 struct SurfaceProgram {
   ShaderProgram program;
   GLint viewProj, model, baseColor, texture, eye, toSun, sunColor, ambient, fogColor, fog, grid,
-      alphaScale;
+      gridSpacing, alphaScale;
 
   explicit SurfaceProgram(unsigned features) {
     std::string defines = "#version 330 core\n";
@@ -91,6 +94,7 @@ struct SurfaceProgram {
     if (features & kVertexColor) defines += "#define VERTEX_COLOR 1\n";
     if (features & kModel) defines += "#define MODEL 1\n";
     if (features & kDepthOnly) defines += "#define DEPTH_ONLY 1\n";
+    if (features & kFlatColor) defines += "#define FLAT_COLOR 1\n";
     const std::string vs = defines + detail::shaders::kSurfaceVertex;
     const std::string fs = defines + detail::shaders::kSurfaceFragment;
     program = ShaderProgram("surface variant " + std::to_string(features), vs.c_str(), nullptr,
@@ -106,6 +110,7 @@ struct SurfaceProgram {
     fogColor = program.uniform("uFogColor");
     fog = program.uniform("uFog");
     grid = program.uniform("uGrid");
+    gridSpacing = program.uniform("uGridSpacing");
     alphaScale = program.uniform("uAlphaScale");
     program.use();
     if (texture >= 0) glUniform1i(texture, 0);
@@ -147,8 +152,7 @@ struct Renderer::Impl {
   Impl(int w, int h, const RendererSettings& s) : width(w), height(h), settings(s) {
     using namespace detail::shaders;
     // The variants every frame uses, compiled up front; others on first use.
-    for (unsigned f :
-         {0u, kTexture, kGrid, kTexture | kGrid, kModel, kModel | kGrid, kVertexColor}) {
+    for (unsigned f : {kLevel, kLevel | kGrid, kModel, kModel | kGrid, kVertexColor}) {
       surfaces[f] = std::make_unique<SurfaceProgram>(f);
     }
     sky = ShaderProgram("sky", kSkyVertex, nullptr, kSkyFragment);
@@ -262,6 +266,10 @@ struct Renderer::Impl {
                               : 1.0f;
       glUniform4f(su->grid, 1.0f / grid->spacing, major, grid->minorStrength,
                   grid->majorEvery > 0 ? grid->majorStrength : 0.0f);
+      // The spacings themselves too: the shader multiplies instead of dividing per pixel.
+      glUniform2f(
+          su->gridSpacing, grid->spacing,
+          grid->majorEvery > 0 ? grid->spacing * static_cast<float>(grid->majorEvery) : 1.0f);
     }
   }
 
@@ -394,8 +402,8 @@ struct Renderer::Impl {
       const detail::MaterialBatch& b = scene.batches()[i];
       if (visibleRuns[i].empty()) continue;
       const bool textured = b.textureIndex >= 0;
-      useSurface(textured ? kTexture : 0u, levelGrid);
-      glUniform4fv(su->baseColor, 1, b.baseColor.data());
+      useSurface(textured ? kLevel | kTexture : kLevel, levelGrid);
+      glUniform4f(su->baseColor, 1.0f, 1.0f, 1.0f, 1.0f);  // the vertices carry the material's
       if (textured) {
         glBindTexture(GL_TEXTURE_2D, scene.textures()[static_cast<std::size_t>(b.textureIndex)]);
       }

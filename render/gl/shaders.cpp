@@ -6,9 +6,10 @@ namespace gamecam::render::detail::shaders {
 
 // Compiled with a "#version 330 core" line and #defines for the variant:
 // TEXTURE (sample uTexture at vUv), GRID (world-space grid lines), VERTEX_COLOR
-// (attribute 3 multiplies the colour), MODEL (uModel places the mesh; without it
-// positions are world space already, as the level's are), DEPTH_ONLY (positions
-// only, no colour: the level's depth pre-pass).
+// (attribute 3 multiplies the colour; with FLAT_COLOR too, the provoking
+// vertex's colour is used unchanged: the level's material colours), MODEL
+// (uModel places the mesh; without it positions are world space already, as the
+// level's are), DEPTH_ONLY (positions only, no colour: the level's depth pre-pass).
 //
 // Lighting (Lambert + ambient, two-sided) and fog are computed per vertex, so
 // the fragment shader, which llvmpipe runs for every covered pixel, stays about
@@ -29,6 +30,9 @@ out vec2 vUv;
 #endif
 #ifdef VERTEX_COLOR
 layout(location = 3) in vec4 aColor;
+#ifdef FLAT_COLOR
+flat
+#endif
 out vec4 vColor;
 #endif
 #ifdef MODEL
@@ -82,6 +86,9 @@ in vec2 vUv;
 uniform sampler2D uTexture;
 #endif
 #ifdef VERTEX_COLOR
+#ifdef FLAT_COLOR
+flat
+#endif
 in vec4 vColor;
 #endif
 uniform vec4 uBaseColor;
@@ -91,6 +98,7 @@ out vec4 oColor;
 #ifdef GRID
 in vec2 vGrid;
 uniform vec4 uGrid;  // 1 / minor spacing, 1 / major spacing, minor, major strength
+uniform vec2 uGridSpacing;  // minor, major spacing (m): multiplied, no division per pixel
 
 // 1 on a line of the grid with unit spacing in `coord`, about one pixel wide
 // (invW = pixels per unit, per axis); fades out where lines crowd closer than
@@ -114,8 +122,8 @@ void main() {
   vec2 w = max(fwidth(vGrid), vec2(1e-6));  // metres per pixel
   vec2 invW = 1.0 / w;                       // the one division per pixel
   float density = max(w.x, w.y);
-  color *= 1.0 - max(gridLine(vGrid * uGrid.x, invW / uGrid.x, density * uGrid.x) * uGrid.z,
-                     gridLine(vGrid * uGrid.y, invW / uGrid.y, density * uGrid.y) * uGrid.w);
+  color *= 1.0 - max(gridLine(vGrid * uGrid.x, invW * uGridSpacing.x, density * uGrid.x) * uGrid.z,
+                     gridLine(vGrid * uGrid.y, invW * uGridSpacing.y, density * uGrid.y) * uGrid.w);
 #endif
   oColor = vec4(mix(color, uFogColor, vFog), base.a * uAlphaScale);
 }

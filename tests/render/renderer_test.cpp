@@ -231,9 +231,10 @@ TEST(Renderer, CountsTheSceneTrianglesItUploaded) {
   EXPECT_EQ(renderer.sceneTriangles(), scene.triangleCount());
   Image image;
   renderer.render(testing::benchmarkFrame(scene, 16, 16), image);
-  // Without culling: depth pre-pass and shading pass per material, capsule and
-  // marker, ground, sky.
-  EXPECT_EQ(renderer.stats().drawCalls, 3u + 3u + 2u + 1u + 1u);
+  // Without culling: depth pre-pass and shading pass per batch (the two untextured
+  // materials share one, the textured one has its own), capsule and marker,
+  // ground, sky.
+  EXPECT_EQ(renderer.stats().drawCalls, 2u + 2u + 2u + 1u + 1u);
   EXPECT_GT(renderer.stats().triangles, 2 * scene.triangleCount());
 }
 
