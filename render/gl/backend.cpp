@@ -103,20 +103,19 @@ void Backend::readPixels(Image& out) {
   out.width = width_;
   out.height = height_;
   const std::size_t rowBytes = static_cast<std::size_t>(width_) * 4;
-  out.rgba.resize(rowBytes * static_cast<std::size_t>(height_));
+  const std::size_t bytes = rowBytes * static_cast<std::size_t>(height_);
+  out.rgba.resize(bytes);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-  // GL's first row is the bottom one; Image rows run top to bottom.
-  rowScratch_.resize(rowBytes);
-  for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
-    std::uint8_t* a = out.rgba.data() + rowBytes * static_cast<std::size_t>(top);
-    std::uint8_t* b = out.rgba.data() + rowBytes * static_cast<std::size_t>(bottom);
-    std::memcpy(rowScratch_.data(), a, rowBytes);
-    std::memcpy(a, b, rowBytes);
-    std::memcpy(b, rowScratch_.data(), rowBytes);
+  // GL's first row is the bottom one; Image rows run top to bottom: read into a
+  // scratch buffer and copy each row once to its place (cheaper than swapping rows).
+  rowScratch_.resize(bytes);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rowScratch_.data());
+  for (int y = 0; y < height_; ++y) {
+    std::memcpy(out.rgba.data() + rowBytes * static_cast<std::size_t>(height_ - 1 - y),
+                rowScratch_.data() + rowBytes * static_cast<std::size_t>(y), rowBytes);
   }
 }
 
