@@ -21,19 +21,7 @@ class RecordingGame : public game::DemoGame {
 
  protected:
   void Draw(const game::GameTime& gameTime) override {
-    const game::TelemetryRow& row = telemetry().back();
-    game::FrameState s;  // as DemoGame::Draw fills it
-    s.time = row.time;
-    s.camera = &camera();
-    s.playerFeet = row.player;
-    s.focus = row.focus;
-    s.playerYaw = row.playerYaw;
-    s.playerRadius = player().settings().radius;
-    s.playerHeight = player().settings().height;
-    s.avoidance = avoidance();
-    s.occluded = row.occluded;
-    s.penetration = row.penetration;
-    s.rayHit = row.rayHit;
+    const game::FrameState s = frameState();  // what DemoGame::Draw draws
     const bool keep = sampled(gameTime.Frame);
     for (std::size_t i = 0; i < composers_.size(); ++i) {
       composers_[i].record(s);  // the director's trail, every frame
