@@ -14,7 +14,7 @@ if(NOT GAMECAM_REPORT_PYTHON)
 endif()
 
 set(check ${GAMECAM_REPORT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py
-    --report ${PROJECT_SOURCE_DIR}/scripts/report --gamecam $<TARGET_FILE:gamecam>
+    --report ${PROJECT_SOURCE_DIR}/scripts/report.py --gamecam $<TARGET_FILE:gamecam>
     --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR})
 foreach(test WritesTheTableAndPlotsForTwoSituationsAndTwoStrategies
              ExitsTwoWhenGamecamIsMissing ExitsTwoForAnUnknownStrategy ExitsTwoWhenARunFails)
