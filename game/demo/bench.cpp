@@ -61,10 +61,10 @@ int benchMain(int argc, char** argv, const char* defaultScript) {
   std::printf("level load + world build: %.3f s\n", m.load);
   std::printf("simulated seconds per wall second: %.0fx real time (%.2f us per frame)\n",
               m.simulated / m.wall, perFrameUs);
-  const double parts[] = {m.t.player, m.t.camera, m.t.ray, m.t.sphere, m.t.groundTruth};
-  const char* names[] = {"player", "camera", "ray", "sphere", "ground truth"};
+  const double parts[] = {m.t.player, m.t.camera, m.t.ray, m.t.sweeps, m.t.sphere, m.t.groundTruth};
+  const char* names[] = {"player", "camera", "ray", "sweeps", "sphere", "ground truth"};
   double accounted = 0;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < 6; ++i) {
     accounted += parts[i];
     std::printf("  %-13s %8.3f us/frame  %5.1f %%\n", names[i], 1e6 * parts[i] / m.frames,
                 100.0 * parts[i] / m.wall);

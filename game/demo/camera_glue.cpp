@@ -7,39 +7,66 @@
 
 namespace gamecam::game {
 
-std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vector3f& from,
-                                 const Eigen::Vector3f& to, float radius) {
-  if (!from.allFinite() || !to.allFinite() || !std::isfinite(radius) || !(radius > 0.0f)) {
-    return std::nullopt;
-  }
-  const float length = (to - from).norm();
-  if (!(length > 0.0f)) return std::nullopt;
+namespace {
+
+bool validSweep(const Eigen::Vector3f& from, const Eigen::Vector3f& to, float radius) {
+  return from.allFinite() && to.allFinite() && std::isfinite(radius) && radius > 0.0f &&
+         (to - from).norm() > 0.0f;
+}
+
+// Bullet's convex cast misses a sphere that already touches geometry at the start when it
+// moves along or away from it: callers test the start itself first.
+bool touchesAt(const CollisionWorld& world, const Eigen::Vector3f& center, float radius) {
+  SphereContacts contacts;
+  world.sphereContacts(center, radius, contacts);
+  return contacts.count > 0;
+}
+
+// The sweep of a valid sphere whose start touches nothing.
+std::optional<float> sweepFromClearStart(const CollisionWorld& world, const Eigen::Vector3f& from,
+                                         const Eigen::Vector3f& to, float radius) {
   const btVector3 a(from.x(), from.y(), from.z());
   const btVector3 b(to.x(), to.y(), to.z());
   btTransform start = btTransform::getIdentity();
   btTransform end = btTransform::getIdentity();
   start.setOrigin(a);
   end.setOrigin(b);
-  // Bullet's convex cast misses a sphere that already touches geometry at the start when it
-  // moves along or away from it: test the start itself first.
-  SphereContacts atStart;
-  world.sphereContacts(from, radius, atStart);
-  if (atStart.count > 0) return 0.0f;
   const btSphereShape shape(radius);
   btCollisionWorld::ClosestConvexResultCallback callback(a, b);
   world.bulletWorld().convexSweepTest(&shape, start, end, callback);
   if (!callback.hasHit()) return std::nullopt;
-  return std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) * length;
+  return std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) *
+         (to - from).norm();
+}
+
+}  // namespace
+
+std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vector3f& from,
+                                 const Eigen::Vector3f& to, float radius) {
+  if (!validSweep(from, to, radius)) return std::nullopt;
+  if (touchesAt(world, from, radius)) return 0.0f;
+  return sweepFromClearStart(world, from, to, radius);
 }
 
 void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {
+  // Three of the four sweeps start at the focus point: its contact test is done once.
+  Eigen::Vector3f testedStart(NAN, NAN, NAN);
+  float testedRadius = NAN;
+  bool startTouches = false;
   for (const SweepKind kind :
        {SweepKind::Desired, SweepKind::Current, SweepKind::Ahead, SweepKind::Path}) {
     const SphereSweep sweep = camera.sphereSweep(kind);
-    const float length = (sweep.to - sweep.from).norm();
-    if (!(sweep.radius > 0.0f) || !(length > 0.0f)) continue;
+    if (!validSweep(sweep.from, sweep.to, sweep.radius)) continue;
     ++out.sweepsTested;
-    const std::optional<float> contact = sphereSweep(world_, sweep.from, sweep.to, sweep.radius);
+    if (!(sweep.from == testedStart) || sweep.radius != testedRadius) {
+      testedStart = sweep.from;
+      testedRadius = sweep.radius;
+      startTouches = touchesAt(world_, sweep.from, sweep.radius);
+    }
+    const std::optional<float> contact =
+        startTouches ? std::optional<float>(0.0f)
+                     : sweepFromClearStart(world_, sweep.from, sweep.to, sweep.radius);
+    const float length = (sweep.to - sweep.from).norm();
     camera.setSweepResult(kind, contact ? *contact : length);
     if (contact) {
       switch (kind) {

@@ -189,8 +189,9 @@ void DemoGame::Update(const GameTime& gameTime) {
   clock.lap(timings_.camera);
   GlueReport report;
   if (flags_.ray) glue_->reportRay(camera_, report);
-  if (flags_.sweep) glue_->reportSweeps(camera_, report);
   clock.lap(timings_.ray);
+  if (flags_.sweep) glue_->reportSweeps(camera_, report);
+  clock.lap(timings_.sweeps);
   glue_->reportSphere(camera_, flags_.sphere, report);
   clock.lap(timings_.sphere);
 

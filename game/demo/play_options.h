@@ -31,6 +31,7 @@ struct FrameTimings {
   double player = 0.0;       ///< PlayerController::update
   double camera = 0.0;       ///< GameCamera::update
   double ray = 0.0;          ///< casting the camera's ray
+  double sweeps = 0.0;       ///< answering its sphere sweeps (smart)
   double sphere = 0.0;       ///< contact-testing the camera's sphere
   double groundTruth = 0.0;  ///< occlusion + penetration against the level
   double total = 0.0;        ///< the whole Update, telemetry included

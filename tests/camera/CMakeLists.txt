@@ -41,7 +41,7 @@ add_test(NAME CameraPackage.ConsumerProjectBuildsAgainstInstalledPackage
 
 if(GAMECAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(bench_camera bench_camera.cpp bench_line_of_sight.cpp)
+  add_executable(bench_camera bench_camera.cpp)
   target_link_libraries(bench_camera PRIVATE gamecam_camera_private benchmark::benchmark)
   gamecam_warnings(bench_camera)
 endif()

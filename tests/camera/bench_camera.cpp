@@ -1,6 +1,9 @@
 // Cost of GameCamera::update() in each mode with a ray and a sphere report per
-// frame, next to a baseline measured in the same run: building one look-at
-// view matrix with Eigen. Run: build/tests/camera/bench_camera
+// frame, and with smart's four sphere sweeps reported, next to a baseline measured in the same run:
+// building one look-at view matrix with Eigen. Run: build/tests/camera/bench_camera
+#include <cmath>
+#include <string>
+
 #include <benchmark/benchmark.h>
 
 #include <gamecam/game_camera.h>
@@ -21,7 +24,10 @@ void BM_BaselineLookAtMatrix(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineLookAtMatrix);
 
-void BM_Update(benchmark::State& state) {
+// Drives update() as a walking, turning player would, with `report` answering the camera's
+// queries after each update, and labels the run with the mode and `what`.
+template <typename Report>
+void runUpdates(benchmark::State& state, const char* what, Report report) {
   const auto mode = static_cast<gamecam::CamMode>(state.range(0));
   const float dt = 1.0f / static_cast<float>(state.range(1));
   gamecam::GameCamera camera;
@@ -30,22 +36,44 @@ void BM_Update(benchmark::State& state) {
   pad.rightStick = {0.0f, 0.1f};
   Eigen::Vector3f player(0, 1, 0);
   float yaw = 0.0f;
+  int frame = 0;
   for (auto _ : state) {
     player.x() += 0.05f;
     yaw += 0.01f;
     camera.update(dt, player, {std::cos(yaw), 0.0f, std::sin(yaw)}, pad);
+    report(camera, frame++);
+    benchmark::DoNotOptimize(camera.viewMatrix());
+  }
+  state.SetLabel(std::string(mode == gamecam::CamMode::FirstPerson   ? "first person"
+                             : mode == gamecam::CamMode::ThirdPerson ? "third person"
+                                                                     : "isometric") +
+                 what);
+}
+
+// A ray and a sphere report per frame.
+void BM_Update(benchmark::State& state) {
+  runUpdates(state, "", [](gamecam::GameCamera& camera, int) {
     const gamecam::Ray r = camera.intersectionRay();
     if (r.maxT > 0) camera.setRayCastParameter(0.8f * r.maxT);
     const gamecam::BoundingSphere s = camera.boundingSphere();
     camera.setCollisionParameter(s.center + Eigen::Vector3f(0, -0.2f, 0), s.center);
-    benchmark::DoNotOptimize(camera.viewMatrix());
-  }
-  state.SetLabel(mode == gamecam::CamMode::FirstPerson   ? "first person"
-                 : mode == gamecam::CamMode::ThirdPerson ? "third person"
-                                                         : "isometric");
+  });
 }
 // Modes 0..2 at 60 Hz (4 sub-steps of 1/240 s) and at 240 Hz (1 sub-step).
 BENCHMARK(BM_Update)->ArgsProduct({{0, 1, 2}, {60, 240}});
+
+// The swept-sphere line of sight (smart): all four sweeps reported every frame, a contact on
+// every third, so the limit, its release and the clamp all run.
+void BM_UpdateWithSweeps(benchmark::State& state) {
+  runUpdates(state, ", sweeps", [](gamecam::GameCamera& camera, int frame) {
+    for (gamecam::SweepKind k : {gamecam::SweepKind::Desired, gamecam::SweepKind::Current,
+                                 gamecam::SweepKind::Ahead, gamecam::SweepKind::Path}) {
+      const gamecam::SphereSweep s = camera.sphereSweep(k);
+      camera.setSweepResult(k, (frame % 3 == 0 ? 0.8f : 1.0f) * (s.to - s.from).norm());
+    }
+  });
+}
+BENCHMARK(BM_UpdateWithSweeps)->ArgsProduct({{0, 1, 2}, {60, 240}});
 
 }  // namespace
 

@@ -21,10 +21,7 @@ namespace gamecam::game {
 namespace {
 
 namespace fs = std::filesystem;
-using test::run;
-using test::runGamecam;
-using test::slurp;
-using test::tempDir;
+using namespace test;  // tempDir, slurp, run, runGamecam
 
 std::string messageOf(const std::string& list) {
   try {

@@ -19,10 +19,7 @@ namespace gamecam::game {
 namespace {
 
 namespace fs = std::filesystem;
-using test::run;
-using test::runGamecam;
-using test::slurp;
-using test::tempDir;
+using namespace test;  // tempDir, slurp, run, runGamecam
 
 // A script on the tour level that presses Y three times and X twice.
 fs::path writeCyclingScript(const fs::path& dir) {
