@@ -22,7 +22,6 @@
 
 #include "demo_game.h"
 #include "frame_composer.h"
-#include "level_assets.h"
 #include "split_screen.h"
 
 namespace gamecam::game {
@@ -156,8 +155,7 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
   for (auto& g : games) g->start();
 
   // One renderer at tile size draws every game's frame; the composers keep each one's trail.
-  const render::SceneData scene = loadLevelFile(script.level, script.levelUpAxis == UpAxis::Z,
-                                                static_cast<float>(script.levelScale));
+  const render::SceneData& scene = games.front()->scene();  // loaded by every game alike
   std::unique_ptr<render::Backend> backend =
       render::createBackend(options.backend, screen.tileWidth(), screen.tileHeight());
   result.backendName = backend->name();

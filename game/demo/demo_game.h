@@ -43,6 +43,8 @@ class DemoGame : public Game {
   const GameCamera& camera() const { return camera_; }
   const PlayerController& player() const { return *player_; }
   const std::string& avoidance() const { return avoidance_; }
+  /// The level as loaded by LoadContent (meshes, materials), m.
+  const render::SceneData& scene() const { return scene_; }
   /// What the frame of the last Update shows (for the renderer): camera, player, flags.
   FrameState frameState() const;
   FrameOutput* output() { return output_.get(); }
