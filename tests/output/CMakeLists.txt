@@ -2,9 +2,12 @@
 add_executable(output_tests
   png_io_test.cpp
   video_writer_test.cpp
+  yuv420_test.cpp
   frame_sequence_test.cpp
   progress_line_test.cpp)
 target_link_libraries(output_tests PRIVATE gamecam_output GTest::gtest_main)
+# the private headers of render/output (yuv420.h)
+target_include_directories(output_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/output)
 gamecam_warnings(output_tests)
 gtest_discover_tests(output_tests DISCOVERY_TIMEOUT 30)
 
@@ -12,6 +15,7 @@ if(GAMECAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_output bench_output.cpp)
   target_link_libraries(bench_output PRIVATE gamecam_output gamecam_compare benchmark::benchmark)
+  target_include_directories(bench_output PRIVATE ${PROJECT_SOURCE_DIR}/render/output)
   gamecam_warnings(bench_output)
 endif()
 
