@@ -1,5 +1,5 @@
-// VideoWriter: spawns ffmpeg with posix_spawnp (no shell) and pipes raw RGBA frames to it
-// from a writer thread.
+// VideoWriter: spawns ffmpeg with posix_spawnp (no shell) and pipes raw frames (I420 converted
+// here, or RGBA) to it from a writer thread.
 #include <cerrno>
 #include <condition_variable>
 #include <cstdio>
@@ -19,6 +19,8 @@
 
 #include <gamecam/render/atomic_file.h>
 #include <gamecam/render/video_writer.h>
+
+#include "yuv420.h"
 
 extern char** environ;
 
@@ -77,6 +79,30 @@ int writeAllNoSigpipe(int fd, const std::uint8_t* data, std::size_t size) {
   }
   pthread_sigmask(SIG_SETMASK, &oldSet, nullptr);
   return result;
+}
+
+// ffmpeg's environment: ours, with glibc's malloc told to serve buffers below 32 MiB from the
+// heap and to keep up to 256 MiB of freed heap. By default every frame-sized buffer ffmpeg
+// allocates on its main thread is a fresh mmap, or heap given back and faulted in again:
+// ~340 page faults a frame. Measured with x264 on one thread at 720p: 7.5 -> 3.4 ms of CPU per
+// frame (with more threads the other arenas hide it; the mmap threshold alone makes swscale's
+// path 4x slower, hence the trim threshold). A GLIBC_TUNABLES of the user's is kept and comes
+// after ours, so its settings win.
+std::vector<std::string> childEnvironment() {
+  static const char kTunables[] =
+      "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=268435456";
+  std::vector<std::string> env;
+  bool merged = false;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::strncmp(*e, "GLIBC_TUNABLES=", 15) == 0) {
+      env.push_back(std::string(kTunables) + ":" + (*e + 15));
+      merged = true;
+    } else {
+      env.emplace_back(*e);
+    }
+  }
+  if (!merged) env.emplace_back(kTunables);
+  return env;
 }
 
 std::string readAll(int fd) {
@@ -143,16 +169,22 @@ struct VideoWriter::Queue {
     }
   }
 
-  /// Copies `frame` into a spare buffer (waiting for one) and queues it; the errno of a
-  /// failed earlier write instead.
-  int push(const Image& frame) {
+  /// Fills a spare buffer (waiting for one) from `frame`: its I420 conversion, or a copy of
+  /// its RGBA bytes; and queues it. The errno of a failed earlier write instead.
+  int push(const Image& frame, VideoPipeFormat format) {
     std::unique_lock<std::mutex> lock(mutex);
     changed.wait(lock, [&] { return !spare.empty() || error != 0; });
     if (error != 0) return error;
     const int b = spare.back();
     spare.pop_back();
     lock.unlock();
-    buffers[b].assign(frame.rgba.begin(), frame.rgba.end());
+    std::vector<std::uint8_t>& buffer = buffers[b];
+    if (format == VideoPipeFormat::Yuv420) {
+      buffer.resize(detail::yuv420LayoutFor(frame.width, frame.height).totalBytes());
+      detail::convertRgbaToYuv420(frame.rgba.data(), frame.width, frame.height, buffer.data());
+    } else {
+      buffer.assign(frame.rgba.begin(), frame.rgba.end());
+    }
     lock.lock();
     pending.push_back(b);
     changed.notify_all();
@@ -181,9 +213,17 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
     throw std::invalid_argument("VideoWriter: frame rate must be in (0, 1000] Hz, got " +
                                 formatRate(settings.framesPerSecond));
   }
+  if (settings.qp < -1 || settings.qp > 51) {
+    throw std::invalid_argument("VideoWriter: qp must be in 0..51, or -1 for crf, got " +
+                                std::to_string(settings.qp));
+  }
   if (settings.crf < 0 || settings.crf > 51) {
     throw std::invalid_argument("VideoWriter: crf must be in 0..51, got " +
                                 std::to_string(settings.crf));
+  }
+  if (settings.threads < 0 || settings.threads > 64) {
+    throw std::invalid_argument("VideoWriter: threads must be in 0..64 (0: ffmpeg's choice), got " +
+                                std::to_string(settings.threads));
   }
   if (settings.ffmpeg.empty()) throw std::invalid_argument("VideoWriter: empty ffmpeg program");
 
@@ -205,7 +245,12 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
     ::close(fd);
   }
 
-  const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
+  const bool yuv = settings.pipeFormat == VideoPipeFormat::Yuv420;
+  const detail::Yuv420Layout layout = detail::yuv420LayoutFor(settings.width, settings.height);
+  // I420 arrives already padded to even sizes; RGBA is padded by ffmpeg's pad filter.
+  const std::string size =
+      yuv ? std::to_string(layout.paddedWidth) + "x" + std::to_string(layout.paddedHeight)
+          : std::to_string(settings.width) + "x" + std::to_string(settings.height);
   std::vector<std::string> args = {settings.ffmpeg,
                                    "-hide_banner",
                                    "-nostdin",
@@ -215,18 +260,28 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
                                    "-f",
                                    "rawvideo",
                                    "-pix_fmt",
-                                   "rgba",
+                                   yuv ? "yuv420p" : "rgba",
                                    "-s",
                                    size,
                                    "-r",
                                    formatRate(settings.framesPerSecond),
                                    "-i",
                                    "-"};
-  if (settings.width % 2 != 0 || settings.height % 2 != 0) {
+  if (!yuv && (settings.width % 2 != 0 || settings.height % 2 != 0)) {
     args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
   }
-  args.insert(args.end(), {"-c:v", "libx264", "-preset", settings.preset, "-crf",
-                           std::to_string(settings.crf), "-pix_fmt", "yuv420p"});
+  args.insert(args.end(), {"-c:v", "libx264", "-preset", settings.preset});
+  if (settings.qp >= 0) {
+    args.insert(args.end(), {"-qp", std::to_string(settings.qp)});
+  } else {
+    args.insert(args.end(), {"-crf", std::to_string(settings.crf)});
+  }
+  if (settings.threads > 0) args.insert(args.end(), {"-threads", std::to_string(settings.threads)});
+  args.insert(args.end(), {"-pix_fmt", "yuv420p"});
+  if (yuv) {  // what convertRgbaToYuv420() produces, from sRGB frames
+    args.insert(args.end(), {"-colorspace", "smpte170m", "-color_range", "tv", "-color_primaries",
+                             "bt709", "-color_trc", "iec61966-2-1"});
+  }
   const std::string ext = lowerExtension(path_);
   if (ext == ".mp4" || ext == ".mov" || ext == ".m4v") {
     args.insert(args.end(), {"-movflags", "+faststart"});
@@ -264,8 +319,12 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env = childEnvironment();
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const int rc =
-      posix_spawnp(&pid_, settings.ffmpeg.c_str(), &actions, &attr, argv.data(), environ);
+      posix_spawnp(&pid_, settings.ffmpeg.c_str(), &actions, &attr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   ::close(pipeFds[0]);
@@ -361,7 +420,7 @@ void VideoWriter::addFrame(const Image& frame) {
                                 std::to_string(settings_.width) + "x" +
                                 std::to_string(settings_.height) + " RGBA8");
   }
-  const int err = queue_->push(frame);
+  const int err = queue_->push(frame, settings_.pipeFormat);
   if (err != 0) {
     const int failed = queue_->failedFrame;
     const int status = reap();

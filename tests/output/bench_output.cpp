@@ -1,8 +1,11 @@
-// bench_output: PNG writes per second (zlib level 1 vs stb's own deflate) and H.264 encode
-// frames per second through ffmpeg, at 1280x720 on a synthetic game-like frame.
+// bench_output: PNG writes per second (zlib level 1 vs stb's own deflate), the RGBA -> I420
+// conversion, and H.264 encode frames per second through ffmpeg (the default path against the
+// old one: RGBA piped, ffmpeg converting, crf 20 on ffmpeg's threads), at 1280x720 on a
+// synthetic game-like frame.
 // PNG figures are per CPU second of this thread (encoding is single-threaded; on a shared
 // machine wall time mostly measures the neighbours); video figures are wall time, because
-// the work happens in the ffmpeg child process.
+// the work happens in the ffmpeg child process, with the CPU per frame of ffmpeg and of this
+// process (conversion, copies, pipe writes) as counters: their sum is what a video costs.
 #include <sys/resource.h>
 
 #include <benchmark/benchmark.h>
@@ -14,6 +17,7 @@
 
 #include "synthetic_frame.h"
 #include "test_support.h"
+#include "yuv420.h"
 
 namespace gamecam::render {
 namespace {
@@ -54,16 +58,30 @@ void BM_PngRead720p(benchmark::State& state) {
 }
 BENCHMARK(BM_PngRead720p)->Unit(benchmark::kMillisecond);
 
-double childCpuSeconds() {
+double cpuSeconds(int who) {
   rusage usage{};
-  getrusage(RUSAGE_CHILDREN, &usage);
+  getrusage(who, &usage);
   return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
          1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
-// Encode throughput including ffmpeg start-up and the final flush: 240 distinct frames
-// (4 s at 60 Hz) per iteration, produced beforehand so only piping and encoding are timed.
-void videoEncode(benchmark::State& state, const char* preset) {
+// The in-process conversion VideoWriter does per frame (one thread).
+void BM_Yuv420Convert720p(benchmark::State& state) {
+  const Image& frame = frame720p();
+  std::vector<std::uint8_t> out(detail::yuv420LayoutFor(1280, 720).totalBytes());
+  for (auto _ : state) {
+    detail::convertRgbaToYuv420(frame.rgba.data(), frame.width, frame.height, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["frames/s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Yuv420Convert720p)->Unit(benchmark::kMillisecond);
+
+// Encode throughput including ffmpeg start-up (~0.1 s of CPU: it loads ~200 libraries) and the
+// final flush: 240 distinct frames (4 s at 60 Hz) per iteration, produced beforehand so only
+// conversion, piping and encoding are timed.
+void videoEncode(benchmark::State& state, const VideoSettings& base) {
   constexpr int kFrames = 240;
   static std::vector<Image> frames;
   if (frames.empty()) {
@@ -71,28 +89,73 @@ void videoEncode(benchmark::State& state, const char* preset) {
       frames.push_back(testing::makeSyntheticFrame(1280, 720, i / 60.0));
   }
   testing::ScratchFolder folder;
-  const double childCpuBefore = childCpuSeconds();
+  const double childCpuBefore = cpuSeconds(RUSAGE_CHILDREN);
+  const double selfCpuBefore = cpuSeconds(RUSAGE_SELF);
   for (auto _ : state) {
-    VideoSettings settings;
+    VideoSettings settings = base;
     settings.width = 1280;
     settings.height = 720;
     settings.framesPerSecond = 60;
-    settings.preset = preset;
     VideoWriter video(folder / "bench.mp4", settings);
     for (const Image& frame : frames) video.addFrame(frame);
     video.finish();
   }
-  state.counters["frames/s"] =
-      benchmark::Counter(double(state.iterations()) * kFrames, benchmark::Counter::kIsRate);
+  const double frameCount = double(state.iterations()) * kFrames;
+  state.counters["frames/s"] = benchmark::Counter(frameCount, benchmark::Counter::kIsRate);
   state.counters["file_KiB"] = double(std::filesystem::file_size(folder / "bench.mp4")) / 1024.0;
-  // CPU time ffmpeg spent per frame (all its threads): what encoding takes from the machine,
+  // CPU time ffmpeg spent per frame (all its threads), and this process's (the caller's
+  // conversion and the writer thread's pipe writes): what encoding takes from the machine,
   // independent of how busy the other cores are.
-  state.counters["ffmpeg_cpu_ms/frame"] =
-      (childCpuSeconds() - childCpuBefore) * 1e3 / (double(state.iterations()) * kFrames);
+  const double ffmpegMs = (cpuSeconds(RUSAGE_CHILDREN) - childCpuBefore) * 1e3 / frameCount;
+  const double selfMs = (cpuSeconds(RUSAGE_SELF) - selfCpuBefore) * 1e3 / frameCount;
+  state.counters["ffmpeg_cpu_ms/frame"] = ffmpegMs;
+  state.counters["self_cpu_ms/frame"] = selfMs;
+  state.counters["total_cpu_ms/frame"] = ffmpegMs + selfMs;
 }
-void BM_VideoEncode720p_Ultrafast(benchmark::State& state) { videoEncode(state, "ultrafast"); }
-void BM_VideoEncode720p_Veryfast(benchmark::State& state) { videoEncode(state, "veryfast"); }
+
+// The old path: RGBA through the pipe, ffmpeg's swscale converting, crf 20 on ffmpeg's threads.
+VideoSettings oldRgbaPipe() {
+  VideoSettings s;
+  s.pipeFormat = VideoPipeFormat::Rgba;
+  s.qp = -1;
+  s.crf = 20;
+  s.threads = 0;
+  return s;
+}
+void BM_VideoEncode720p_Ultrafast(benchmark::State& state) { videoEncode(state, VideoSettings{}); }
+void BM_VideoEncode720p_OldRgbaPipeCrf20(benchmark::State& state) {
+  videoEncode(state, oldRgbaPipe());
+}
+// The steps in between: I420 piped with the old x264 settings; the old RGBA pipe with the
+// new x264 settings.
+void BM_VideoEncode720p_Yuv420PipeCrf20(benchmark::State& state) {
+  VideoSettings s = oldRgbaPipe();
+  s.pipeFormat = VideoPipeFormat::Yuv420;
+  videoEncode(state, s);
+}
+void BM_VideoEncode720p_RgbaPipeQp20(benchmark::State& state) {
+  VideoSettings s;
+  s.pipeFormat = VideoPipeFormat::Rgba;
+  videoEncode(state, s);
+}
+void BM_VideoEncode720p_Veryfast(benchmark::State& state) {
+  VideoSettings s;
+  s.preset = "veryfast";
+  videoEncode(state, s);
+}
 BENCHMARK(BM_VideoEncode720p_Ultrafast)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+BENCHMARK(BM_VideoEncode720p_OldRgbaPipeCrf20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+BENCHMARK(BM_VideoEncode720p_Yuv420PipeCrf20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+BENCHMARK(BM_VideoEncode720p_RgbaPipeQp20)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);

@@ -51,21 +51,131 @@ class ScopedEnv {
   bool hadOld_ = false;
 };
 
-TEST(VideoWriter, WritesTheExpectedFrameCountSizeAndCodec) {
-  ScratchFolder folder;
-  const std::string path = folder / "walk.mp4";
-  VideoWriter video(path, smallVideo());
-  for (int i = 0; i < 45; ++i) video.addFrame(makeSyntheticFrame(320, 180, i / 30.0));
-  EXPECT_EQ(video.frameCount(), 45);
-  video.finish();
+// The first frame of a video, decoded by ffmpeg (which converts with BT.601, as players do
+// for streams tagged smpte170m).
+Image firstFrameOf(const ScratchFolder& folder, const std::string& video) {
+  const std::string png = folder / "first.png";
+  const auto result =
+      testing::runCommand("ffmpeg -v error -nostdin -i " + video + " -frames:v 1 -y " + png);
+  EXPECT_EQ(result.exitCode, 0);
+  return readPng(png);
+}
 
+const std::uint8_t* pixel(const Image& image, int x, int y) {
+  return &image.rgba[(std::size_t(y) * image.width + x) * 4];
+}
+
+TEST(VideoWriter, WritesTheExpectedFrameCountSizeAndCodec) {
+  for (const VideoPipeFormat format : {VideoPipeFormat::Yuv420, VideoPipeFormat::Rgba}) {
+    SCOPED_TRACE(format == VideoPipeFormat::Yuv420 ? "I420 pipe" : "RGBA pipe");
+    ScratchFolder folder;
+    const std::string path = folder / "walk.mp4";
+    VideoSettings settings = smallVideo();
+    settings.pipeFormat = format;
+    VideoWriter video(path, settings);
+    for (int i = 0; i < 45; ++i) video.addFrame(makeSyntheticFrame(320, 180, i / 30.0));
+    EXPECT_EQ(video.frameCount(), 45);
+    video.finish();
+
+    const auto probe = testing::runCommand(
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+        "stream=codec_name,width,height,pix_fmt,r_frame_rate,nb_read_frames -of csv=p=0 " +
+        path);
+    EXPECT_EQ(probe.exitCode, 0);
+    EXPECT_EQ(probe.output, "h264,320,180,yuv420p,30/1,45\n");
+    EXPECT_EQ(folder.entries(), std::vector<std::string>{"walk.mp4"});  // no temporary left
+  }
+}
+
+TEST(VideoWriter, DecodesToTheColoursItWasGiven) {
+  // Flat patches of known colours come back within a few levels (H.264 at qp 20 and 8-bit
+  // YUV rounding), through either pipe format.
+  const int colours[][3] = {{230, 20, 20},   {20, 200, 40},  {30, 40, 220}, {250, 250, 250},
+                            {128, 128, 128}, {200, 100, 50}, {12, 12, 12},  {90, 180, 230}};
+  Image frame;
+  frame.width = 320;
+  frame.height = 180;
+  frame.rgba.assign(std::size_t(frame.width) * frame.height * 4, 255);
+  for (int y = 0; y < frame.height; ++y) {
+    for (int x = 0; x < frame.width; ++x) {
+      const int* c = colours[(y / 90) * 4 + x / 80];
+      std::uint8_t* p = &frame.rgba[(std::size_t(y) * frame.width + x) * 4];
+      for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(c[k]);
+    }
+  }
+  for (const VideoPipeFormat format : {VideoPipeFormat::Yuv420, VideoPipeFormat::Rgba}) {
+    SCOPED_TRACE(format == VideoPipeFormat::Yuv420 ? "I420 pipe" : "RGBA pipe");
+    ScratchFolder folder;
+    VideoSettings settings = smallVideo();
+    settings.pipeFormat = format;
+    VideoWriter video(folder / "patches.mp4", settings);
+    for (int i = 0; i < 3; ++i) video.addFrame(frame);
+    video.finish();
+    const Image back = firstFrameOf(folder, folder / "patches.mp4");
+    ASSERT_EQ(back.width, 320);
+    ASSERT_EQ(back.height, 180);
+    for (int i = 0; i < 8; ++i) {
+      const std::uint8_t* p = pixel(back, (i % 4) * 80 + 40, (i / 4) * 90 + 45);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(p[k], colours[i][k], 4) << "patch " << i << " channel " << k;
+      }
+    }
+  }
+}
+
+TEST(VideoWriter, TagsTheStreamWithTheColoursItHolds) {
+  // BT.601 matrix, limited range, as converted; sRGB primaries and transfer, as rendered.
+  ScratchFolder folder;
+  VideoWriter video(folder / "tags.mp4", smallVideo());
+  for (int i = 0; i < 2; ++i) video.addFrame(makeSyntheticFrame(320, 180));
+  video.finish();
   const auto probe = testing::runCommand(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,width,height,pix_fmt,r_frame_rate,nb_read_frames -of csv=p=0 " +
-      path);
-  EXPECT_EQ(probe.exitCode, 0);
-  EXPECT_EQ(probe.output, "h264,320,180,yuv420p,30/1,45\n");
-  EXPECT_EQ(folder.entries(), std::vector<std::string>{"walk.mp4"});  // no temporary left
+      "ffprobe -v error -select_streams v:0 -show_entries "
+      "stream=color_space,color_range,color_primaries,color_transfer -of csv=p=0 " +
+      (folder / "tags.mp4"));
+  EXPECT_EQ(probe.output, "tv,smpte170m,iec61966-2-1,bt709\n");
+}
+
+TEST(VideoWriter, EncodesWithAConstantQuantiserOnOneThreadUnlessToldOtherwise) {
+  ScratchFolder folder;
+  {
+    VideoWriter video(folder / "a.mp4", smallVideo());
+    const std::string& cmd = video.commandLine();
+    EXPECT_NE(cmd.find("-f rawvideo -pix_fmt yuv420p -s 320x180 -r 30 -i -"), std::string::npos)
+        << cmd;
+    EXPECT_NE(cmd.find("-preset ultrafast -qp 20 -threads 1"), std::string::npos) << cmd;
+    EXPECT_EQ(cmd.find("-crf"), std::string::npos) << cmd;
+  }
+  VideoSettings settings = smallVideo();
+  settings.qp = -1;
+  settings.crf = 23;
+  settings.threads = 0;
+  settings.pipeFormat = VideoPipeFormat::Rgba;
+  VideoWriter video(folder / "b.mp4", settings);
+  const std::string& cmd = video.commandLine();
+  EXPECT_NE(cmd.find("-pix_fmt rgba -s 320x180"), std::string::npos) << cmd;
+  EXPECT_NE(cmd.find("-crf 23"), std::string::npos) << cmd;
+  EXPECT_EQ(cmd.find("-qp"), std::string::npos) << cmd;
+  EXPECT_EQ(cmd.find("-threads"), std::string::npos) << cmd;
+  video.addFrame(makeSyntheticFrame(320, 180));
+  video.finish();
+}
+
+TEST(VideoWriter, RejectsBadEncoderSettings) {
+  ScratchFolder folder;
+  auto message = [&](VideoSettings s) {
+    return messageOf([&] { VideoWriter video(folder / "v.mp4", s); });
+  };
+  VideoSettings s = smallVideo();
+  s.qp = 52;
+  EXPECT_NE(message(s).find("qp must be in 0..51, or -1 for crf, got 52"), std::string::npos);
+  s = smallVideo();
+  s.crf = -2;
+  EXPECT_NE(message(s).find("crf must be in 0..51, got -2"), std::string::npos);
+  s = smallVideo();
+  s.threads = -1;
+  EXPECT_NE(message(s).find("threads must be in 0..64"), std::string::npos);
+  EXPECT_TRUE(folder.entries().empty());
 }
 
 TEST(VideoWriter, KeepsTheTopRowAtTheTop) {
@@ -103,17 +213,42 @@ TEST(VideoWriter, KeepsTheTopRowAtTheTop) {
   EXPECT_LT(bottom[0], 70);
 }
 
-TEST(VideoWriter, PadsOddSizesToEvenOnes) {
-  ScratchFolder folder;
-  VideoSettings settings = smallVideo();
-  settings.width = 101;
-  settings.height = 57;
-  VideoWriter video(folder / "odd.mp4", settings);
-  for (int i = 0; i < 5; ++i) video.addFrame(makeSyntheticFrame(101, 57, i / 30.0));
-  video.finish();
-  const auto probe = testing::runCommand(
-      "ffprobe -v error -show_entries stream=width,height -of csv=p=0 " + (folder / "odd.mp4"));
-  EXPECT_EQ(probe.output, "102,58\n");
+TEST(VideoWriter, PadsOddSizesToEvenOnesWithBlack) {
+  for (const VideoPipeFormat format : {VideoPipeFormat::Yuv420, VideoPipeFormat::Rgba}) {
+    SCOPED_TRACE(format == VideoPipeFormat::Yuv420 ? "I420 pipe" : "RGBA pipe");
+    ScratchFolder folder;
+    VideoSettings settings = smallVideo();
+    settings.width = 101;
+    settings.height = 57;
+    settings.pipeFormat = format;
+    Image orange;
+    orange.width = 101;
+    orange.height = 57;
+    orange.rgba.resize(std::size_t(101) * 57 * 4);
+    for (std::size_t p = 0; p < orange.rgba.size(); p += 4) {
+      orange.rgba[p] = 200, orange.rgba[p + 1] = 100, orange.rgba[p + 2] = 50;
+      orange.rgba[p + 3] = 255;
+    }
+    VideoWriter video(folder / "odd.mp4", settings);
+    for (int i = 0; i < 5; ++i) video.addFrame(orange);
+    video.finish();
+    const auto probe = testing::runCommand(
+        "ffprobe -v error -show_entries stream=width,height -of csv=p=0 " + (folder / "odd.mp4"));
+    EXPECT_EQ(probe.output, "102,58\n");
+    const Image back = firstFrameOf(folder, folder / "odd.mp4");
+    ASSERT_EQ(back.width, 102);
+    ASSERT_EQ(back.height, 58);
+    // the picture up to its last column and row, then black (its 2x2 chroma blocks half
+    // orange, so dark red at most)
+    EXPECT_NEAR(pixel(back, 99, 28)[0], 200, 6);
+    EXPECT_NEAR(pixel(back, 50, 55)[1], 100, 6);
+    for (const auto& [x, y] : {std::pair{101, 28}, std::pair{50, 57}, std::pair{101, 57}}) {
+      const std::uint8_t* p = pixel(back, x, y);
+      EXPECT_LT(p[0], 70) << x << "," << y;
+      EXPECT_LT(p[1], 30) << x << "," << y;
+      EXPECT_LT(p[2], 30) << x << "," << y;
+    }
+  }
 }
 
 TEST(VideoWriter, NamesTheDebianPackageWhenFfmpegIsNotOnPath) {

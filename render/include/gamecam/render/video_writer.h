@@ -1,4 +1,4 @@
-// MP4 (H.264) video writing: RGBA frames piped to an ffmpeg child process.
+// MP4 (H.264) video writing: frames converted to I420 here and piped to an ffmpeg child process.
 #pragma once
 
 #include <memory>
@@ -8,6 +8,17 @@
 #include <gamecam/render/scene_data.h>
 
 namespace gamecam::render {
+
+/// What VideoWriter pipes to ffmpeg.
+enum class VideoPipeFormat {
+  /// I420 converted in this process (BT.601, limited range; see the class comment): 1.5 bytes
+  /// a pixel, and ffmpeg only encodes. The default: measured at 1280x720 on tour frames, the
+  /// conversion costs ~0.4 ms here, ffmpeg's own (swscale) ~2 ms, and the pipe carries 1.4 MB
+  /// instead of 3.7 MB a frame.
+  Yuv420,
+  /// The RGBA frames as they are (4 bytes a pixel); ffmpeg converts. Kept to compare against.
+  Rgba,
+};
 
 /// How the video is encoded.
 struct VideoSettings {
@@ -21,15 +32,31 @@ struct VideoSettings {
   /// llvmpipe) and writes ~1.1 MiB per second of 60 Hz video; "veryfast" costs ~16 ms per
   /// frame and writes ~4x smaller files. ultrafast keeps the render loop fastest.
   std::string preset = "ultrafast";
-  int crf = 20;  ///< x264 constant rate factor: 0 lossless .. 51 worst; 18-23 looks clean
+  /// x264 constant quantiser (`-qp`): 0 lossless .. 51 worst; -1 selects `crf` instead.
+  /// A constant quantiser spares x264 the per-frame analysis a rate factor needs (measured on
+  /// 720p tour frames, ultrafast, one thread: ~2.6 ms against ~3.3 ms of CPU per frame for crf
+  /// 20). qp 20 keeps 47.6 dB of luma PSNR against the frames fed in (crf 20: 48.8 dB) and
+  /// writes ~8 % smaller files.
+  int qp = 20;
+  int crf = 20;  ///< x264 constant rate factor, used when qp is -1: 0 lossless .. 51 worst
+  /// x264 threads; 0 lets ffmpeg choose (1.5 per core). One thread costs the least CPU in all
+  /// (~10 % less than two or auto here) and encodes 720p at ~300 fps, ahead of any render loop.
+  int threads = 1;
+  /// What is piped to ffmpeg (see VideoPipeFormat).
+  VideoPipeFormat pipeFormat = VideoPipeFormat::Yuv420;
 };
 
-/// Writes frames to a video file through `ffmpeg -f rawvideo -pix_fmt rgba -i - -c:v libx264
-/// -pix_fmt yuv420p` (H.264, yuv420p so every player can show it, +faststart for .mp4/.mov).
+/// Writes frames to a video file through an ffmpeg child process: H.264 (libx264), yuv420p so
+/// every player can show it, +faststart for .mp4/.mov.
 ///
-/// Frames are Image values, rows top to bottom, exactly as ffmpeg's rawvideo expects, so no
-/// flip happens here: the producer (the GL read-back, which is bottom-up) flips into Image.
-/// Odd sizes are padded by one black row/column (yuv420p needs even sizes).
+/// By default (VideoPipeFormat::Yuv420) addFrame() converts each frame to I420 itself, BT.601
+/// with limited ("tv") range as ffmpeg's own conversion did, and pipes it as `-f rawvideo
+/// -pix_fmt yuv420p`; the stream is tagged so (matrix smpte170m, range tv; primaries bt709 and
+/// transfer iec61966-2-1, i.e. sRGB, which is what the frames hold). Odd sizes are padded by one
+/// black row/column (yuv420p needs even sizes), as before.
+///
+/// Frames are Image values, rows top to bottom, so no flip happens here: the producer (the GL
+/// read-back, which is bottom-up) flips into Image.
 ///
 /// ffmpeg writes to a temporary sibling file (see temporarySiblingPath()) that finish()
 /// renames to `path` once ffmpeg exits successfully; on failure, or when the writer is
@@ -37,10 +64,10 @@ struct VideoSettings {
 /// is never a half-written video. ffmpeg's stderr is captured and quoted in errors.
 /// A dead ffmpeg never raises SIGPIPE in this process: the write fails and throws.
 ///
-/// Frames go to ffmpeg from a writer thread: addFrame() copies the frame into one of two
+/// Frames go to ffmpeg from a writer thread: addFrame() converts the frame into one of two
 /// buffers and returns, so the caller renders the next frame while ffmpeg takes this one
-/// (it waits only when both buffers are still queued). A failed write is reported by the
-/// next addFrame() or by finish().
+/// (it waits only when both buffers are still queued). The caller's Image is not used after
+/// addFrame() returns. A failed write is reported by the next addFrame() or by finish().
 class VideoWriter {
  public:
   /// Starts ffmpeg. Throws std::invalid_argument for bad settings, std::runtime_error when
