@@ -75,11 +75,10 @@ void requireFinite(bool ok, const char* what) {
 }
 
 /// Which optional parts a surface program variant has (see shaders.h).
-constexpr unsigned kTexture = 1, kGrid = 2, kVertexColor = 4, kModel = 8, kDepthOnly = 16,
-                   kFlatColor = 32;
-constexpr unsigned kSurfaceVariants = 64;
+constexpr unsigned kTexture = 1, kGrid = 2, kVertexColor = 4, kModel = 8, kDepthOnly = 16;
+constexpr unsigned kSurfaceVariants = 32;
 /// The level: each vertex carries its material's base colour (constant per triangle).
-constexpr unsigned kLevel = kVertexColor | kFlatColor;
+constexpr unsigned kLevel = kVertexColor;
 
 /// One compiled surface variant and its uniform locations (-1 where absent).
 struct SurfaceProgram {
@@ -94,7 +93,6 @@ struct SurfaceProgram {
     if (features & kVertexColor) defines += "#define VERTEX_COLOR 1\n";
     if (features & kModel) defines += "#define MODEL 1\n";
     if (features & kDepthOnly) defines += "#define DEPTH_ONLY 1\n";
-    if (features & kFlatColor) defines += "#define FLAT_COLOR 1\n";
     const std::string vs = defines + detail::shaders::kSurfaceVertex;
     const std::string fs = defines + detail::shaders::kSurfaceFragment;
     program = ShaderProgram("surface variant " + std::to_string(features), vs.c_str(), nullptr,
@@ -126,6 +124,8 @@ struct Renderer::Impl {
   // What the bound view gives every surface variant (see beginView()).
   Eigen::Matrix4f viewProj = Eigen::Matrix4f::Identity();
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();
+  /// Metres from the eye to the near plane of the bound view; < 0: not a perspective view.
+  float nearDistance = -1.0f;
   const Environment* env = nullptr;
   GLint skyViewProjRot = -1, skyZenith = -1, skyHorizon = -1, skyNadir = -1;
   GLint lineViewProj = -1, lineViewportSize = -1, lineHalfWidth = -1, lineAlphaScale = -1;
@@ -152,7 +152,7 @@ struct Renderer::Impl {
   Impl(int w, int h, const RendererSettings& s) : width(w), height(h), settings(s) {
     using namespace detail::shaders;
     // The variants every frame uses, compiled up front; others on first use.
-    for (unsigned f : {kLevel, kLevel | kGrid, kModel, kModel | kGrid, kVertexColor}) {
+    for (unsigned f : {kLevel, kLevel | kGrid, kModel, kModel | kGrid}) {
       surfaces[f] = std::make_unique<SurfaceProgram>(f);
     }
     sky = ShaderProgram("sky", kSkyVertex, nullptr, kSkyFragment);
@@ -235,6 +235,10 @@ struct Renderer::Impl {
     viewProj = v.projection * v.view;
     const Eigen::Matrix4f toWorld = v.view.inverse();
     eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
+    // A GL perspective matrix has -1 in row 3, column 2 and gives the near plane as
+    // P(2,3) / (P(2,2) - 1).
+    const Eigen::Matrix4f& p = v.projection;
+    nearDistance = (p(3, 2) == -1.0f && p(2, 2) != 1.0f) ? p(2, 3) / (p(2, 2) - 1.0f) : -1.0f;
     env = &environment;
   }
 
@@ -301,8 +305,22 @@ struct Renderer::Impl {
     useSurface(kModel);
     setModel(model);
     setColor(p.bodyColor);
+    // The capsule is closed and wound counter-clockwise outwards: seen from outside,
+    // further than the near plane, its back half is always hidden behind its front,
+    // so culling it changes no pixel and halves the triangles llvmpipe sets up. From
+    // inside (a camera pulled into the player) its inner side shows: no culling.
+    const Eigen::Vector3f bottom = p.feetPosition + Eigen::Vector3f(0.0f, radius, 0.0f);
+    const float axisLength = height - 2.0f * radius;
+    const float along = std::clamp(eye.y() - bottom.y(), 0.0f, axisLength);
+    const float eyeToAxis = (eye - (bottom + Eigen::Vector3f(0.0f, along, 0.0f))).norm();
+    const bool cull = nearDistance >= 0.0f && eyeToAxis > 1.01f * radius + 2.0f * nearDistance;
+    if (cull) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+    }
     glBindVertexArray(capsule.vao);
     drawCall(GL_TRIANGLES, capsule.indexCount, true, 3);
+    glDisable(GL_CULL_FACE);
     setColor(p.markerColor);
     glBindVertexArray(marker.vao);
     drawCall(GL_TRIANGLES, marker.indexCount, true, 3);
@@ -386,6 +404,9 @@ struct Renderer::Impl {
     beginView(v, env);
     const Grid* levelGrid = env.grid.onLevel ? &env.grid : nullptr;
     cullLevel(viewProj, eye);
+    // The player first: the view's nearest object as a rule, so the early depth test
+    // skips the shading of the level behind it.
+    if (showPlayer) drawPlayer(frame.player);
     if (prepass && !scene.batches().empty()) {
       // Level depth first, so each level pixel is shaded once, and the ground,
       // the player and the sky are rejected early where the level covers them.
@@ -411,7 +432,6 @@ struct Renderer::Impl {
     }
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    if (showPlayer) drawPlayer(frame.player);
     if (env.ground.enabled && env.ground.radius > 0.0f) {
       Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
       model.topLeftCorner<3, 3>() *= env.ground.radius;

@@ -6,14 +6,13 @@ namespace gamecam::render::detail::shaders {
 
 // Compiled with a "#version 330 core" line and #defines for the variant:
 // TEXTURE (sample uTexture at vUv), GRID (world-space grid lines), VERTEX_COLOR
-// (attribute 3 multiplies the colour; with FLAT_COLOR too, the provoking
-// vertex's colour is used unchanged: the level's material colours), MODEL
+// (attribute 3 multiplies the colour: the level's material colours, debug boxes), MODEL
 // (uModel places the mesh; without it positions are world space already, as the
 // level's are), DEPTH_ONLY (positions only, no colour: the level's depth pre-pass).
 //
-// Lighting (Lambert + ambient, two-sided) and fog are computed per vertex, so
-// the fragment shader, which llvmpipe runs for every covered pixel, stays about
-// as cheap as a bare lit shader: level triangles are small, the ground is a
+// Lighting (Lambert + ambient, two-sided) and fog are computed and folded into the
+// colour per vertex, so the fragment shader, which llvmpipe runs for every covered
+// pixel, is cheaper than a bare lit shader (only the grid costs more): level triangles are small, the ground is a
 // ring mesh dense near the eye, and a directional light has no highlight that
 // per-pixel lighting would place better.
 const char* const kSurfaceVertex = R"(
@@ -30,10 +29,6 @@ out vec2 vUv;
 #endif
 #ifdef VERTEX_COLOR
 layout(location = 3) in vec4 aColor;
-#ifdef FLAT_COLOR
-flat
-#endif
-out vec4 vColor;
 #endif
 #ifdef MODEL
 uniform mat4 uModel;  // rotation, uniform scale, translation
@@ -46,8 +41,14 @@ uniform vec3 uToSun;     // unit, towards the light
 uniform vec3 uSunColor;
 uniform vec3 uAmbient;
 uniform vec2 uFog;       // start (m), 1 / (end - start) (0: no fog)
-out vec3 vLight;         // ambient + sun at this vertex
-out float vFog;          // 0 clear .. 1 fully fogged
+uniform vec3 uFogColor;
+uniform vec4 uBaseColor;
+uniform float uAlphaScale;
+// The pixel's colour is vScale.rgb (times the texture and the grid) + vFogAdd: the
+// base colour lit and faded by the fog, plus the fog's colour, folded per vertex so
+// the fragment shader does one multiply-add.
+out vec4 vScale;         // rgb: base x (ambient + sun) x (1 - fog); a: base alpha x alpha scale
+out vec3 vFogAdd;        // fog colour x fog
 void main() {
 #ifdef MODEL
   vec3 world = (uModel * vec4(aPosition, 1.0)).xyz;
@@ -58,17 +59,20 @@ void main() {
 #endif
   vec3 toEye = uEye - world;
   n = dot(n, toEye) < 0.0 ? -n : n;  // two-sided, whatever the winding
-  vLight = uAmbient + uSunColor * max(dot(n, uToSun), 0.0);
-  vFog = clamp((length(toEye) - uFog.x) * uFog.y, 0.0, 1.0);
+  vec3 light = uAmbient + uSunColor * max(dot(n, uToSun), 0.0);
+  float fog = clamp((length(toEye) - uFog.x) * uFog.y, 0.0, 1.0);
+  vec4 base = uBaseColor;
+#ifdef VERTEX_COLOR
+  base *= aColor;
+#endif
+  vScale = vec4(base.rgb * light * (1.0 - fog), base.a * uAlphaScale);
+  vFogAdd = uFogColor * fog;
 #ifdef GRID
   vec3 a = abs(n);
   vGrid = (a.y >= a.x && a.y >= a.z) ? world.xz : (a.x >= a.z ? world.zy : world.xy);
 #endif
 #ifdef TEXTURE
   vUv = aUv;
-#endif
-#ifdef VERTEX_COLOR
-  vColor = aColor;
 #endif
   gl_Position = uViewProj * vec4(world, 1.0);
 }
@@ -79,53 +83,41 @@ const char* const kSurfaceFragment = R"(
 #ifdef DEPTH_ONLY
 void main() {}
 #else
-in vec3 vLight;
-in float vFog;
+in vec4 vScale;
+in vec3 vFogAdd;
 #ifdef TEXTURE
 in vec2 vUv;
 uniform sampler2D uTexture;
 #endif
-#ifdef VERTEX_COLOR
-#ifdef FLAT_COLOR
-flat
-#endif
-in vec4 vColor;
-#endif
-uniform vec4 uBaseColor;
-uniform vec3 uFogColor;
-uniform float uAlphaScale;
 out vec4 oColor;
 #ifdef GRID
 in vec2 vGrid;
-uniform vec4 uGrid;  // 1 / minor spacing, 1 / major spacing, minor, major strength
+uniform vec4 uGrid;         // 1 / minor spacing, 1 / major spacing, minor, major strength
 uniform vec2 uGridSpacing;  // minor, major spacing (m): multiplied, no division per pixel
 
-// 1 on a line of the grid with unit spacing in `coord`, about one pixel wide
-// (invW = pixels per unit, per axis); fades out where lines crowd closer than
-// a few pixels (density = units per pixel), so distant grids do not alias.
-float gridLine(vec2 coord, vec2 invW, float density) {
-  vec2 g = abs(fract(coord - 0.5) - 0.5) * invW;
-  return (1.0 - min(min(g.x, g.y), 1.0)) * clamp(2.0 - 4.0 * density, 0.0, 1.0);
+// How much the lines of the grid with unit spacing in `coord` darken this pixel:
+// `strength` on a line, about one pixel wide (pixelsPerUnit per axis), fading out
+// where lines crowd closer than a few pixels (density = units per pixel), so
+// distant grids do not alias. The distance to the nearest line is |c - round(c)|.
+float gridLine(vec2 coord, vec2 pixelsPerUnit, float density, float strength) {
+  vec2 g = abs(coord - roundEven(coord)) * pixelsPerUnit;
+  return clamp(1.0 - min(g.x, g.y), 0.0, 1.0) * clamp(strength * (2.0 - 4.0 * density), 0.0, strength);
 }
 #endif
 
 void main() {
-  vec4 base = uBaseColor;
+  vec4 c = vScale;
 #ifdef TEXTURE
-  base *= texture(uTexture, vUv);
+  c *= texture(uTexture, vUv);
 #endif
-#ifdef VERTEX_COLOR
-  base *= vColor;
-#endif
-  vec3 color = base.rgb * vLight;
 #ifdef GRID
   vec2 w = max(fwidth(vGrid), vec2(1e-6));  // metres per pixel
   vec2 invW = 1.0 / w;                       // the one division per pixel
   float density = max(w.x, w.y);
-  color *= 1.0 - max(gridLine(vGrid * uGrid.x, invW * uGridSpacing.x, density * uGrid.x) * uGrid.z,
-                     gridLine(vGrid * uGrid.y, invW * uGridSpacing.y, density * uGrid.y) * uGrid.w);
+  c.rgb *= 1.0 - max(gridLine(vGrid * uGrid.x, invW * uGridSpacing.x, density * uGrid.x, uGrid.z),
+                     gridLine(vGrid * uGrid.y, invW * uGridSpacing.y, density * uGrid.y, uGrid.w));
 #endif
-  oColor = vec4(mix(color, uFogColor, vFog), base.a * uAlphaScale);
+  oColor = vec4(c.rgb + vFogAdd, c.a);
 }
 #endif
 )";
