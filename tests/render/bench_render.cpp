@@ -1,18 +1,28 @@
 // bench_render: frames per second of the tour as the demo game draws it (the real
 // level, assets/levels/tour.obj, through the real renderer, along the real
-// playthrough), next to a bare draw of the same triangles (one VBO, one minimal
-// lit shader) and the clear + read-back floor, at 640x360, 1280x720 and 1920x1080,
-// all in one process and run, each including glReadPixels of the whole frame.
-// With the video rows the same frames are also piped to ffmpeg (H.264, as
-// `gamecam play --video` does): throughput against render-only, and against real
-// time at the script's frame rate.
+// playthrough), next to a bare draw of the same triangles (the level, the ground
+// disc and the player glyph in one VBO, one draw call, one minimal lit shader; the
+// clear colour stands in for the sky) and the clear + read-back floor, at 640x360,
+// 1280x720 and 1920x1080, all in one process and run, each including glReadPixels
+// of the whole frame. With the video rows the same frames are also piped to ffmpeg
+// (H.264, as `gamecam play --video` does): throughput against render-only, and
+// against real time at the script's frame rate.
 //
 //   bench_render [--backend=auto|egl|osmesa] [--no-malloc-tuning] [--prepass]
-//                [--no-culling] [--back-to-front] [--without=grid,ground,fog,player,texture]
+//                [--no-culling] [--back-to-front]
+//                [--without=grid,levelgrid,ground,fog,player,texture]
 //                [--no-video] [--segments=N] [--segment-length=N] [--synthetic[=TRIANGLES]]
 //                [benchmark flags]
-// The switches show what each renderer feature costs. --synthetic measures a
-// procedural level of about 100k triangles (one view) instead of the tour.
+// The switches show what each renderer feature costs (levelgrid: the grid on the
+// ground only). --synthetic measures a procedural level of about 100k triangles (one
+// view) instead of the tour. GAMECAM_BENCH_DUMP=DIR writes each row's first frame
+// as DIR/<row>-<height>.png, to look at what is measured.
+//
+// Under `valgrind --tool=callgrind` each row's timed frames are dumped as their own
+// profile (CALLGRIND_DUMP_STATS_AT the row's name): instructions per frame, a
+// figure the machine's load does not move, e.g.
+//   valgrind --tool=callgrind bench_render --no-video --segments=2 --segment-length=6
+//       --benchmark_filter='^(bare_draw|scene)/640x360' --benchmark_repetitions=1
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,14 +35,23 @@
 #include <unistd.h>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>  // no-ops unless run under callgrind
+#else
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_DUMP_STATS_AT(name)
+#endif
 #include <glad/gl.h>
 
 #include <gamecam/render/backend.h>
 #include <gamecam/render/llvmpipe_tuning.h>
+#include <gamecam/render/png_io.h>
 #include <gamecam/render/renderer.h>
 #include <gamecam/render/video_writer.h>
 
+#include "generated_meshes.h"
 #include "shader_program.h"
 #include "test_scenes.h"
 #include "tour_frames.h"
@@ -115,14 +134,26 @@ void main() {
 }
 )";
 
+/// Whether --without= names `feature` (a comma-separated list).
+bool without(const char* feature) {
+  return ("," + g_without + ",").find("," + std::string(feature) + ",") != std::string::npos;
+}
+
 /// One backend per resolution with the renderer and the bare draw's buffers.
 struct Rig {
   std::unique_ptr<Backend> backend;
   std::unique_ptr<Renderer> renderer;
   detail::ShaderProgram bare;
   GLuint vao = 0, vbo = 0, ibo = 0;
-  GLsizei indexCount = 0;
+  GLsizei indexCount = 0;  // the level's, then the ground's and the player's
+  GLsizei levelIndices = 0, groundIndices = 0;
   GLint viewProj = -1;
+  // The tail of the VBO the ground disc and the player glyph are written to each
+  // frame, placed as the renderer places them (world space: one VBO, one draw).
+  detail::TriangleMesh groundMesh, playerMesh;
+  std::size_t dynamicFirstVertex = 0;
+  std::vector<float> dynamicScratch;
+  float playerRadius = 0.0f, playerHeight = 0.0f;
   std::vector<Frame> frames;         // scene only
   std::vector<Frame> overlayFrames;  // plus HUD, director's view and debug primitives
   std::size_t next = 0;              // the frame to draw next
@@ -131,7 +162,7 @@ struct Rig {
   Rig(int w, int h) : backend(createBackend(g_backend, w, h)) {
     renderer = std::make_unique<Renderer>(*backend, g_settings);
     SceneData scene = g_work.level;
-    if (g_without.find("texture") != std::string::npos) {
+    if (without("texture")) {
       for (Material& m : scene.materials) m.textureIndex = -1;
     }
     renderer->upload(scene);
@@ -140,12 +171,13 @@ struct Rig {
     overlayFrames = tf.overlay;
     for (std::vector<Frame>* list : {&frames, &overlayFrames}) {
       for (Frame& frame : *list) {
-        if (g_without.find("grid") != std::string::npos) frame.environment.grid.enabled = false;
-        if (g_without.find("ground") != std::string::npos) {
+        if (without("grid")) frame.environment.grid.enabled = false;
+        if (without("levelgrid")) frame.environment.grid.onLevel = false;
+        if (without("ground")) {
           frame.environment.ground.enabled = false;
         }
-        if (g_without.find("fog") != std::string::npos) frame.environment.fog.end = 0.0f;
-        if (g_without.find("player") != std::string::npos) frame.player.visible = false;
+        if (without("fog")) frame.environment.fog.end = 0.0f;
+        if (without("player")) frame.player.visible = false;
       }
     }
 
@@ -162,6 +194,26 @@ struct Rig {
       }
       for (std::uint32_t k : m.indices) indices.push_back(base + k);
     }
+    levelIndices = static_cast<GLsizei>(indices.size());
+    // The ground disc and the player glyph (capsule + facing marker) of the frames.
+    const PlayerGlyph& glyph = frames.front().player;
+    playerRadius = glyph.radius;
+    playerHeight = std::max(glyph.height, 2.0f * glyph.radius);
+    groundMesh = detail::groundDiscMesh();
+    playerMesh = detail::capsuleMesh(playerRadius, playerHeight);
+    const detail::TriangleMesh marker = detail::facingMarkerMesh(playerRadius, playerHeight);
+    const auto capsuleVertices = static_cast<std::uint32_t>(playerMesh.vertices.size());
+    playerMesh.vertices.insert(playerMesh.vertices.end(), marker.vertices.begin(),
+                               marker.vertices.end());
+    for (std::uint32_t k : marker.indices) playerMesh.indices.push_back(capsuleVertices + k);
+    dynamicFirstVertex = vertices.size() / 6;
+    auto base = static_cast<std::uint32_t>(dynamicFirstVertex);
+    for (std::uint32_t k : groundMesh.indices) indices.push_back(base + k);
+    groundIndices = static_cast<GLsizei>(groundMesh.indices.size());
+    base += static_cast<std::uint32_t>(groundMesh.vertices.size());
+    for (std::uint32_t k : playerMesh.indices) indices.push_back(base + k);
+    vertices.resize(vertices.size() +
+                    6 * (groundMesh.vertices.size() + playerMesh.vertices.size()));
     indexCount = static_cast<GLsizei>(indices.size());
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
@@ -169,7 +221,7 @@ struct Rig {
     glBindVertexArray(vao);
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                 vertices.data(), GL_STATIC_DRAW);
+                 vertices.data(), GL_DYNAMIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
@@ -207,8 +259,51 @@ struct Rig {
     backend->readPixels(image);
   }
 
-  /// The same triangles in one draw call with a minimal lit shader, from the same
-  /// view, read back.
+  /// Writes the ground disc and the player glyph of `frame`, in world space, into
+  /// the VBO's tail; returns the indices to draw (what the frame shows of them).
+  GLsizei placeDynamicParts(const Frame& frame) {
+    dynamicScratch.clear();
+    auto put = [&](const detail::TriangleMesh& m, const Eigen::Matrix3f& rs,
+                   const Eigen::Vector3f& t) {
+      for (const detail::SurfaceVertex& v : m.vertices) {
+        const Eigen::Vector3f p =
+            rs * Eigen::Vector3f(v.position[0], v.position[1], v.position[2]) + t;
+        const Eigen::Vector3f n =
+            (rs * Eigen::Vector3f(v.normal[0], v.normal[1], v.normal[2])).normalized();
+        dynamicScratch.insert(dynamicScratch.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+      }
+    };
+    const Environment& env = frame.environment;
+    const Eigen::Matrix4f toWorld = frame.main.view.inverse();
+    const Eigen::Vector3f eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
+    put(groundMesh, Eigen::Matrix3f::Identity() * env.ground.radius,
+        Eigen::Vector3f(eye.x(), env.ground.height, eye.z()));
+    const PlayerGlyph& p = frame.player;
+    const float yaw = p.yawDeg * 3.14159265358979323846f / 180.0f;
+    Eigen::Matrix3f r = Eigen::Matrix3f::Identity();
+    r(0, 0) = std::cos(yaw);
+    r(0, 2) = -std::sin(yaw);
+    r(2, 0) = std::sin(yaw);
+    r(2, 2) = std::cos(yaw);
+    put(playerMesh, r, p.feetPosition);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(dynamicFirstVertex * 6 * sizeof(float)),
+                    static_cast<GLsizeiptr>(dynamicScratch.size() * sizeof(float)),
+                    dynamicScratch.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    const bool ground = env.ground.enabled && env.ground.radius > 0.0f;
+    const bool player = p.visible && p.inMainView;
+    if (!player) return levelIndices + (ground ? groundIndices : 0);
+    if (!ground) {
+      // Ground left out: draw the level, then the player from its own offset.
+      return -1;
+    }
+    return indexCount;
+  }
+
+  /// The same triangles the tour frame draws (the level, the ground disc, the
+  /// player glyph; not the sky dome, whose place the clear colour takes) in one
+  /// draw call of one VBO with a minimal lit shader, from the same view, read back.
   void bareFrame() {
     const Frame& frame = frames[advance()];
     backend->makeCurrent();
@@ -224,8 +319,18 @@ struct Rig {
     bare.use();
     const Eigen::Matrix4f vp = frame.main.projection * frame.main.view;
     glUniformMatrix4fv(viewProj, 1, GL_FALSE, vp.data());
+    const GLsizei count = placeDynamicParts(frame);
     glBindVertexArray(vao);
-    glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+    if (count >= 0) {
+      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    } else {  // --without=ground with the player shown: level and player, still one draw
+      const GLsizei counts[2] = {levelIndices, indexCount - levelIndices - groundIndices};
+      const void* offsets[2] = {
+          nullptr,
+          reinterpret_cast<const void*>(static_cast<std::size_t>(levelIndices + groundIndices) *
+                                        sizeof(std::uint32_t))};
+      glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets, 2);
+    }
     glBindVertexArray(0);
     backend->readPixels(image);
   }
@@ -270,6 +375,10 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
   Rig& r = rig(w, h);
   r.next = 0;
   frameFn(r);  // warm up: shader variants, buffer residency
+  if (const char* dump = std::getenv("GAMECAM_BENCH_DUMP")) {
+    // The first frame of each kind and size as a PNG, to look at what is measured.
+    writePng(std::string(dump) + "/" + kind + "-" + std::to_string(h) + ".png", r.image);
+  }
   r.next = 0;
   std::unique_ptr<VideoWriter> writer;
   std::string path;
@@ -283,11 +392,13 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
   }
   const auto start = std::chrono::steady_clock::now();
   const double cpuStart = cpuSeconds(RUSAGE_SELF), childStart = cpuSeconds(RUSAGE_CHILDREN);
+  CALLGRIND_ZERO_STATS;
   for (auto _ : state) {
     frameFn(r);
     if (writer) writer->addFrame(r.image);
     benchmark::DoNotOptimize(r.image.rgba.data());
   }
+  CALLGRIND_DUMP_STATS_AT(kind);
   if (writer) {
     writer->finish();
     std::remove(path.c_str());
