@@ -11,6 +11,7 @@
 #include <spawn.h>
 #include <stdexcept>
 #include <sys/mman.h>
+#include <sys/uio.h>
 #include <sys/wait.h>
 #include <thread>
 #include <time.h>
@@ -49,10 +50,16 @@ std::string quoteForLog(const std::string& arg) {
   return quoted + "'";
 }
 
-// Writes all bytes to a pipe with SIGPIPE blocked for this thread, so a dead reader gives
+// Sends all bytes to a pipe with SIGPIPE blocked for this thread, so a dead reader gives
 // EPIPE instead of killing the process; a SIGPIPE raised by our write is consumed.
+// With `splice` the pages go into the pipe by vmsplice() (ffmpeg's read copies them out of
+// our buffer) instead of being copied into the pipe by write(): measured at 720p, 0.57 ->
+// 0.29 ms of CPU per I420 frame for both sides together. The caller must then leave the bytes
+// untouched until ffmpeg has read them. `splice` is cleared (and write() used) where the
+// kernel refuses vmsplice; `spliced` is set when any byte went by vmsplice.
 // Returns 0 or the errno of the failed write.
-int writeAllNoSigpipe(int fd, const std::uint8_t* data, std::size_t size) {
+int sendAllNoSigpipe(int fd, const std::uint8_t* data, std::size_t size, bool& splice,
+                     bool& spliced) {
   sigset_t pipeSet, oldSet;
   sigemptyset(&pipeSet);
   sigaddset(&pipeSet, SIGPIPE);
@@ -64,7 +71,18 @@ int writeAllNoSigpipe(int fd, const std::uint8_t* data, std::size_t size) {
   int result = 0;
   std::size_t done = 0;
   while (done < size) {
-    const ssize_t n = ::write(fd, data + done, size - done);
+    ssize_t n;
+    if (splice) {
+      iovec chunk{const_cast<std::uint8_t*>(data + done), size - done};
+      n = ::vmsplice(fd, &chunk, 1, 0);
+      if (n < 0 && (errno == EINVAL || errno == ENOSYS || errno == EPERM)) {
+        splice = false;
+        continue;
+      }
+      if (n > 0) spliced = true;
+    } else {
+      n = ::write(fd, data + done, size - done);
+    }
     if (n < 0) {
       if (errno == EINTR) continue;
       result = errno;
@@ -126,23 +144,43 @@ std::string tailOf(std::string text, std::size_t maxChars) {
 
 }  // namespace
 
-/// Two frame buffers passed between the caller (fills a spare one) and the writer thread
-/// (sends pending ones to the pipe, in order). After a failed write the thread drops what
-/// is left, and the caller's next push() reports the error.
+/// Three frame buffers passed between the caller (fills a spare one) and the writer thread
+/// (sends pending ones to the pipe, in order). A buffer sent by vmsplice() stays in use until
+/// ffmpeg has read it: certainly once a whole pipe's capacity has been sent after it (the
+/// pipe holds no more), which the next frame does as the pipe is made no larger than a frame.
+/// So at most one buffer waits for that, and the caller can fill one while another is sent.
+/// After a failed write the thread drops what is left, and the caller's next push() reports
+/// the error.
 struct VideoWriter::Queue {
   int fd;
   std::mutex mutex;
   std::condition_variable changed;
-  std::vector<std::uint8_t> buffers[2];
+  std::vector<std::uint8_t> buffers[3];
   std::deque<int> pending;  // buffers to send, oldest first
-  std::vector<int> spare{1, 0};
+  std::vector<int> spare{2, 1, 0};
+  // spliced buffers ffmpeg may still read, oldest first, with the stream offset of their end
+  std::deque<std::pair<int, std::uint64_t>> inPipe;
+  std::uint64_t streamBytes = 0;  // bytes sent so far
+  std::size_t pipeCapacity = 0;   // bytes
+  bool splice = false;            // send by vmsplice()
   bool closing = false;
   int error = 0;         // errno of the first failed write
   int failedFrame = -1;  // the frame it happened on
   int sent = 0;          // frames written completely
   std::thread thread;
 
-  explicit Queue(int pipeFd) : fd(pipeFd) {
+  /// Sizes the pipe for frames of `frameBytes`: the largest power of two up to 1 MiB (Linux's
+  /// limit without privileges) that is no larger than a frame, so that vmsplice() can be used;
+  /// frames smaller than a page are written.
+  Queue(int pipeFd, std::size_t frameBytes) : fd(pipeFd) {
+    const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    std::size_t size = std::size_t(1) << 20;
+    while (size > frameBytes && size > page) size /= 2;
+    const int got = ::fcntl(fd, F_SETPIPE_SZ, static_cast<int>(size));
+    if (got > 0 && static_cast<std::size_t>(got) <= frameBytes) {
+      pipeCapacity = static_cast<std::size_t>(got);
+      splice = true;
+    }
     thread = std::thread([this] { run(); });
   }
   ~Queue() { close(); }
@@ -154,11 +192,23 @@ struct VideoWriter::Queue {
       if (pending.empty()) return;  // closing, everything sent
       const int b = pending.front();
       const bool skip = error != 0;
+      bool useSplice = splice, spliced = false;
       lock.unlock();
-      const int err = skip ? 0 : writeAllNoSigpipe(fd, buffers[b].data(), buffers[b].size());
+      const int err =
+          skip ? 0 : sendAllNoSigpipe(fd, buffers[b].data(), buffers[b].size(), useSplice, spliced);
       lock.lock();
+      splice = useSplice;
       pending.pop_front();
-      spare.push_back(b);
+      if (!skip) streamBytes += buffers[b].size();
+      if (spliced && err == 0) {
+        inPipe.emplace_back(b, streamBytes);
+      } else {
+        spare.push_back(b);
+      }
+      while (!inPipe.empty() && (err != 0 || streamBytes - inPipe.front().second >= pipeCapacity)) {
+        spare.push_back(inPipe.front().first);
+        inPipe.pop_front();
+      }
       if (err != 0) {
         error = err;
         failedFrame = sent;
@@ -296,8 +346,6 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
     throw std::runtime_error("cannot write video '" + path_ + "': pipe() failed (" +
                              std::strerror(err) + ")");
   }
-  // A bigger pipe lets ffmpeg take a whole chunk of a frame per read (best effort).
-  ::fcntl(pipeFds[1], F_SETPIPE_SZ, 1 << 20);
   stderrFd_ = ::memfd_create("gamecam-ffmpeg-stderr", MFD_CLOEXEC);
 
   posix_spawn_file_actions_t actions;
@@ -347,7 +395,9 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
                              settings.ffmpeg + "' (" + std::strerror(rc) + ")");
   }
   pipeFd_ = pipeFds[1];
-  queue_ = std::make_unique<Queue>(pipeFd_);
+  queue_ = std::make_unique<Queue>(
+      pipeFd_,
+      yuv ? layout.totalBytes() : std::size_t(settings.width) * std::size_t(settings.height) * 4);
 }
 
 VideoWriter::~VideoWriter() {

@@ -11,6 +11,7 @@
 
 #include "synthetic_frame.h"
 #include "test_support.h"
+#include "yuv420.h"
 
 namespace gamecam::render {
 namespace {
@@ -304,6 +305,47 @@ TEST(VideoWriter, SurvivesFfmpegDyingMidStreamWithoutSigpipe) {
   EXPECT_NE(message.find("ffmpeg exited with code 3"), std::string::npos) << message;
   EXPECT_NE(message.find("fake encoder gave up"), std::string::npos) << message;
   EXPECT_EQ(folder.entries(), std::vector<std::string>{"fake-ffmpeg"});
+}
+
+TEST(VideoWriter, SendsEveryFrameIntactToASlowReader) {
+  // Frames leave by vmsplice(): their buffers stay in the pipe until the reader has taken them,
+  // and are refilled only after that. A stand-in ffmpeg that reads 8 KiB at a time with pauses
+  // writes the stream to the output file, which must hold every frame's I420 bytes in order.
+  ScratchFolder folder;
+  const std::string fake = folder / "slow-ffmpeg";
+  std::ofstream(fake) << "#!/bin/sh\nfor last; do :; done\n: > \"$last\"\nwhile :; do\n"
+                         "  n=$(dd bs=8192 count=1 iflag=fullblock status=none | tee -a \"$last\" "
+                         "| wc -c)\n  [ \"$n\" -eq 0 ] && break\n  sleep 0.001\ndone\n";
+  ::chmod(fake.c_str(), 0755);
+  VideoSettings settings = smallVideo();
+  settings.width = 96;  // 9216 bytes a frame: the pipe is made 8 KiB, many buffer reuses
+  settings.height = 64;
+  settings.ffmpeg = fake;
+  std::vector<std::uint8_t> expected;
+  {
+    VideoWriter video(folder / "stream.yuv", settings);
+    const std::size_t frameBytes = detail::yuv420LayoutFor(96, 64).totalBytes();
+    for (int i = 0; i < 24; ++i) {
+      Image frame = makeSyntheticFrame(96, 64, i / 4.0);
+      frame.rgba[0] = std::uint8_t(i * 10);  // every frame differs in its first pixel too
+      video.addFrame(frame);
+      const std::size_t at = expected.size();
+      expected.resize(at + frameBytes);
+      detail::convertRgbaToYuv420(frame.rgba.data(), 96, 64, expected.data() + at);
+      frame.rgba.assign(frame.rgba.size(), 0);  // the caller reuses its image at once
+    }
+    video.finish();
+  }
+  std::ifstream in(folder / "stream.yuv", std::ios::binary);
+  const std::vector<std::uint8_t> got((std::istreambuf_iterator<char>(in)),
+                                      std::istreambuf_iterator<char>());
+  ASSERT_EQ(got.size(), expected.size());
+  std::size_t firstDifference = 0;
+  while (firstDifference < got.size() && got[firstDifference] == expected[firstDifference]) {
+    ++firstDifference;
+  }
+  EXPECT_EQ(firstDifference, got.size())
+      << "first difference in frame " << firstDifference / (got.size() / 24);
 }
 
 TEST(VideoWriter, LeavesNothingWhenAbandoned) {
