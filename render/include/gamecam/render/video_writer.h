@@ -12,9 +12,9 @@ namespace gamecam::render {
 /// What VideoWriter pipes to ffmpeg.
 enum class VideoPipeFormat {
   /// I420 converted in this process (BT.601, limited range; see the class comment): 1.5 bytes
-  /// a pixel, and ffmpeg only encodes. The default: measured at 1280x720 on tour frames, the
-  /// conversion costs ~0.4 ms here, ffmpeg's own (swscale) ~2 ms, and the pipe carries 1.4 MB
-  /// instead of 3.7 MB a frame.
+  /// a pixel, and ffmpeg only encodes. The default: at 1280x720 the conversion costs ~0.4 ms
+  /// here, ffmpeg's own (swscale) ~2 ms, and the pipe carries 1.4 MB instead of 3.7 MB a
+  /// frame; bench_output, crf 20 on ffmpeg's threads: 9.3 -> 5.9 ms of CPU per frame in all.
   Yuv420,
   /// The RGBA frames as they are (4 bytes a pixel); ffmpeg converts. Kept to compare against.
   Rgba,
@@ -27,16 +27,18 @@ struct VideoSettings {
   double framesPerSecond = 60.0;  ///< Hz, the script's fixed frame rate (e.g. 60, 30)
   /// The ffmpeg program: a name looked up on PATH, or a path containing a '/'.
   std::string ffmpeg = "ffmpeg";
-  /// x264 preset. Measured by bench_output at 1280x720, crf 20, on a game-like frame:
-  /// "ultrafast" costs ~10 ms of CPU per frame (all ffmpeg threads; what it takes away from
-  /// llvmpipe) and writes ~1.1 MiB per second of 60 Hz video; "veryfast" costs ~16 ms per
-  /// frame and writes ~4x smaller files. ultrafast keeps the render loop fastest.
+  /// x264 preset. Measured by bench_output at 1280x720 (qp 20, one thread, I420 pipe) on a
+  /// game-like frame: "ultrafast" costs ~4.5 ms of CPU per frame (ffmpeg and this process
+  /// together; what it takes away from llvmpipe) and writes ~1.1 MiB per second of 60 Hz video;
+  /// "veryfast" costs ~14.5 ms per frame and writes ~2x smaller files. ultrafast keeps the
+  /// render loop fastest.
   std::string preset = "ultrafast";
   /// x264 constant quantiser (`-qp`): 0 lossless .. 51 worst; -1 selects `crf` instead.
   /// A constant quantiser spares x264 the per-frame analysis a rate factor needs (measured on
   /// 720p tour frames, ultrafast, one thread: ~2.6 ms against ~3.3 ms of CPU per frame for crf
   /// 20). qp 20 keeps 47.6 dB of luma PSNR against the frames fed in (crf 20: 48.8 dB) and
-  /// writes ~8 % smaller files.
+  /// writes ~8 % smaller files; decoded, the video is 40.8 dB (RGB PSNR) from the rendered
+  /// frames, as the old crf 20 video through ffmpeg's own conversion was (40.9 dB).
   int qp = 20;
   int crf = 20;  ///< x264 constant rate factor, used when qp is -1: 0 lossless .. 51 worst
   /// x264 threads; 0 lets ffmpeg choose (1.5 per core). One thread costs the least CPU in all
@@ -64,10 +66,13 @@ struct VideoSettings {
 /// is never a half-written video. ffmpeg's stderr is captured and quoted in errors.
 /// A dead ffmpeg never raises SIGPIPE in this process: the write fails and throws.
 ///
-/// Frames go to ffmpeg from a writer thread: addFrame() converts the frame into one of two
-/// buffers and returns, so the caller renders the next frame while ffmpeg takes this one
-/// (it waits only when both buffers are still queued). The caller's Image is not used after
-/// addFrame() returns. A failed write is reported by the next addFrame() or by finish().
+/// Frames go to ffmpeg from a writer thread: addFrame() converts the frame into a spare one of
+/// three buffers and returns, so the caller renders the next frame while ffmpeg takes this
+/// one (it waits only when ffmpeg is a frame behind). The thread hands the buffers' pages to
+/// the pipe with vmsplice() (write() where the kernel refuses), so ffmpeg reads them without
+/// a copy into the pipe; a buffer is refilled only once ffmpeg has read it. The caller's Image
+/// is not used after addFrame() returns. A failed write is reported by the next addFrame()
+/// or by finish().
 class VideoWriter {
  public:
   /// Starts ffmpeg. Throws std::invalid_argument for bad settings, std::runtime_error when
