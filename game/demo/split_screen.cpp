@@ -1,4 +1,4 @@
-// The split screen: tile layout, tile copies, labels painted on the CPU with stb_easy_font.
+// The split screen: tile layout, tile copies, labels painted on the CPU in the HUD font.
 #include "split_screen.h"
 
 #include <algorithm>
@@ -6,30 +6,14 @@
 #include <cstring>
 #include <stdexcept>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <stb/stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include <gamecam/render/hud_font.h>
 
 namespace gamecam::game {
 
 namespace {
 
-/// Font units from a line's top to the bottom of its descenders (stb_easy_font).
-constexpr int kInkUnits = 9;
 /// Font units between a label's backdrop edge and its text.
 constexpr int kPadUnits = 2;
-
-/// stb_easy_font draws byte values 32..126; anything else becomes '?'.
-std::vector<char> printable(const std::string& text) {
-  std::vector<char> s(text.begin(), text.end());
-  for (char& c : s) {
-    if (c < 32 || c > 126) c = '?';
-  }
-  s.push_back('\0');
-  return s;
-}
 
 render::PixelRect clip(const render::PixelRect& r, int width, int height) {
   const int x0 = std::max(r.x, 0), y0 = std::max(r.y, 0);
@@ -44,11 +28,6 @@ void fillRect(render::Image& image, const render::PixelRect& rect,
 }
 
 }  // namespace
-
-int textWidthUnits(const std::string& text) {
-  std::vector<char> s = printable(text);
-  return stb_easy_font_width(s.data());
-}
 
 void paintRect(render::Image& image, const render::PixelRect& rect,
                const Eigen::Matrix<std::uint8_t, 3, 1>& color, float alpha) {
@@ -67,21 +46,11 @@ void paintRect(render::Image& image, const render::PixelRect& rect,
 
 void paintText(render::Image& image, const std::string& text, int x, int y, int scale,
                const Eigen::Matrix<std::uint8_t, 3, 1>& color) {
-  std::vector<char> s = printable(text);
-  // 4 vertices of 16 bytes per quad; about 270 bytes per character (stb_easy_font's advice)
-  std::vector<char> buffer(s.size() * 300 + 64);
-  const int quads =
-      stb_easy_font_print(0, 0, s.data(), nullptr, buffer.data(), static_cast<int>(buffer.size()));
-  for (int q = 0; q < quads; ++q) {
-    float v[4][4];  // x, y, z, colour bits of the quad's four corners
-    std::memcpy(v, buffer.data() + q * sizeof(v), sizeof(v));
-    const float x0 = std::min({v[0][0], v[1][0], v[2][0], v[3][0]});
-    const float x1 = std::max({v[0][0], v[1][0], v[2][0], v[3][0]});
-    const float y0 = std::min({v[0][1], v[1][1], v[2][1], v[3][1]});
-    const float y1 = std::max({v[0][1], v[1][1], v[2][1], v[3][1]});
+  for (const render::FontQuad& q : render::fontQuads(text)) {
     // glyph quads lie on integer font units, so at an integer scale they fill whole pixels
-    const render::PixelRect r{x + static_cast<int>(x0) * scale, y + static_cast<int>(y0) * scale,
-                              static_cast<int>(x1 - x0) * scale, static_cast<int>(y1 - y0) * scale};
+    const render::PixelRect r{
+        x + static_cast<int>(q.x0) * scale, y + static_cast<int>(q.y0) * scale,
+        static_cast<int>(q.x1 - q.x0) * scale, static_cast<int>(q.y1 - q.y0) * scale};
     fillRect(image, r, color);
   }
 }
@@ -120,8 +89,9 @@ SplitScreenLayout splitScreenLayout(const std::vector<std::string>& labels, int 
   for (int i = 0; i < n; ++i) {
     const render::PixelRect& t = l.tiles[std::size_t(i)];
     render::PixelRect box;
-    box.width = std::min(t.width, (textWidthUnits(labels[std::size_t(i)]) + 2 * kPadUnits) * s);
-    box.height = (kInkUnits + 2 * kPadUnits) * s;
+    box.width =
+        std::min(t.width, (render::fontTextWidth(labels[std::size_t(i)]) + 2 * kPadUnits) * s);
+    box.height = (render::kFontInkUnits + 2 * kPadUnits) * s;
     const int gap = 3 * s;
     if (n == 2 && t.y >= box.height + gap) {  // centred in the band above the tile
       box.x = t.x + (t.width - box.width) / 2;
@@ -188,7 +158,7 @@ void SplitScreen::setCaption(const std::vector<std::string>& lines) {
   if (area.empty()) return;
   fillRect(image_, area, Eigen::Matrix<std::uint8_t, 3, 1>(0, 0, 0));
   const int s = std::max(1, layout_.labelScale / 2);
-  const int lineHeight = 12 * s;  // stb_easy_font's line advance
+  const int lineHeight = render::kFontLineUnits * s;
   int y = area.y + 3 * s;
   for (const std::string& line : lines) {
     if (y + lineHeight > area.y + area.height) break;

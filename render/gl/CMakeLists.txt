@@ -40,6 +40,7 @@ add_library(gamecam_render STATIC
   egl_backend.cpp
   gl_loader.cpp
   gpu_scene.cpp
+  hud_font.cpp
   hud_text.cpp
   llvmpipe_tuning.cpp
   renderer.cpp

@@ -6,26 +6,9 @@
 #include <cmath>
 #include <vector>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <stb/stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include <gamecam/render/hud_font.h>
 
 namespace gamecam::render {
-namespace {
-
-/// stb_easy_font draws byte values 32..126; anything else becomes '?'.
-std::vector<char> printable(const std::string& text) {
-  std::vector<char> s(text.begin(), text.end());
-  for (char& c : s) {
-    if (c < 32 || c > 126) c = '?';
-  }
-  s.push_back('\0');
-  return s;
-}
-
-}  // namespace
 
 namespace detail {
 
@@ -49,32 +32,20 @@ void appendRect(const PixelRect& r, const Eigen::Vector4f& linear, std::vector<S
   for (const auto& p : xy) out.push_back({{p[0], p[1]}, {c[0], c[1], c[2], c[3]}});
 }
 
-int textWidthUnits(const std::string& text) {
-  std::vector<char> s = printable(text);
-  return stb_easy_font_width(s.data());
-}
-
 std::size_t appendText(const std::string& text, int x, int y, int scale,
                        const Eigen::Vector4f& linear, std::vector<ScreenVertex>& out) {
   const Eigen::Vector4f color = displayColor(linear);
-  std::vector<char> s = printable(text);
-  // ~270 bytes per character according to stb_easy_font.h; 16 bytes per vertex.
-  std::vector<float> buffer((s.size() + 1) * 300 / sizeof(float));
-  const int quads = stb_easy_font_print(0.0f, 0.0f, s.data(), nullptr, buffer.data(),
-                                        static_cast<int>(buffer.size() * sizeof(float)));
+  const std::vector<FontQuad> quads = fontQuads(text);
   const float fs = static_cast<float>(scale);
-  for (int q = 0; q < quads; ++q) {
-    const float* v = buffer.data() + 16 * q;  // 4 vertices x (x, y, z, rgba8)
-    float px[4][2];
-    for (int k = 0; k < 4; ++k) {
-      px[k][0] = static_cast<float>(x) + fs * v[4 * k];
-      px[k][1] = static_cast<float>(y) + fs * v[4 * k + 1];
-    }
+  for (const FontQuad& q : quads) {
+    // stb_easy_font's corner order: top-left, top-right, bottom-right, bottom-left.
+    const float px[4][2] = {{q.x0, q.y0}, {q.x1, q.y0}, {q.x1, q.y1}, {q.x0, q.y1}};
     for (int k : {0, 1, 2, 0, 2, 3}) {
-      out.push_back({{px[k][0], px[k][1]}, {color[0], color[1], color[2], color[3]}});
+      out.push_back({{static_cast<float>(x) + fs * px[k][0], static_cast<float>(y) + fs * px[k][1]},
+                     {color[0], color[1], color[2], color[3]}});
     }
   }
-  return static_cast<std::size_t>(quads);
+  return quads.size();
 }
 
 std::size_t appendHud(const Hud& hud, int width, int height, std::vector<ScreenVertex>& out) {
@@ -101,20 +72,20 @@ HudLayout layoutHud(const Hud& hud, int width, int height) {
   int textWidth = 0;
   std::vector<int> widths;
   for (const HudLine& line : hud.lines) {
-    widths.push_back(detail::textWidthUnits(line.text) * s);
+    widths.push_back(fontTextWidth(line.text) * s);
     textWidth = std::max(textWidth, widths.back());
   }
   const int n = static_cast<int>(hud.lines.size());
   PixelRect& b = layout.backdrop;
   b.width = textWidth + 2 * padding;
-  b.height = ((n - 1) * detail::kFontLineUnits + detail::kFontInkUnits) * s + 2 * padding;
+  b.height = ((n - 1) * kFontLineUnits + kFontInkUnits) * s + 2 * padding;
   const bool right = hud.corner == Corner::TopRight || hud.corner == Corner::BottomRight;
   const bool bottom = hud.corner == Corner::BottomLeft || hud.corner == Corner::BottomRight;
   b.x = right ? width - margin - b.width : margin;
   b.y = bottom ? height - margin - b.height : margin;
   for (int i = 0; i < n; ++i) {
-    layout.lines.push_back({b.x + padding, b.y + padding + i * detail::kFontLineUnits * s,
-                            widths[static_cast<std::size_t>(i)], detail::kFontInkUnits * s});
+    layout.lines.push_back({b.x + padding, b.y + padding + i * kFontLineUnits * s,
+                            widths[static_cast<std::size_t>(i)], kFontInkUnits * s});
   }
   return layout;
 }

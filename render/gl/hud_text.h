@@ -5,16 +5,12 @@
 #include <string>
 #include <vector>
 
+#include <gamecam/render/hud_font.h>
 #include <gamecam/render/overlay.h>
 
 #include "vertex_formats.h"
 
 namespace gamecam::render::detail {
-
-/// Font units from the top of a line to the top of the next (stb_easy_font).
-constexpr int kFontLineUnits = 12;
-/// Font units from a line's top to the bottom of its descenders.
-constexpr int kFontInkUnits = 9;
 
 /// Screen-space geometry is blended in display (sRGB) space, so a 60 % black
 /// backdrop darkens the way it looks: colours are encoded on the CPU here and the
@@ -29,9 +25,6 @@ void appendRect(const PixelRect& rect, const Eigen::Vector4f& color,
 /// font unit. Returns the number of glyph quads.
 std::size_t appendText(const std::string& text, int x, int y, int scale,
                        const Eigen::Vector4f& color, std::vector<ScreenVertex>& out);
-
-/// The width of `text` in font units (stb_easy_font_width, printable ASCII).
-int textWidthUnits(const std::string& text);
 
 /// Appends the backdrop and lines of `hud` laid out by layoutHud(). Returns quads.
 std::size_t appendHud(const Hud& hud, int width, int height, std::vector<ScreenVertex>& out);

@@ -576,8 +576,8 @@ struct Renderer::Impl {
       if (!director.title.empty()) {
         screenScratch.clear();
         const int s = std::max(1, (layoutHud(frame.hud, width, height).scale + 1) / 2);
-        const PixelRect box{rect.x, rect.y, detail::textWidthUnits(director.title) * s + 3 * s,
-                            (detail::kFontInkUnits + 3) * s};
+        const PixelRect box{rect.x, rect.y, fontTextWidth(director.title) * s + 3 * s,
+                            (kFontInkUnits + 3) * s};
         detail::appendRect(box, Eigen::Vector4f(0.0f, 0.0f, 0.0f, 0.55f), screenScratch);
         stats.hudQuads += detail::appendText(director.title, rect.x + 2 * s, rect.y + 2 * s, s, bc,
                                              screenScratch);
