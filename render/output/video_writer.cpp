@@ -146,8 +146,9 @@ std::string tailOf(std::string text, std::size_t maxChars) {
 
 /// Three frame buffers passed between the caller (fills a spare one) and the writer thread
 /// (sends pending ones to the pipe, in order). A buffer sent by vmsplice() stays in use until
-/// ffmpeg has read it: certainly once a whole pipe's capacity has been sent after it (the
-/// pipe holds no more), which the next frame does as the pipe is made no larger than a frame.
+/// ffmpeg has read it (with read(), which copies): certainly once a whole pipe's capacity has
+/// been sent after it (the pipe holds no more, in order), which the next frame does as the
+/// pipe is made no larger than a frame.
 /// So at most one buffer waits for that, and the caller can fill one while another is sent.
 /// After a failed write the thread drops what is left, and the caller's next push() reports
 /// the error.
@@ -176,7 +177,8 @@ struct VideoWriter::Queue {
     const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
     std::size_t size = std::size_t(1) << 20;
     while (size > frameBytes && size > page) size /= 2;
-    const int got = ::fcntl(fd, F_SETPIPE_SZ, static_cast<int>(size));
+    int got = ::fcntl(fd, F_SETPIPE_SZ, static_cast<int>(size));
+    if (got < 0) got = ::fcntl(fd, F_GETPIPE_SZ);  // e.g. over the user's pipe quota
     if (got > 0 && static_cast<std::size_t>(got) <= frameBytes) {
       pipeCapacity = static_cast<std::size_t>(got);
       splice = true;
