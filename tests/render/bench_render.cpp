@@ -5,8 +5,8 @@
 // clear colour stands in for the sky) and the clear + read-back floor, at 640x360,
 // 1280x720 and 1920x1080, all in one process and run, each including glReadPixels
 // of the whole frame. With the video rows the same frames are also piped to ffmpeg
-// (H.264, as `gamecam play --video` does): throughput against render-only, and
-// against real time at the script's frame rate.
+// (H.264, as `gamecam play --video` does), ffmpeg started before the clock:
+// throughput against render-only, and against real time at the script's frame rate.
 //
 //   bench_render [--backend=auto|egl|osmesa] [--no-malloc-tuning] [--prepass]
 //                [--no-culling] [--back-to-front]
@@ -32,6 +32,7 @@
 #include <memory>
 #include <string>
 #include <sys/resource.h>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -389,6 +390,11 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
     vs.height = h;
     vs.framesPerSecond = g_work.frameRate;
     writer = std::make_unique<VideoWriter>(path, vs);
+    // ffmpeg takes ~0.2 s of CPU to start (loading ~215 libraries), 1.3 ms a frame over
+    // the 144 measured frames but 0.04 ms over the tour's 4321: let it start before the
+    // clock does, so the rows measure the steady state a playthrough runs in.
+    writer->addFrame(r.image);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
   }
   const auto start = std::chrono::steady_clock::now();
   const double cpuStart = cpuSeconds(RUSAGE_SELF), childStart = cpuSeconds(RUSAGE_CHILDREN);
