@@ -142,4 +142,23 @@ TriangleMesh groundDiscMesh(int segments) {
   return m;
 }
 
+Eigen::Matrix4f playerGlyphModel(const Eigen::Vector3f& feet, float yawDeg) {
+  const float yaw = yawDeg * kPi / 180.0f;
+  const float c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  model(0, 0) = c;
+  model(0, 2) = -s;
+  model(2, 0) = s;
+  model(2, 2) = c;
+  model.topRightCorner<3, 1>() = feet;
+  return model;
+}
+
+Eigen::Matrix4f groundDiscModel(const Eigen::Vector3f& eye, float height, float radius) {
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  model.topLeftCorner<3, 3>() *= radius;
+  model.topRightCorner<3, 1>() = Eigen::Vector3f(eye.x(), height, eye.z());
+  return model;
+}
+
 }  // namespace gamecam::render::detail

@@ -2,6 +2,8 @@
 // and the ground (private).
 #pragma once
 
+#include <Eigen/Core>
+
 #include "vertex_formats.h"
 
 namespace gamecam::render::detail {
@@ -24,5 +26,12 @@ TriangleMesh skyDomeMesh(float fromElevationDeg, int segments = 32);
 /// the centre (per-vertex fog and lighting stay right across it when scaled to
 /// hundreds of metres around the eye). Normal +Y.
 TriangleMesh groundDiscMesh(int segments = 32);
+
+/// Places the capsule and its marker: feet at `feet` (metres), local +X (forward) turned
+/// to (cos yaw, 0, sin yaw).
+Eigen::Matrix4f playerGlyphModel(const Eigen::Vector3f& feet, float yawDeg);
+
+/// Places the ground disc: `radius` metres, centred below `eye` at world height `height`.
+Eigen::Matrix4f groundDiscModel(const Eigen::Vector3f& eye, float height, float radius);
 
 }  // namespace gamecam::render::detail

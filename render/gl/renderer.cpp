@@ -293,17 +293,8 @@ struct Renderer::Impl {
       capsuleRadius = radius;
       capsuleHeight = height;
     }
-    const float yaw = p.yawDeg * 3.14159265358979323846f / 180.0f;
-    const float c = std::cos(yaw), s = std::sin(yaw);
-    // Local +X (forward) -> (cos yaw, 0, sin yaw).
-    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
-    model(0, 0) = c;
-    model(0, 2) = -s;
-    model(2, 0) = s;
-    model(2, 2) = c;
-    model.topRightCorner<3, 1>() = p.feetPosition;
     useSurface(kModel);
-    setModel(model);
+    setModel(detail::playerGlyphModel(p.feetPosition, p.yawDeg));
     setColor(p.bodyColor);
     // The capsule is closed and wound counter-clockwise outwards: seen from outside,
     // further than the near plane, its back half is always hidden behind its front,
@@ -408,8 +399,8 @@ struct Renderer::Impl {
     // skips the shading of the level behind it.
     if (showPlayer) drawPlayer(frame.player);
     if (prepass && !scene.batches().empty()) {
-      // Level depth first, so each level pixel is shaded once, and the ground,
-      // the player and the sky are rejected early where the level covers them.
+      // Level depth first, so each level pixel is shaded once, and the ground and
+      // the sky are rejected early where the level covers them.
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       useSurface(kDepthOnly);
       for (std::size_t b = 0; b < scene.batches().size(); ++b) drawLevelBatch(b);
@@ -433,11 +424,8 @@ struct Renderer::Impl {
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     if (env.ground.enabled && env.ground.radius > 0.0f) {
-      Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
-      model.topLeftCorner<3, 3>() *= env.ground.radius;
-      model.topRightCorner<3, 1>() = Eigen::Vector3f(eye.x(), env.ground.height, eye.z());
       useSurface(kModel, &env.grid);
-      setModel(model);
+      setModel(detail::groundDiscModel(eye, env.ground.height, env.ground.radius));
       setColor(env.ground.color);
       // Coplanar level floors win over the ground.
       glEnable(GL_POLYGON_OFFSET_FILL);

@@ -12,8 +12,8 @@ namespace gamecam::render::detail::shaders {
 //
 // Lighting (Lambert + ambient, two-sided) and fog are computed and folded into the
 // colour per vertex, so the fragment shader, which llvmpipe runs for every covered
-// pixel, is cheaper than a bare lit shader (only the grid costs more): level triangles are small, the ground is a
-// ring mesh dense near the eye, and a directional light has no highlight that
+// pixel, is cheaper than a bare lit shader (only the grid costs more): level triangles are small,
+// the ground is a ring mesh dense near the eye, and a directional light has no highlight that
 // per-pixel lighting would place better.
 const char* const kSurfaceVertex = R"(
 invariant gl_Position;  // the depth pre-pass and the shading pass must agree exactly

@@ -146,15 +146,14 @@ struct Rig {
   std::unique_ptr<Renderer> renderer;
   detail::ShaderProgram bare;
   GLuint vao = 0, vbo = 0, ibo = 0;
-  GLsizei indexCount = 0;  // the level's, then the ground's and the player's
-  GLsizei levelIndices = 0, groundIndices = 0;
+  // Index ranges [first, count) of the level, the ground disc and the player glyph.
+  std::pair<GLsizei, GLsizei> levelRange, groundRange, playerRange;
   GLint viewProj = -1;
   // The tail of the VBO the ground disc and the player glyph are written to each
   // frame, placed as the renderer places them (world space: one VBO, one draw).
   detail::TriangleMesh groundMesh, playerMesh;
   std::size_t dynamicFirstVertex = 0;
   std::vector<float> dynamicScratch;
-  float playerRadius = 0.0f, playerHeight = 0.0f;
   std::vector<Frame> frames;         // scene only
   std::vector<Frame> overlayFrames;  // plus HUD, director's view and debug primitives
   std::size_t next = 0;              // the frame to draw next
@@ -195,27 +194,29 @@ struct Rig {
       }
       for (std::uint32_t k : m.indices) indices.push_back(base + k);
     }
-    levelIndices = static_cast<GLsizei>(indices.size());
     // The ground disc and the player glyph (capsule + facing marker) of the frames.
     const PlayerGlyph& glyph = frames.front().player;
-    playerRadius = glyph.radius;
-    playerHeight = std::max(glyph.height, 2.0f * glyph.radius);
+    const float playerHeight = std::max(glyph.height, 2.0f * glyph.radius);
     groundMesh = detail::groundDiscMesh();
-    playerMesh = detail::capsuleMesh(playerRadius, playerHeight);
-    const detail::TriangleMesh marker = detail::facingMarkerMesh(playerRadius, playerHeight);
+    playerMesh = detail::capsuleMesh(glyph.radius, playerHeight);
+    const detail::TriangleMesh marker = detail::facingMarkerMesh(glyph.radius, playerHeight);
     const auto capsuleVertices = static_cast<std::uint32_t>(playerMesh.vertices.size());
     playerMesh.vertices.insert(playerMesh.vertices.end(), marker.vertices.begin(),
                                marker.vertices.end());
     for (std::uint32_t k : marker.indices) playerMesh.indices.push_back(capsuleVertices + k);
     dynamicFirstVertex = vertices.size() / 6;
-    auto base = static_cast<std::uint32_t>(dynamicFirstVertex);
-    for (std::uint32_t k : groundMesh.indices) indices.push_back(base + k);
-    groundIndices = static_cast<GLsizei>(groundMesh.indices.size());
-    base += static_cast<std::uint32_t>(groundMesh.vertices.size());
-    for (std::uint32_t k : playerMesh.indices) indices.push_back(base + k);
+    auto range = [&](const std::vector<std::uint32_t>& from, std::uint32_t base) {
+      const auto first = static_cast<GLsizei>(indices.size());
+      for (std::uint32_t k : from) indices.push_back(base + k);
+      return std::make_pair(first, static_cast<GLsizei>(from.size()));
+    };
+    levelRange = {0, static_cast<GLsizei>(indices.size())};
+    const auto base = static_cast<std::uint32_t>(dynamicFirstVertex);
+    groundRange = range(groundMesh.indices, base);
+    playerRange =
+        range(playerMesh.indices, base + static_cast<std::uint32_t>(groundMesh.vertices.size()));
     vertices.resize(vertices.size() +
                     6 * (groundMesh.vertices.size() + playerMesh.vertices.size()));
-    indexCount = static_cast<GLsizei>(indices.size());
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
     glGenBuffers(1, &ibo);
@@ -260,12 +261,13 @@ struct Rig {
     backend->readPixels(image);
   }
 
-  /// Writes the ground disc and the player glyph of `frame`, in world space, into
-  /// the VBO's tail; returns the indices to draw (what the frame shows of them).
-  GLsizei placeDynamicParts(const Frame& frame) {
+  /// Writes the ground disc and the player glyph of `frame`, placed as the renderer
+  /// places them, in world space into the VBO's tail.
+  void placeDynamicParts(const Frame& frame) {
     dynamicScratch.clear();
-    auto put = [&](const detail::TriangleMesh& m, const Eigen::Matrix3f& rs,
-                   const Eigen::Vector3f& t) {
+    auto put = [&](const detail::TriangleMesh& m, const Eigen::Matrix4f& model) {
+      const Eigen::Matrix3f rs = model.topLeftCorner<3, 3>();
+      const Eigen::Vector3f t = model.topRightCorner<3, 1>();
       for (const detail::SurfaceVertex& v : m.vertices) {
         const Eigen::Vector3f p =
             rs * Eigen::Vector3f(v.position[0], v.position[1], v.position[2]) + t;
@@ -277,29 +279,13 @@ struct Rig {
     const Environment& env = frame.environment;
     const Eigen::Matrix4f toWorld = frame.main.view.inverse();
     const Eigen::Vector3f eye = toWorld.topRightCorner<3, 1>() / toWorld(3, 3);
-    put(groundMesh, Eigen::Matrix3f::Identity() * env.ground.radius,
-        Eigen::Vector3f(eye.x(), env.ground.height, eye.z()));
-    const PlayerGlyph& p = frame.player;
-    const float yaw = p.yawDeg * 3.14159265358979323846f / 180.0f;
-    Eigen::Matrix3f r = Eigen::Matrix3f::Identity();
-    r(0, 0) = std::cos(yaw);
-    r(0, 2) = -std::sin(yaw);
-    r(2, 0) = std::sin(yaw);
-    r(2, 2) = std::cos(yaw);
-    put(playerMesh, r, p.feetPosition);
+    put(groundMesh, detail::groundDiscModel(eye, env.ground.height, env.ground.radius));
+    put(playerMesh, detail::playerGlyphModel(frame.player.feetPosition, frame.player.yawDeg));
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(dynamicFirstVertex * 6 * sizeof(float)),
                     static_cast<GLsizeiptr>(dynamicScratch.size() * sizeof(float)),
                     dynamicScratch.data());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    const bool ground = env.ground.enabled && env.ground.radius > 0.0f;
-    const bool player = p.visible && p.inMainView;
-    if (!player) return levelIndices + (ground ? groundIndices : 0);
-    if (!ground) {
-      // Ground left out: draw the level, then the player from its own offset.
-      return -1;
-    }
-    return indexCount;
   }
 
   /// The same triangles the tour frame draws (the level, the ground disc, the
@@ -320,18 +306,23 @@ struct Rig {
     bare.use();
     const Eigen::Matrix4f vp = frame.main.projection * frame.main.view;
     glUniformMatrix4fv(viewProj, 1, GL_FALSE, vp.data());
-    const GLsizei count = placeDynamicParts(frame);
-    glBindVertexArray(vao);
-    if (count >= 0) {
-      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
-    } else {  // --without=ground with the player shown: level and player, still one draw
-      const GLsizei counts[2] = {levelIndices, indexCount - levelIndices - groundIndices};
-      const void* offsets[2] = {
-          nullptr,
-          reinterpret_cast<const void*>(static_cast<std::size_t>(levelIndices + groundIndices) *
-                                        sizeof(std::uint32_t))};
-      glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets, 2);
+    placeDynamicParts(frame);
+    // What the frame shows of the three ranges, in one draw call.
+    GLsizei counts[3];
+    const void* offsets[3];
+    GLsizei ranges = 0;
+    const bool ground = frame.environment.ground.enabled && frame.environment.ground.radius > 0.0f;
+    const bool player = frame.player.visible && frame.player.inMainView;
+    for (const auto& [r, shown] : {std::pair(levelRange, true), std::pair(groundRange, ground),
+                                   std::pair(playerRange, player)}) {
+      if (!shown) continue;
+      counts[ranges] = r.second;
+      offsets[ranges] =
+          reinterpret_cast<const void*>(static_cast<std::size_t>(r.first) * sizeof(std::uint32_t));
+      ++ranges;
     }
+    glBindVertexArray(vao);
+    glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets, ranges);
     glBindVertexArray(0);
     backend->readPixels(image);
   }
