@@ -29,6 +29,9 @@ const char* env(const char* name) {
 
 const char* kLibDir = GAMECAM_RENDER_LIBDIR;
 
+/// GL_PACK_INVERT_MESA (GL_MESA_pack_invert); the glad loader is generated without extensions.
+constexpr GLenum kPackInvertMesa = 0x8758;
+
 }  // namespace
 
 Backend::Backend(int width, int height) : width_(width), height_(height) {
@@ -58,6 +61,16 @@ void Backend::initGl(GlProcLoader loader) {
     throw BackendError("framebuffer " + std::to_string(width_) + "x" + std::to_string(height_) +
                        " exceeds GL_MAX_RENDERBUFFER_SIZE " + std::to_string(maxSize));
   }
+  // Mesa's GL_MESA_pack_invert lets glReadPixels write the rows top to bottom itself, which
+  // saves a copy of the whole frame per read-back (see readsTopDown()).
+  GLint extensions = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+  packInvertAvailable_ = false;
+  for (GLint i = 0; i < extensions; ++i) {
+    const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+    if (name && std::strcmp(name, "GL_MESA_pack_invert") == 0) packInvertAvailable_ = true;
+  }
+  packInvert_ = packInvertAvailable_;
   glGenRenderbuffers(1, &colorBuffer_);
   glBindRenderbuffer(GL_RENDERBUFFER, colorBuffer_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, width_, height_);
@@ -109,8 +122,16 @@ void Backend::readPixels(Image& out) {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  // GL's first row is the bottom one; Image rows run top to bottom: read into a
-  // scratch buffer and copy each row once to its place (cheaper than swapping rows).
+  // GL's first row is the bottom one; Image rows run top to bottom.
+  if (packInvert_) {
+    // GL_MESA_pack_invert: Mesa writes the rows in that order itself.
+    glPixelStorei(kPackInvertMesa, GL_TRUE);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+    glPixelStorei(kPackInvertMesa, GL_FALSE);
+    return;
+  }
+  // Without it: read into a scratch buffer and copy each row once to its place (cheaper
+  // than swapping rows).
   rowScratch_.resize(bytes);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rowScratch_.data());
   for (int y = 0; y < height_; ++y) {

@@ -78,6 +78,26 @@ TEST_P(EachBackend, ReadsBackTheTopRowFirst) {
   EXPECT_TRUE(pixelIs(image, w / 2, 3 * h / 4, {0.0f, 1.0f, 0.0f})) << "clear colour below";
 }
 
+TEST_P(EachBackend, ReadsTheSamePixelsTopDownAsByCopyingRows) {
+  const int w = 96, h = 54;
+  auto backend = startOrSkip(GetParam(), w, h);
+  if (!backend) GTEST_SKIP() << "built without OSMesa";
+  EXPECT_TRUE(backend->readsTopDown()) << "Mesa offers GL_MESA_pack_invert";
+  Renderer renderer(*backend);
+  renderer.upload(boxScene());
+  Image topDown, copied;
+  renderer.render(boxSceneFrame(w, h), topDown);
+  backend->setReadsTopDown(false);
+  EXPECT_FALSE(backend->readsTopDown());
+  backend->readPixels(copied);
+  backend->setReadsTopDown(true);
+  EXPECT_TRUE(backend->readsTopDown());
+  ASSERT_EQ(copied.rgba.size(), topDown.rgba.size());
+  EXPECT_TRUE(copied.rgba == topDown.rgba);
+  EXPECT_TRUE(pixelIs(copied, w / 2, 3, kSkyColor)) << "top";
+  EXPECT_TRUE(pixelIs(copied, w / 2, h - 3, kGroundColor)) << "bottom";
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, EachBackend,
                          ::testing::Values("egl-surfaceless", "egl-device", "osmesa"),
                          [](const auto& info) {

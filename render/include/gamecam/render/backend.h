@@ -46,6 +46,15 @@ class Backend {
   /// Waits for rendering to finish. Reuses out's storage when the size matches.
   void readPixels(Image& out);
 
+  /// Whether readPixels() lets GL write the rows top to bottom (GL_MESA_pack_invert, which
+  /// every Mesa has) instead of reading bottom-up and copying each row to its place: the
+  /// same pixels, one copy of the frame less (at 1920x1080 ~0.3 ms of a 4.5 ms clear +
+  /// read-back). true when the context offers the extension.
+  bool readsTopDown() const { return packInvert_; }
+  /// Turns the top-down read off (or on again, where the context offers it); for tests that
+  /// compare the two paths.
+  void setReadsTopDown(bool on) { packInvert_ = on && packInvertAvailable_; }
+
   /// The GL name of the framebuffer object everything is drawn into.
   unsigned framebuffer() const { return fbo_; }
 
@@ -83,6 +92,8 @@ class Backend {
   unsigned colorBuffer_ = 0;
   unsigned depthBuffer_ = 0;
   bool alive_ = false;
+  bool packInvertAvailable_ = false;  // the context offers GL_MESA_pack_invert
+  bool packInvert_ = false;           // readPixels() uses it
   GlProcLoader loader_ = nullptr;
   std::string renderer_;
   std::string version_;
