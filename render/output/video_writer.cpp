@@ -1,16 +1,23 @@
 // VideoWriter: spawns ffmpeg with posix_spawnp (no shell) and pipes raw frames (I420 converted
 // here, or RGBA) to it from a writer thread.
 #include <cerrno>
+#include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <dirent.h>
 #include <fcntl.h>
+#include <fstream>
+#include <functional>
 #include <mutex>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <stdexcept>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <sys/uio.h>
 #include <sys/wait.h>
 #include <thread>
@@ -142,6 +149,29 @@ std::string tailOf(std::string text, std::size_t maxChars) {
   return text;
 }
 
+/// Whether this process may move a SCHED_IDLE child back to SCHED_OTHER (at nice 0), which
+/// the kernel allows with CAP_SYS_NICE or an RLIMIT_NICE of at least 20 (see sched(7)).
+bool mayLeaveIdlePolicy() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NICE, &limit) == 0 &&
+      (limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur >= 20)) {
+    return true;
+  }
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("CapEff:", 0) == 0) {
+      const unsigned long long caps = std::strtoull(line.c_str() + 7, nullptr, 16);
+      return ((caps >> 23) & 1u) != 0;  // CAP_SYS_NICE
+    }
+  }
+  return false;
+}
+
+/// How long addFrame() waits for a background ffmpeg before it makes it Normal: far longer
+/// than any frame takes to encode (~10 ms at 1920x1080) or ffmpeg takes to start (~0.15 s).
+constexpr std::chrono::milliseconds kStarvedEncoder{500};
+
 }  // namespace
 
 /// Three frame buffers passed between the caller (fills a spare one) and the writer thread
@@ -169,6 +199,9 @@ struct VideoWriter::Queue {
   int failedFrame = -1;  // the frame it happened on
   int sent = 0;          // frames written completely
   std::thread thread;
+  /// Called (once, on the caller's thread, unlocked) when push() has waited kStarvedEncoder
+  /// for a spare buffer.
+  std::function<void()> onStall;
 
   /// Sizes the pipe for frames of `frameBytes`: the largest power of two up to 1 MiB (Linux's
   /// limit without privileges) that is no larger than a frame, so that vmsplice() can be used;
@@ -225,7 +258,15 @@ struct VideoWriter::Queue {
   /// its RGBA bytes; and queues it. The errno of a failed earlier write instead.
   int push(const Image& frame, VideoPipeFormat format) {
     std::unique_lock<std::mutex> lock(mutex);
-    changed.wait(lock, [&] { return !spare.empty() || error != 0; });
+    const auto ready = [&] { return !spare.empty() || error != 0; };
+    if (onStall && !changed.wait_for(lock, kStarvedEncoder, ready)) {
+      const std::function<void()> stalled = std::move(onStall);
+      onStall = nullptr;
+      lock.unlock();
+      stalled();
+      lock.lock();
+    }
+    changed.wait(lock, ready);
     if (error != 0) return error;
     const int b = spare.back();
     spare.pop_back();
@@ -397,9 +438,41 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
                              settings.ffmpeg + "' (" + std::strerror(rc) + ")");
   }
   pipeFd_ = pipeFds[1];
+  // In the background ffmpeg runs under SCHED_IDLE, only where that can be undone (see
+  // EncoderPriority). posix_spawn() takes no SCHED_IDLE, so it is set here: posix_spawnp()
+  // returns once the child has exec'd, before ffmpeg has made any thread (threads inherit it).
+  background_ = false;
+  if (settings.priority == EncoderPriority::Background && mayLeaveIdlePolicy()) {
+    sched_param idle{};
+    idle.sched_priority = 0;
+    background_ = ::sched_setscheduler(pid_, SCHED_IDLE, &idle) == 0;
+  }
   queue_ = std::make_unique<Queue>(
       pipeFd_,
       yuv ? layout.totalBytes() : std::size_t(settings.width) * std::size_t(settings.height) * 4);
+  if (background_) queue_->onStall = [this] { raiseEncoderPriority(); };
+}
+
+void VideoWriter::raiseEncoderPriority() {
+  if (!background_ || pid_ <= 0) return;
+  background_ = false;
+  // Each thread has its own policy: move every one, and look again for threads made
+  // meanwhile (they inherit from their creator), until a pass finds none left.
+  const std::string tasks = "/proc/" + std::to_string(pid_) + "/task";
+  for (int pass = 0; pass < 4; ++pass) {
+    DIR* dir = ::opendir(tasks.c_str());
+    if (!dir) return;
+    bool moved = false;
+    while (const dirent* entry = ::readdir(dir)) {
+      const pid_t tid = static_cast<pid_t>(std::atoi(entry->d_name));
+      if (tid <= 0 || ::sched_getscheduler(tid) != SCHED_IDLE) continue;
+      sched_param normal{};
+      normal.sched_priority = 0;
+      if (::sched_setscheduler(tid, SCHED_OTHER, &normal) == 0) moved = true;
+    }
+    ::closedir(dir);
+    if (!moved) return;
+  }
 }
 
 VideoWriter::~VideoWriter() {

@@ -1,8 +1,12 @@
 // Tests of VideoWriter against the real ffmpeg (and a fake one that dies mid-stream).
+#include <atomic>
 #include <cstdlib>
+#include <dirent.h>
 #include <fstream>
+#include <sched.h>
 #include <stdexcept>
 #include <sys/stat.h>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -346,6 +350,90 @@ TEST(VideoWriter, SendsEveryFrameIntactToASlowReader) {
   }
   EXPECT_EQ(firstDifference, got.size())
       << "first difference in frame " << firstDifference / (got.size() / 24);
+}
+
+// The number of frames ffprobe counts in a video, -1 when it cannot read it.
+int framesIn(const std::string& video) {
+  const auto probe = testing::runCommand(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+      "-of csv=p=0 " +
+      video);
+  return probe.exitCode == 0 ? std::atoi(probe.output.c_str()) : -1;
+}
+
+// The scheduling policy of every thread of process `pid`, e.g. {SCHED_IDLE, SCHED_IDLE}.
+std::vector<int> policiesOfThreads(pid_t pid) {
+  std::vector<int> policies;
+  DIR* dir = ::opendir(("/proc/" + std::to_string(pid) + "/task").c_str());
+  if (!dir) return policies;
+  while (const dirent* entry = ::readdir(dir)) {
+    const int tid = std::atoi(entry->d_name);
+    if (tid > 0) policies.push_back(::sched_getscheduler(tid));
+  }
+  ::closedir(dir);
+  return policies;
+}
+
+TEST(VideoWriter, RunsFfmpegInTheBackgroundByDefault) {
+  ScratchFolder folder;
+  VideoWriter video(folder / "v.mp4", smallVideo());
+  video.addFrame(makeSyntheticFrame(320, 180));  // the first frame never waits
+  if (!video.encoderInBackground()) {
+    GTEST_SKIP() << "this process may not undo SCHED_IDLE, so ffmpeg starts Normal";
+  }
+  const std::vector<int> policies = policiesOfThreads(video.encoderPid());
+  ASSERT_FALSE(policies.empty());
+  for (int policy : policies) EXPECT_EQ(policy, SCHED_IDLE);
+  for (int i = 0; i < 9; ++i) video.addFrame(makeSyntheticFrame(320, 180));
+  video.finish();
+  EXPECT_EQ(framesIn(folder / "v.mp4"), 10);
+}
+
+TEST(VideoWriter, RunsFfmpegAsAnOrdinaryProcessWhenToldTo) {
+  ScratchFolder folder;
+  VideoSettings settings = smallVideo();
+  settings.priority = EncoderPriority::Normal;
+  VideoWriter video(folder / "v.mp4", settings);
+  video.addFrame(makeSyntheticFrame(320, 180));
+  EXPECT_FALSE(video.encoderInBackground());
+  const std::vector<int> policies = policiesOfThreads(video.encoderPid());
+  ASSERT_FALSE(policies.empty());
+  for (int policy : policies) EXPECT_EQ(policy, SCHED_OTHER);
+  video.finish();
+}
+
+TEST(VideoWriter, MakesAStarvedBackgroundFfmpegAnOrdinaryProcess) {
+  // A busy thread on every CPU leaves a SCHED_IDLE ffmpeg no time even to start, so its
+  // buffers fill and a frame waits; after 0.5 s ffmpeg is made Normal, and the video completes.
+  ScratchFolder folder;
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> hogs;
+  const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
+  for (unsigned i = 0; i < cpus; ++i) {
+    hogs.emplace_back([&] {
+      while (!stop.load(std::memory_order_relaxed)) {
+      }
+    });
+  }
+  bool startedInBackground = false, stillInBackground = true;
+  {
+    VideoWriter video(folder / "v.mp4", smallVideo());
+    startedInBackground = video.encoderInBackground();
+    for (int i = 0; i < 30 && startedInBackground; ++i) {
+      video.addFrame(makeSyntheticFrame(320, 180, i / 10.0));
+    }
+    stillInBackground = video.encoderInBackground();
+    if (startedInBackground) {
+      const std::vector<int> policies = policiesOfThreads(video.encoderPid());
+      for (int policy : policies) EXPECT_EQ(policy, SCHED_OTHER);
+    }
+    stop = true;
+    for (auto& hog : hogs) hog.join();
+    if (startedInBackground) video.finish();
+  }
+  if (!startedInBackground) GTEST_SKIP() << "this process may not undo SCHED_IDLE";
+  EXPECT_FALSE(stillInBackground);
+  EXPECT_EQ(framesIn(folder / "v.mp4"), 30);
 }
 
 TEST(VideoWriter, LeavesNothingWhenAbandoned) {

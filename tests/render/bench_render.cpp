@@ -11,18 +11,20 @@
 //   bench_render [--backend=auto|egl|osmesa] [--no-malloc-tuning] [--prepass]
 //                [--no-culling] [--back-to-front]
 //                [--without=grid,levelgrid,ground,fog,player,texture]
-//                [--no-video] [--segments=N] [--segment-length=N] [--synthetic[=TRIANGLES]]
-//                [benchmark flags]
+//                [--no-video] [--normal-encoder] [--segments=N] [--segment-length=N]
+//                [--synthetic[=TRIANGLES]] [benchmark flags]
 // The switches show what each renderer feature costs (levelgrid: the grid on the
-// ground only). --synthetic measures a procedural level of about 100k triangles (one
-// view) instead of the tour. GAMECAM_BENCH_DUMP=DIR writes each row's first frame
-// as DIR/<row>-<height>.png, to look at what is measured.
+// ground only); --normal-encoder runs ffmpeg as an ordinary process instead of under
+// SCHED_IDLE (EncoderPriority). --synthetic measures a procedural level of about 100k triangles
+// (one view) instead of the tour. GAMECAM_BENCH_DUMP=DIR writes each row's first frame as
+// DIR/<row>-<height>.png, to look at what is measured.
 //
 // Under `valgrind --tool=callgrind` each row's timed frames are dumped as their own
 // profile (CALLGRIND_DUMP_STATS_AT the row's name): instructions per frame, a
 // figure the machine's load does not move, e.g.
 //   valgrind --tool=callgrind bench_render --no-video --segments=2 --segment-length=6
 //       --benchmark_filter='^(bare_draw|scene)/640x360' --benchmark_repetitions=1
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +71,7 @@ RendererSettings g_settings;
 /// Scene features switched off with --without=grid,ground,fog,player,texture.
 std::string g_without;
 bool g_video = true;
+EncoderPriority g_encoderPriority = EncoderPriority::Background;  // --normal-encoder: Normal
 std::size_t g_synthetic = 0;  // triangles of the procedural level; 0: the tour
 testing::TourSampling g_sampling;
 
@@ -341,13 +344,31 @@ Rig& rig(int w, int h) {
 }
 
 /// Wall-clock fps and CPU milliseconds per frame (all llvmpipe threads, plus
-/// ffmpeg's for the video rows) of the best run of each benchmark, for the summary
-/// table. On a shared machine the CPU cost is the steadier figure.
+/// ffmpeg's for the video rows) of one run of a benchmark.
 struct Figures {
   double fps = 0.0;
   double cpuMs = 0.0;
 };
-std::map<std::string, std::map<int, Figures>> g_fps;
+/// Every run of each kind and height, for the summary table.
+std::map<std::string, std::map<int, std::vector<Figures>>> g_runs;
+
+/// CPU seconds process `pid` has used so far (user + system, from /proc; 10 ms steps), 0
+/// when it cannot be read.
+double cpuSecondsOf(pid_t pid) {
+  std::FILE* f = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
+  if (!f) return 0.0;
+  char text[1024] = {};
+  const std::size_t n = std::fread(text, 1, sizeof text - 1, f);
+  std::fclose(f);
+  text[n] = 0;
+  const char* p = std::strrchr(text, ')');  // the command name may hold spaces
+  unsigned long utime = 0, stime = 0;
+  if (!p || std::sscanf(p + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %lu %lu", &utime,
+                        &stime) != 2) {
+    return 0.0;
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
 
 double cpuSeconds(int who) {
   rusage u{};
@@ -380,6 +401,7 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
     vs.width = w;
     vs.height = h;
     vs.framesPerSecond = g_work.frameRate;
+    vs.priority = g_encoderPriority;
     writer = std::make_unique<VideoWriter>(path, vs);
     // ffmpeg takes ~0.2 s of CPU to start (loading ~215 libraries), 1.3 ms a frame over
     // the 144 measured frames but 0.04 ms over the tour's 4321: let it start before the
@@ -388,7 +410,10 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
     std::this_thread::sleep_for(std::chrono::milliseconds(400));
   }
   const auto start = std::chrono::steady_clock::now();
-  const double cpuStart = cpuSeconds(RUSAGE_SELF), childStart = cpuSeconds(RUSAGE_CHILDREN);
+  // ffmpeg's CPU counts from here, as the clock does: its start-up is left out of both.
+  const double cpuStart = cpuSeconds(RUSAGE_SELF),
+               childStart = cpuSeconds(RUSAGE_CHILDREN) +
+                            (writer ? cpuSecondsOf(writer->encoderPid()) : 0.0);
   CALLGRIND_ZERO_STATS;
   for (auto _ : state) {
     frameFn(r);
@@ -403,17 +428,30 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double frames = static_cast<double>(state.iterations());
-  const double cpuMs =
-      1000.0 * (cpuSeconds(RUSAGE_SELF) - cpuStart + cpuSeconds(RUSAGE_CHILDREN) - childStart) /
-      frames;
+  const double childMs = 1000.0 * (cpuSeconds(RUSAGE_CHILDREN) - childStart) / frames;
+  const double cpuMs = 1000.0 * (cpuSeconds(RUSAGE_SELF) - cpuStart) / frames + childMs;
   state.counters["fps"] = frames / seconds;
+  if (video) state.counters["ffmpeg_cpu_ms"] = childMs;
   state.counters["cpu_ms"] = cpuMs;
   state.counters["triangles"] = static_cast<double>(g_work.level.triangleCount());
   state.SetLabel(r.backend->name());
-  // Best of the repetitions: the run least disturbed by other processes.
-  Figures& best = g_fps[kind][h];
-  best.fps = std::max(best.fps, frames / seconds);
-  best.cpuMs = best.cpuMs > 0.0 ? std::min(best.cpuMs, cpuMs) : cpuMs;
+  g_runs[kind][h].push_back({frames / seconds, cpuMs});
+}
+
+/// The median of each figure over the runs (interleaved at random with the other rows', so
+/// every row's runs meet the same mix of the machine's states). Not the best run: the speed
+/// of these shared machines drifts by up to 40 % within a minute, and the best runs of two
+/// rows would compare two different moments.
+Figures median(std::vector<Figures> runs) {
+  if (runs.empty()) return {};
+  auto middle = [&](auto field) {
+    std::vector<double> v;
+    for (const Figures& f : runs) v.push_back(f.*field);
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  return {middle(&Figures::fps), middle(&Figures::cpuMs)};
 }
 
 void BM_Floor(benchmark::State& s) {
@@ -470,10 +508,10 @@ void printSummary() {
               g_settings.frontToBack ? "" : ", chunks in upload order",
               g_without.empty() ? "" : (", without " + g_without).c_str());
   auto get = [](const char* k, int h) {
-    auto it = g_fps.find(k);
-    if (it == g_fps.end()) return Figures{};
+    auto it = g_runs.find(k);
+    if (it == g_runs.end()) return Figures{};
     auto jt = it->second.find(h);
-    return jt == it->second.end() ? Figures{} : jt->second;
+    return jt == it->second.end() ? Figures{} : median(jt->second);
   };
   auto cell = [](const Figures& f) {
     char text[32];
@@ -515,7 +553,11 @@ void printSummary() {
                   ratio(ov, ovl).c_str(), ov.fps / g_work.frameRate);
     }
   }
-  std::printf("best of the repetitions\n");
+  std::size_t runs = 0;
+  for (const auto& [kind, bySize] : g_runs) {
+    for (const auto& [h, list] : bySize) runs = std::max(runs, list.size());
+  }
+  std::printf("medians of %zu runs per row, interleaved at random\n", runs);
 }
 
 }  // namespace
@@ -527,9 +569,9 @@ int main(int argc, char** argv) {
   std::vector<char*> rest;
   // Repetitions of all rows interleaved at random, so a burst of load elsewhere
   // does not land on one row only (override with the flag itself).
-  // Three repetitions by default (best of them counts).
+  // Five repetitions by default (the summary gives their medians).
   static char interleave[] = "--benchmark_enable_random_interleaving=true";
-  static char repetitions[] = "--benchmark_repetitions=3";
+  static char repetitions[] = "--benchmark_repetitions=5";
   for (int i = 0; i < argc; ++i) {
     if (std::strncmp(argv[i], "--backend=", 10) == 0) {
       r::g_backend = argv[i] + 10;
@@ -543,6 +585,8 @@ int main(int argc, char** argv) {
       r::g_without = argv[i] + 10;
     } else if (std::strcmp(argv[i], "--no-video") == 0) {
       r::g_video = false;
+    } else if (std::strcmp(argv[i], "--normal-encoder") == 0) {
+      r::g_encoderPriority = gamecam::render::EncoderPriority::Normal;
     } else if (std::strncmp(argv[i], "--segments=", 11) == 0) {
       r::g_sampling.segments = std::max(1, std::atoi(argv[i] + 11));
     } else if (std::strncmp(argv[i], "--segment-length=", 17) == 0) {

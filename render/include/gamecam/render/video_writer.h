@@ -20,6 +20,22 @@ enum class VideoPipeFormat {
   Rgba,
 };
 
+/// How ffmpeg is scheduled next to the render loop.
+enum class EncoderPriority {
+  /// The default: ffmpeg runs under SCHED_IDLE, on the CPU time the render loop leaves, so it
+  /// never preempts one of llvmpipe's rasterizer threads, which would stall the whole frame
+  /// (llvmpipe waits for its slowest thread). Measured by bench_render at 1280x720, tour
+  /// frames, interleaved runs: 13.9 -> 12.8 ms and 13.2 -> 12.2 ms per frame (-8 %) against
+  /// Normal. The render loop waits for ffmpeg when its buffers are full, which gives ffmpeg
+  /// the CPU. Should other processes keep every CPU busy, a starved ffmpeg would hold the
+  /// render loop up; so when a frame has waited 0.5 s for ffmpeg, it is made Normal for the
+  /// rest of the video. Where the process may not undo SCHED_IDLE (no CAP_SYS_NICE and an
+  /// RLIMIT_NICE below 20, as for most non-root users), ffmpeg starts Normal instead.
+  Background,
+  /// ffmpeg competes for the CPUs as an ordinary process.
+  Normal,
+};
+
 /// How the video is encoded.
 struct VideoSettings {
   int width = 1280;               ///< pixels; every frame must have this size
@@ -46,6 +62,8 @@ struct VideoSettings {
   int threads = 1;
   /// What is piped to ffmpeg (see VideoPipeFormat).
   VideoPipeFormat pipeFormat = VideoPipeFormat::Yuv420;
+  /// How ffmpeg is scheduled (see EncoderPriority).
+  EncoderPriority priority = EncoderPriority::Background;
 };
 
 /// Writes frames to a video file through an ffmpeg child process: H.264 (libx264), yuv420p so
@@ -99,12 +117,18 @@ class VideoWriter {
   const std::string& path() const { return path_; }
   /// The ffmpeg command line, for logs.
   const std::string& commandLine() const { return commandLine_; }
+  /// Whether ffmpeg runs in the background (SCHED_IDLE) now: false for EncoderPriority::Normal,
+  /// where the process may not undo it, and once a starved ffmpeg has been made Normal.
+  bool encoderInBackground() const { return background_; }
+  /// ffmpeg's process id while it runs, -1 once it has been waited for; for logs and tests.
+  pid_t encoderPid() const { return pid_; }
 
  private:
   struct Queue;       // the writer thread and its two frame buffers
   void stopWriter();  // lets the writer thread send what is queued, then joins it
   int reap();         // stops the writer, closes the pipe, waits for ffmpeg; its status or -1
   void stopChild();   // kills and reaps ffmpeg
+  void raiseEncoderPriority();  // every ffmpeg thread from SCHED_IDLE to SCHED_OTHER
   [[noreturn]] void fail(const std::string& what, int rawStatus);  // cleans up, throws
 
   std::string path_;
@@ -117,6 +141,7 @@ class VideoWriter {
   int frames_ = 0;
   bool finished_ = false;
   bool failed_ = false;
+  bool background_ = false;
   std::unique_ptr<Queue> queue_;
 };
 
