@@ -62,9 +62,10 @@ render::Frame FrameOutput::compose(const FrameState& s) const { return composer_
 
 void FrameOutput::draw(const FrameState& s, const std::vector<std::string>& screenshots) {
   renderer_->render(compose(s), image_);
-  if (video_) video_->addFrame(image_);
   if (frames_) frames_->addFrame(image_);
   for (const std::string& path : screenshots) render::writePng(path, image_);
+  // Last: the video takes the pixels (converted off this thread) and leaves a spare buffer.
+  if (video_) video_->takeFrame(image_);
 }
 
 void FrameOutput::finish() {

@@ -180,17 +180,27 @@ constexpr std::chrono::milliseconds kStarvedEncoder{500};
 /// been sent after it (the pipe holds no more, in order), which the next frame does as the
 /// pipe is made no larger than a frame.
 /// So at most one buffer waits for that, and the caller can fill one while another is sent.
-/// After a failed write the thread drops what is left, and the caller's next push() reports
-/// the error.
+/// Frames handed over whole (take()) wait in one of two RGBA slots until the thread converts
+/// them into a spare buffer; the caller gets the other slot back. Frames go out in the order
+/// they came, whichever way they came.
+/// After a failed write the thread drops what is left, and the caller's next push() or take()
+/// reports the error.
 struct VideoWriter::Queue {
   int fd;
   std::mutex mutex;
   std::condition_variable changed;
   std::vector<std::uint8_t> buffers[3];
-  std::deque<int> pending;  // buffers to send, oldest first
   std::vector<int> spare{2, 1, 0};
+  // what to send, oldest first: a buffer (>= 0), or an RGBA slot to convert first (-1 - slot)
+  std::deque<int> pending;
   // spliced buffers ffmpeg may still read, oldest first, with the stream offset of their end
   std::deque<std::pair<int, std::uint64_t>> inPipe;
+  struct Slot {
+    std::vector<std::uint8_t> rgba;
+    int width = 0, height = 0;
+  };
+  Slot slots[2];
+  std::vector<int> spareSlots{1, 0};
   std::uint64_t streamBytes = 0;  // bytes sent so far
   std::size_t pipeCapacity = 0;   // bytes
   bool splice = false;            // send by vmsplice()
@@ -199,8 +209,8 @@ struct VideoWriter::Queue {
   int failedFrame = -1;  // the frame it happened on
   int sent = 0;          // frames written completely
   std::thread thread;
-  /// Called (once, on the caller's thread, unlocked) when push() has waited kStarvedEncoder
-  /// for a spare buffer.
+  /// Called (once, on the caller's thread, unlocked) when push() or take() has waited
+  /// kStarvedEncoder for room.
   std::function<void()> onStall;
 
   /// Sizes the pipe for frames of `frameBytes`: the largest power of two up to 1 MiB (Linux's
@@ -220,11 +230,37 @@ struct VideoWriter::Queue {
   }
   ~Queue() { close(); }
 
+  /// Converts RGBA slot `slot` (I420) into a spare buffer, which takes its place in the queue.
+  /// Called on the thread, locked, with the slot at the front; unlocks while converting.
+  void convertFront(std::unique_lock<std::mutex>& lock, int slot) {
+    const int b = spare.back();
+    spare.pop_back();
+    Slot& from = slots[slot];
+    std::vector<std::uint8_t>& buffer = buffers[b];
+    lock.unlock();
+    buffer.resize(detail::yuv420LayoutFor(from.width, from.height).totalBytes());
+    detail::convertRgbaToYuv420(from.rgba.data(), from.width, from.height, buffer.data());
+    lock.lock();
+    pending.front() = b;
+    spareSlots.push_back(slot);
+    changed.notify_all();
+  }
+
   void run() {
     std::unique_lock<std::mutex> lock(mutex);
     for (;;) {
       changed.wait(lock, [&] { return closing || !pending.empty(); });
       if (pending.empty()) return;  // closing, everything sent
+      if (pending.front() < 0) {
+        const int slot = -1 - pending.front();
+        if (error != 0) {  // dropped
+          pending.pop_front();
+          spareSlots.push_back(slot);
+          changed.notify_all();
+          continue;
+        }
+        convertFront(lock, slot);  // a spare buffer exists: at most one is in the pipe
+      }
       const int b = pending.front();
       const bool skip = error != 0;
       bool useSplice = splice, spliced = false;
@@ -254,11 +290,9 @@ struct VideoWriter::Queue {
     }
   }
 
-  /// Fills a spare buffer (waiting for one) from `frame`: its I420 conversion, or a copy of
-  /// its RGBA bytes; and queues it. The errno of a failed earlier write instead.
-  int push(const Image& frame, VideoPipeFormat format) {
-    std::unique_lock<std::mutex> lock(mutex);
-    const auto ready = [&] { return !spare.empty() || error != 0; };
+  /// Waits until `ready` holds, calling onStall once should that take kStarvedEncoder.
+  template <typename Ready>
+  void waitFor(std::unique_lock<std::mutex>& lock, Ready ready) {
     if (onStall && !changed.wait_for(lock, kStarvedEncoder, ready)) {
       const std::function<void()> stalled = std::move(onStall);
       onStall = nullptr;
@@ -267,6 +301,15 @@ struct VideoWriter::Queue {
       lock.lock();
     }
     changed.wait(lock, ready);
+  }
+
+  /// Fills a spare buffer (waiting for one) from `frame`: its I420 conversion, or a copy of
+  /// its RGBA bytes; and queues it. The errno of a failed earlier write instead.
+  int push(const Image& frame, VideoPipeFormat format) {
+    std::unique_lock<std::mutex> lock(mutex);
+    // A buffer, and one more for a slot queued before this frame (the thread converts into it).
+    auto slotsQueued = [&] { return 2 - static_cast<int>(spareSlots.size()); };
+    waitFor(lock, [&] { return static_cast<int>(spare.size()) > slotsQueued() || error != 0; });
     if (error != 0) return error;
     const int b = spare.back();
     spare.pop_back();
@@ -281,6 +324,26 @@ struct VideoWriter::Queue {
     lock.lock();
     pending.push_back(b);
     changed.notify_all();
+    return 0;
+  }
+
+  /// Queues `frame`'s pixels for the thread to convert (I420), waiting for a spare slot, and
+  /// leaves that slot's old pixels (of no meaning, resized to the frame's size) in `frame`.
+  /// The errno of a failed earlier write instead.
+  int take(Image& frame) {
+    std::unique_lock<std::mutex> lock(mutex);
+    waitFor(lock, [&] { return !spareSlots.empty() || error != 0; });
+    if (error != 0) return error;
+    const int slot = spareSlots.back();
+    spareSlots.pop_back();
+    Slot& to = slots[slot];
+    to.rgba.swap(frame.rgba);
+    to.width = frame.width;
+    to.height = frame.height;
+    pending.push_back(-1 - slot);
+    changed.notify_all();
+    lock.unlock();
+    frame.rgba.resize(to.rgba.size());  // allocates only the first two times
     return 0;
   }
 
@@ -532,7 +595,7 @@ void VideoWriter::fail(const std::string& what, int rawStatus) {
   throw std::runtime_error(text + "\ncommand: " + commandLine_);
 }
 
-void VideoWriter::addFrame(const Image& frame) {
+void VideoWriter::checkFrame(const Image& frame) const {
   if (finished_) {
     throw std::runtime_error("cannot write video '" + path_ + "': " +
                              (failed_ ? "ffmpeg already failed" : "finish() was already called"));
@@ -545,7 +608,9 @@ void VideoWriter::addFrame(const Image& frame) {
                                 std::to_string(settings_.width) + "x" +
                                 std::to_string(settings_.height) + " RGBA8");
   }
-  const int err = queue_->push(frame, settings_.pipeFormat);
+}
+
+void VideoWriter::queued(int err) {
   if (err != 0) {
     const int failed = queue_->failedFrame;
     const int status = reap();
@@ -553,6 +618,17 @@ void VideoWriter::addFrame(const Image& frame) {
          status);
   }
   ++frames_;
+}
+
+void VideoWriter::addFrame(const Image& frame) {
+  checkFrame(frame);
+  queued(queue_->push(frame, settings_.pipeFormat));
+}
+
+void VideoWriter::takeFrame(Image& frame) {
+  if (settings_.pipeFormat != VideoPipeFormat::Yuv420) return addFrame(frame);
+  checkFrame(frame);
+  queued(queue_->take(frame));
 }
 
 void VideoWriter::finish() {

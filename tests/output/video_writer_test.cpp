@@ -311,47 +311,6 @@ TEST(VideoWriter, SurvivesFfmpegDyingMidStreamWithoutSigpipe) {
   EXPECT_EQ(folder.entries(), std::vector<std::string>{"fake-ffmpeg"});
 }
 
-TEST(VideoWriter, SendsEveryFrameIntactToASlowReader) {
-  // Frames leave by vmsplice(): their buffers stay in the pipe until the reader has taken them,
-  // and are refilled only after that. A stand-in ffmpeg that reads 8 KiB at a time with pauses
-  // writes the stream to the output file, which must hold every frame's I420 bytes in order.
-  ScratchFolder folder;
-  const std::string fake = folder / "slow-ffmpeg";
-  std::ofstream(fake) << "#!/bin/sh\nfor last; do :; done\n: > \"$last\"\nwhile :; do\n"
-                         "  n=$(dd bs=8192 count=1 iflag=fullblock status=none | tee -a \"$last\" "
-                         "| wc -c)\n  [ \"$n\" -eq 0 ] && break\n  sleep 0.001\ndone\n";
-  ::chmod(fake.c_str(), 0755);
-  VideoSettings settings = smallVideo();
-  settings.width = 96;  // 9216 bytes a frame: the pipe is made 8 KiB, many buffer reuses
-  settings.height = 64;
-  settings.ffmpeg = fake;
-  std::vector<std::uint8_t> expected;
-  {
-    VideoWriter video(folder / "stream.yuv", settings);
-    const std::size_t frameBytes = detail::yuv420LayoutFor(96, 64).totalBytes();
-    for (int i = 0; i < 24; ++i) {
-      Image frame = makeSyntheticFrame(96, 64, i / 4.0);
-      frame.rgba[0] = std::uint8_t(i * 10);  // every frame differs in its first pixel too
-      video.addFrame(frame);
-      const std::size_t at = expected.size();
-      expected.resize(at + frameBytes);
-      detail::convertRgbaToYuv420(frame.rgba.data(), 96, 64, expected.data() + at);
-      frame.rgba.assign(frame.rgba.size(), 0);  // the caller reuses its image at once
-    }
-    video.finish();
-  }
-  std::ifstream in(folder / "stream.yuv", std::ios::binary);
-  const std::vector<std::uint8_t> got((std::istreambuf_iterator<char>(in)),
-                                      std::istreambuf_iterator<char>());
-  ASSERT_EQ(got.size(), expected.size());
-  std::size_t firstDifference = 0;
-  while (firstDifference < got.size() && got[firstDifference] == expected[firstDifference]) {
-    ++firstDifference;
-  }
-  EXPECT_EQ(firstDifference, got.size())
-      << "first difference in frame " << firstDifference / (got.size() / 24);
-}
-
 // The number of frames ffprobe counts in a video, -1 when it cannot read it.
 int framesIn(const std::string& video) {
   const auto probe = testing::runCommand(
@@ -372,6 +331,85 @@ std::vector<int> policiesOfThreads(pid_t pid) {
   }
   ::closedir(dir);
   return policies;
+}
+
+TEST(VideoWriter, SendsEveryFrameIntactToASlowReader) {
+  // Frames leave by vmsplice(): their buffers stay in the pipe until the reader has taken them,
+  // and are refilled only after that. A stand-in ffmpeg that reads 8 KiB at a time with pauses
+  // writes the stream to the output file, which must hold every frame's I420 bytes in order:
+  // frames given by addFrame() (converted at once), by takeFrame() (converted on the writer
+  // thread), and both in turn.
+  enum class Way { Add, Take, Alternate };
+  for (const Way way : {Way::Add, Way::Take, Way::Alternate}) {
+    SCOPED_TRACE(way == Way::Add ? "addFrame" : way == Way::Take ? "takeFrame" : "alternating");
+    ScratchFolder folder;
+    const std::string fake = folder / "slow-ffmpeg";
+    std::ofstream(fake) << "#!/bin/sh\nfor last; do :; done\n: > \"$last\"\nwhile :; do\n"
+                           "  n=$(dd bs=8192 count=1 iflag=fullblock status=none | tee -a "
+                           "\"$last\" | wc -c)\n  [ \"$n\" -eq 0 ] && break\n  sleep 0.001\ndone\n";
+    ::chmod(fake.c_str(), 0755);
+    VideoSettings settings = smallVideo();
+    settings.width = 96;  // 9216 bytes a frame: the pipe is made 8 KiB, many buffer reuses
+    settings.height = 64;
+    settings.ffmpeg = fake;
+    std::vector<std::uint8_t> expected;
+    {
+      VideoWriter video(folder / "stream.yuv", settings);
+      const std::size_t frameBytes = detail::yuv420LayoutFor(96, 64).totalBytes();
+      Image frame;
+      for (int i = 0; i < 24; ++i) {
+        const Image source = makeSyntheticFrame(96, 64, i / 4.0);
+        frame.width = source.width;
+        frame.height = source.height;
+        frame.rgba.assign(source.rgba.begin(), source.rgba.end());  // into the same buffer
+        frame.rgba[0] = std::uint8_t(i * 10);  // every frame differs in its first pixel too
+        const std::size_t at = expected.size();
+        expected.resize(at + frameBytes);
+        detail::convertRgbaToYuv420(frame.rgba.data(), 96, 64, expected.data() + at);
+        if (way == Way::Take || (way == Way::Alternate && i % 2 == 1)) {
+          video.takeFrame(frame);
+          ASSERT_EQ(frame.rgba.size(), source.rgba.size()) << "a buffer of the frame's size";
+        } else {
+          video.addFrame(frame);
+        }
+        frame.rgba.assign(frame.rgba.size(), 0);  // the caller reuses its image at once
+      }
+      EXPECT_EQ(video.frameCount(), 24);
+      video.finish();
+    }
+    std::ifstream in(folder / "stream.yuv", std::ios::binary);
+    const std::vector<std::uint8_t> got((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+    ASSERT_EQ(got.size(), expected.size());
+    std::size_t firstDifference = 0;
+    while (firstDifference < got.size() && got[firstDifference] == expected[firstDifference]) {
+      ++firstDifference;
+    }
+    EXPECT_EQ(firstDifference, got.size())
+        << "first difference in frame " << firstDifference / (got.size() / 24);
+  }
+}
+
+TEST(VideoWriter, TakesFramesIntoAPlayableVideo) {
+  ScratchFolder folder;
+  VideoWriter video(folder / "v.mp4", smallVideo());
+  Image frame;
+  for (int i = 0; i < 20; ++i) {
+    const Image source = makeSyntheticFrame(320, 180, i / 30.0);
+    frame.width = source.width;
+    frame.height = source.height;
+    frame.rgba.assign(source.rgba.begin(), source.rgba.end());
+    video.takeFrame(frame);
+  }
+  EXPECT_THROW(
+      {
+        Image wrong = makeSyntheticFrame(32, 18);
+        video.takeFrame(wrong);
+      },
+      std::invalid_argument);
+  video.finish();
+  EXPECT_EQ(framesIn(folder / "v.mp4"), 20);
+  EXPECT_EQ(folder.entries(), std::vector<std::string>{"v.mp4"});
 }
 
 TEST(VideoWriter, RunsFfmpegInTheBackgroundByDefault) {

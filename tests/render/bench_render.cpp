@@ -417,8 +417,8 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
   CALLGRIND_ZERO_STATS;
   for (auto _ : state) {
     frameFn(r);
-    if (writer) writer->addFrame(r.image);
     benchmark::DoNotOptimize(r.image.rgba.data());
+    if (writer) writer->takeFrame(r.image);  // as `gamecam play --video` does
   }
   CALLGRIND_DUMP_STATS_AT(kind);
   if (writer) {

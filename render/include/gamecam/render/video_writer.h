@@ -85,8 +85,9 @@ struct VideoSettings {
 /// A dead ffmpeg never raises SIGPIPE in this process: the write fails and throws.
 ///
 /// Frames go to ffmpeg from a writer thread: addFrame() converts the frame into a spare one of
-/// three buffers and returns, so the caller renders the next frame while ffmpeg takes this
-/// one (it waits only when ffmpeg is a frame behind). The thread hands the buffers' pages to
+/// three buffers and returns (takeFrame() hands the pixels over for the thread to convert), so
+/// the caller renders the next frame while ffmpeg takes this one (it waits only when ffmpeg is
+/// a frame behind). The thread hands the buffers' pages to
 /// the pipe with vmsplice() (write() where the kernel refuses), so ffmpeg reads them without
 /// a copy into the pipe; a buffer is refilled only once ffmpeg has read it. The caller's Image
 /// is not used after addFrame() returns. A failed write is reported by the next addFrame()
@@ -106,6 +107,12 @@ class VideoWriter {
   /// std::invalid_argument on a size mismatch, std::runtime_error when ffmpeg has failed
   /// (with its stderr).
   void addFrame(const Image& frame);
+  /// Queues one frame as addFrame() does, but takes its pixels instead of converting them on
+  /// the caller's thread: the writer thread converts them, while the caller renders the next
+  /// frame (at 1280x720 that takes ~0.4 ms off each frame of the render loop). `frame` is left
+  /// holding a recycled buffer of the same size whose pixels mean nothing, to render into.
+  /// With VideoPipeFormat::Rgba this is addFrame().
+  void takeFrame(Image& frame);
 
   /// Ends the stream, waits for ffmpeg and renames the file into place. Throws
   /// std::runtime_error with ffmpeg's exit status and stderr when it failed. Idempotent.
@@ -128,7 +135,9 @@ class VideoWriter {
   void stopWriter();  // lets the writer thread send what is queued, then joins it
   int reap();         // stops the writer, closes the pipe, waits for ffmpeg; its status or -1
   void stopChild();   // kills and reaps ffmpeg
-  void raiseEncoderPriority();  // every ffmpeg thread from SCHED_IDLE to SCHED_OTHER
+  void raiseEncoderPriority();                // every ffmpeg thread from SCHED_IDLE to SCHED_OTHER
+  void checkFrame(const Image& frame) const;  // throws for a finished video or a wrong size
+  void queued(int err);  // counts a queued frame, or fails with the queue's error
   [[noreturn]] void fail(const std::string& what, int rawStatus);  // cleans up, throws
 
   std::string path_;
