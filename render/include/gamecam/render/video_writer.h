@@ -108,10 +108,11 @@ class VideoWriter {
   /// (with its stderr).
   void addFrame(const Image& frame);
   /// Queues one frame as addFrame() does, but takes its pixels instead of converting them on
-  /// the caller's thread: the writer thread converts them, while the caller renders the next
-  /// frame (at 1280x720 that takes ~0.4 ms off each frame of the render loop). `frame` is left
-  /// holding a recycled buffer of the same size whose pixels mean nothing, to render into.
-  /// With VideoPipeFormat::Rgba this is addFrame().
+  /// the caller's thread: the writer thread converts them (~0.4 ms at 1280x720) while the
+  /// caller renders the next frame. On two busy cores the tour's throughput did not move
+  /// measurably either way (bench_render), but the render thread is free sooner. `frame` is
+  /// left holding a recycled buffer of the same size whose pixels mean nothing, to render
+  /// into. With VideoPipeFormat::Rgba this is addFrame().
   void takeFrame(Image& frame);
 
   /// Ends the stream, waits for ffmpeg and renames the file into place. Throws
