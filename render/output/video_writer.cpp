@@ -168,6 +168,13 @@ bool mayLeaveIdlePolicy() {
   return false;
 }
 
+/// `buffer` = the I420 conversion of a width x height RGBA frame.
+void convertToI420(const std::uint8_t* rgba, int width, int height,
+                   std::vector<std::uint8_t>& buffer) {
+  buffer.resize(detail::yuv420LayoutFor(width, height).totalBytes());
+  detail::convertRgbaToYuv420(rgba, width, height, buffer.data());
+}
+
 /// How long addFrame() waits for a background ffmpeg before it makes it Normal: far longer
 /// than any frame takes to encode (~10 ms at 1920x1080) or ffmpeg takes to start (~0.15 s).
 constexpr std::chrono::milliseconds kStarvedEncoder{500};
@@ -238,8 +245,7 @@ struct VideoWriter::Queue {
     Slot& from = slots[slot];
     std::vector<std::uint8_t>& buffer = buffers[b];
     lock.unlock();
-    buffer.resize(detail::yuv420LayoutFor(from.width, from.height).totalBytes());
-    detail::convertRgbaToYuv420(from.rgba.data(), from.width, from.height, buffer.data());
+    convertToI420(from.rgba.data(), from.width, from.height, buffer);
     lock.lock();
     pending.front() = b;
     spareSlots.push_back(slot);
@@ -316,8 +322,7 @@ struct VideoWriter::Queue {
     lock.unlock();
     std::vector<std::uint8_t>& buffer = buffers[b];
     if (format == VideoPipeFormat::Yuv420) {
-      buffer.resize(detail::yuv420LayoutFor(frame.width, frame.height).totalBytes());
-      detail::convertRgbaToYuv420(frame.rgba.data(), frame.width, frame.height, buffer.data());
+      convertToI420(frame.rgba.data(), frame.width, frame.height, buffer);
     } else {
       buffer.assign(frame.rgba.begin(), frame.rgba.end());
     }

@@ -442,7 +442,7 @@ void measure(benchmark::State& state, const char* kind, bool video, F frameFn) {
 /// every row's runs meet the same mix of the machine's states). Not the best run: the speed
 /// of these shared machines drifts by up to 40 % within a minute, and the best runs of two
 /// rows would compare two different moments.
-Figures median(std::vector<Figures> runs) {
+Figures median(const std::vector<Figures>& runs) {
   if (runs.empty()) return {};
   auto middle = [&](auto field) {
     std::vector<double> v;

@@ -75,8 +75,8 @@ struct VideoSettings {
 /// transfer iec61966-2-1, i.e. sRGB, which is what the frames hold). Odd sizes are padded by one
 /// black row/column (yuv420p needs even sizes), as before.
 ///
-/// Frames are Image values, rows top to bottom, so no flip happens here: the producer (the GL
-/// read-back, which is bottom-up) flips into Image.
+/// Frames are Image values, rows top to bottom (as Backend::readPixels() delivers them), so no
+/// flip happens here.
 ///
 /// ffmpeg writes to a temporary sibling file (see temporarySiblingPath()) that finish()
 /// renames to `path` once ffmpeg exits successfully; on failure, or when the writer is
@@ -132,7 +132,7 @@ class VideoWriter {
   pid_t encoderPid() const { return pid_; }
 
  private:
-  struct Queue;       // the writer thread and its two frame buffers
+  struct Queue;       // the writer thread, its three frame buffers and two RGBA slots
   void stopWriter();  // lets the writer thread send what is queued, then joins it
   int reap();         // stops the writer, closes the pipe, waits for ffmpeg; its status or -1
   void stopChild();   // kills and reaps ffmpeg
