@@ -59,6 +59,9 @@ struct VideoSettings {
   int crf = 20;  ///< x264 constant rate factor, used when qp is -1: 0 lossless .. 51 worst
   /// x264 threads; 0 lets ffmpeg choose (1.5 per core). One thread costs the least CPU in all
   /// (~10 % less than two or auto here) and encodes 720p at ~300 fps, ahead of any render loop.
+  /// With ffmpeg in the background (EncoderPriority::Background), 2, 3, 4 or auto frame threads
+  /// did not move the tour's 720p throughput against one (bench_render, rows interleaved in one
+  /// process, 12-20 runs each: -3 % to +11 %, inside this machine's run-to-run noise).
   int threads = 1;
   /// What is piped to ffmpeg (see VideoPipeFormat).
   VideoPipeFormat pipeFormat = VideoPipeFormat::Yuv420;
