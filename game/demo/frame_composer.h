@@ -40,6 +40,13 @@ struct FrameComposerOptions {
   double trailSeconds = 3.0;  ///< s of camera trail in the director's view
 };
 
+/// Whether a camera at `eye` (m) with the OpenGL perspective `projection` is inside the
+/// player's capsule (feet in m, radius and height in m, as render::PlayerGlyph draws it) or so
+/// close that its near plane may cut into it: the eye is nearer to the capsule's surface than
+/// the near plane's corners are to the eye. Such a camera sees the capsule from inside.
+bool eyeInsidePlayer(const Eigen::Vector3f& eye, const Eigen::Matrix4f& projection,
+                     const Eigen::Vector3f& feet, float radius, float height);
+
 class FrameComposer {
  public:
   /// Takes the ground height from `scene`'s bounds (the scene is not kept).

@@ -12,8 +12,10 @@ namespace gamecam::render {
 /// The player drawn as a capsule standing on its feet, with a facing marker: a
 /// nose at eye height and an arrow on the ground, both pointing along its yaw.
 struct PlayerGlyph {
-  bool visible = true;     ///< draw it at all
-  bool inMainView = true;  ///< false: only in the director's view (first person)
+  bool visible = true;  ///< draw it at all
+  /// false: only in the director's view (the demo game: first person, or a camera pushed into
+  /// the player)
+  bool inMainView = true;
   Eigen::Vector3f feetPosition{0.0f, 0.0f, 0.0f};  ///< metres, bottom of the capsule
   /// Heading around +Y in degrees; forward is (cos yaw, 0, sin yaw), so 0 faces +X
   /// (the camera model's convention).
