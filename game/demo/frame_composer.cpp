@@ -75,9 +75,10 @@ render::Frame FrameComposer::compose(const FrameState& s) const {
   f.player.height = s.playerHeight;
   // Hidden from the main view in first person, and whenever the camera is pushed into the
   // player (e.g. backed against a wall): the picture would show the capsule's inside only.
-  f.player.inMainView = cam.mode() != CamMode::FirstPerson &&
-                        !eyeInsidePlayer(cam.pose().position, f.main.projection, s.playerFeet,
-                                         s.playerRadius, s.playerHeight);
+  const bool pushedIn = cam.mode() != CamMode::FirstPerson &&
+                        eyeInsidePlayer(cam.pose().position, f.main.projection, s.playerFeet,
+                                        s.playerRadius, s.playerHeight);
+  f.player.inMainView = cam.mode() != CamMode::FirstPerson && !pushedIn;
   if (!options_.overlay) return f;
 
   // HUD: time, mode, avoidance, TPC angle and distance, camera-player distance and
@@ -87,8 +88,11 @@ render::Frame FrameComposer::compose(const FrameState& s) const {
   f.hud.scale = options_.hudScale > 0 ? options_.hudScale : std::max(1, options_.height / 320);
   char line[128];
   const Eigen::Vector4f white(1, 1, 1, 1), dim(0.75f, 0.8f, 0.85f, 1);
+  // The line of sight first; a clear one from inside the capsule says so, as the main view
+  // then leaves the player out.
   const render::HudLine flag =
       s.occluded ? render::HudLine{"OCCLUDED", Eigen::Vector4f(1, 0.2f, 0.15f, 1)}
+      : pushedIn ? render::HudLine{"camera inside player", Eigen::Vector4f(1, 0.55f, 0.1f, 1)}
                  : render::HudLine{"player visible", Eigen::Vector4f(0.35f, 0.95f, 0.4f, 1)};
   const Eigen::Vector4f penetrationColor =
       s.penetration > 0.01f ? Eigen::Vector4f(1, 0.55f, 0.1f, 1) : dim;

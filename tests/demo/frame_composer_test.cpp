@@ -96,5 +96,28 @@ TEST(FrameComposer, HidesThePlayerFromTheMainViewOnlyWhenTheCameraIsInsideIt) {
   EXPECT_FALSE(composer.compose(s).player.inMainView) << "first person";
 }
 
+TEST(FrameComposer, SaysInTheHudWhenTheCameraIsInsideThePlayer) {
+  const render::SceneData scene;
+  FrameComposerOptions options;
+  options.overlay = true;
+  FrameComposer composer(scene, options);
+  GameCamera camera = flatCamera();
+  FrameState s;
+  s.camera = &camera;
+  s.playerRadius = kRadius;
+  s.playerHeight = kHeight;
+  s.playerFeet = {0.0f, -1.2f, 0.0f};
+  ASSERT_FALSE(composer.compose(s).hud.lines.empty());
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "player visible");
+  s.playerFeet = {-8.2f, -1.0f, 0.0f};
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "camera inside player");
+  s.occluded = true;
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "OCCLUDED") << "the line of sight first";
+  s.occluded = false;
+  camera.setMode(CamMode::FirstPerson);
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "player visible")
+      << "first person is inside the player by design";
+}
+
 }  // namespace
 }  // namespace gamecam::game
