@@ -235,6 +235,7 @@ FrameState DemoGame::frameState() const {
   s.playerYaw = row.playerYaw;
   s.playerRadius = player_->settings().radius;
   s.playerHeight = player_->settings().height;
+  s.nearRadius = nearRadius_;
   s.avoidance = avoidance_;
   s.occluded = row.occluded;
   s.penetration = row.penetration;

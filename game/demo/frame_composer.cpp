@@ -26,30 +26,15 @@ Eigen::Vector3f headingForward(float yawDeg) {
   return {std::cos(h), 0.0f, std::sin(h)};
 }
 
-/// Distance (m) from the eye to the corners of the near plane of an OpenGL perspective
-/// `projection`: the radius of the sphere around the eye that holds the near rectangle.
-/// 0 for a matrix that is not a perspective one.
-float nearCornerDistance(const Eigen::Matrix4f& projection) {
-  const float p22 = projection(2, 2), p23 = projection(2, 3);
-  if (projection(3, 2) != -1.0f || p22 == 1.0f || projection(0, 0) == 0.0f ||
-      projection(1, 1) == 0.0f) {
-    return 0.0f;
-  }
-  const float n = p23 / (p22 - 1.0f);  // P22 = -(f+n)/(f-n), P23 = -2fn/(f-n)
-  if (!(n > 0.0f) || !std::isfinite(n)) return 0.0f;
-  const float halfWidth = n / projection(0, 0), halfHeight = n / projection(1, 1);
-  return std::sqrt(n * n + halfWidth * halfWidth + halfHeight * halfHeight);
-}
-
 }  // namespace
 
-bool eyeInsidePlayer(const Eigen::Vector3f& eye, const Eigen::Matrix4f& projection,
-                     const Eigen::Vector3f& feet, float radius, float height) {
+bool eyeInsidePlayer(const Eigen::Vector3f& eye, float nearRadius, const Eigen::Vector3f& feet,
+                     float radius, float height) {
   const float r = std::max(radius, 0.0f);
   const float h = std::max(height, 2.0f * r);
   const float bottom = feet.y() + r, top = feet.y() + h - r;  // the axis' end points
   const Eigen::Vector3f nearest(feet.x(), std::clamp(eye.y(), bottom, top), feet.z());
-  return (eye - nearest).norm() < r + nearCornerDistance(projection);
+  return (eye - nearest).norm() < r + std::max(nearRadius, 0.0f);
 }
 
 FrameComposer::FrameComposer(const render::SceneData& scene, const FrameComposerOptions& options)
@@ -75,10 +60,11 @@ render::Frame FrameComposer::compose(const FrameState& s) const {
   f.player.height = s.playerHeight;
   // Hidden from the main view in first person, and whenever the camera is pushed into the
   // player (e.g. backed against a wall): the picture would show the capsule's inside only.
-  const bool pushedIn = cam.mode() != CamMode::FirstPerson &&
-                        eyeInsidePlayer(cam.pose().position, f.main.projection, s.playerFeet,
-                                        s.playerRadius, s.playerHeight);
-  f.player.inMainView = cam.mode() != CamMode::FirstPerson && !pushedIn;
+  const bool firstPerson = cam.mode() == CamMode::FirstPerson;
+  const bool pushedIn =
+      !firstPerson && eyeInsidePlayer(cam.pose().position, s.nearRadius, s.playerFeet,
+                                      s.playerRadius, s.playerHeight);
+  f.player.inMainView = !firstPerson && !pushedIn;
   if (!options_.overlay) return f;
 
   // HUD: time, mode, avoidance, TPC angle and distance, camera-player distance and

@@ -23,10 +23,11 @@ struct FrameState {
   float playerYaw = 0.0f;               ///< deg
   float playerRadius = 0.35f;           ///< m
   float playerHeight = 1.8f;            ///< m
-  std::string avoidance;                ///< strategy name
-  bool occluded = false;                ///< ground truth
-  float penetration = 0.0f;             ///< m, ground truth
-  float rayHit = -1.0f;                 ///< m, the t reported this frame, -1: none
+  float nearRadius = 0.0f;   ///< m, the camera's near-plane sphere (nearPlaneSphereRadius())
+  std::string avoidance;     ///< strategy name
+  bool occluded = false;     ///< ground truth
+  float penetration = 0.0f;  ///< m, ground truth
+  float rayHit = -1.0f;      ///< m, the t reported this frame, -1: none
 };
 
 /// How frames are composed.
@@ -40,12 +41,13 @@ struct FrameComposerOptions {
   double trailSeconds = 3.0;  ///< s of camera trail in the director's view
 };
 
-/// Whether a camera at `eye` (m) with the OpenGL perspective `projection` is inside the
-/// player's capsule (feet in m, radius and height in m, as render::PlayerGlyph draws it) or so
-/// close that its near plane may cut into it: the eye is nearer to the capsule's surface than
-/// the near plane's corners are to the eye. Such a camera sees the capsule from inside.
-bool eyeInsidePlayer(const Eigen::Vector3f& eye, const Eigen::Matrix4f& projection,
-                     const Eigen::Vector3f& feet, float radius, float height);
+/// Whether a camera at `eye` (m) is inside the player's capsule (feet in m, radius and height
+/// in m, as render::PlayerGlyph draws it) or so close that its near plane may cut into it: the
+/// eye is nearer to the capsule's surface than `nearRadius` (m, the sphere around the eye that
+/// holds the near rectangle, nearPlaneSphereRadius()). Such a camera sees the capsule from
+/// inside.
+bool eyeInsidePlayer(const Eigen::Vector3f& eye, float nearRadius, const Eigen::Vector3f& feet,
+                     float radius, float height);
 
 class FrameComposer {
  public:

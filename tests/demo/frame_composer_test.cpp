@@ -2,64 +2,53 @@
 // (first person, or a camera pushed into the player's capsule).
 #include "frame_composer.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include "ground_truth.h"
 
 namespace gamecam::game {
 namespace {
 
-// OpenGL perspective: vertical fov 50 deg, aspect 16:9, near 0.1 m, far 100 m. The near
-// rectangle's half-height is 0.1 tan 25 deg = 0.0466308 m, its half-width 16/9 of that,
-// 0.0828992 m, so its corners are sqrt(0.1^2 + 0.0828992^2 + 0.0466308^2) = 0.138010 m
-// from the eye.
-Eigen::Matrix4f perspective() {
-  const float n = 0.1f, f = 100.0f, t = std::tan(25.0f * 3.14159265f / 180.0f);
-  Eigen::Matrix4f p = Eigen::Matrix4f::Zero();
-  p(0, 0) = 1.0f / (t * 16.0f / 9.0f);
-  p(1, 1) = 1.0f / t;
-  p(2, 2) = -(f + n) / (f - n);
-  p(2, 3) = -2.0f * f * n / (f - n);
-  p(3, 2) = -1.0f;
-  return p;
-}
+// The near-plane sphere of a camera with vertical fov 50 deg, aspect 16:9 and near 0.1 m:
+// half-height 0.1 tan 25 deg = 0.0466308 m, half-width 16/9 of that, 0.0828992 m, so the
+// near rectangle's corners are sqrt(0.1^2 + 0.0828992^2 + 0.0466308^2) = 0.138010 m away.
+float nearRadius() { return nearPlaneSphereRadius(0.1f, 50.0f, 16.0f / 9.0f); }
 
 constexpr float kRadius = 0.35f, kHeight = 1.8f;  // the capsule's axis: y 0.35 .. 1.45 m
 constexpr float kReach = kRadius + 0.138010f;     // 0.488010 m from the axis
 
 TEST(EyeInsidePlayer, HoldsWithinTheNearPlanesReachOfTheCapsulesSide) {
   const Eigen::Vector3f feet(2.0f, 0.0f, -3.0f);
-  const Eigen::Matrix4f p = perspective();
-  EXPECT_TRUE(eyeInsidePlayer(feet + Eigen::Vector3f(0, 1.0f, 0), p, feet, kRadius, kHeight))
+  const float near = nearRadius();
+  EXPECT_TRUE(eyeInsidePlayer(feet + Eigen::Vector3f(0, 1.0f, 0), near, feet, kRadius, kHeight))
       << "on the axis";
-  EXPECT_TRUE(
-      eyeInsidePlayer(feet + Eigen::Vector3f(kReach - 0.005f, 1.0f, 0), p, feet, kRadius, kHeight))
+  EXPECT_TRUE(eyeInsidePlayer(feet + Eigen::Vector3f(kReach - 0.005f, 1.0f, 0), near, feet, kRadius,
+                              kHeight))
       << "0.483 m from the axis: the near plane may cut the side";
-  EXPECT_FALSE(
-      eyeInsidePlayer(feet + Eigen::Vector3f(kReach + 0.005f, 1.0f, 0), p, feet, kRadius, kHeight))
+  EXPECT_FALSE(eyeInsidePlayer(feet + Eigen::Vector3f(kReach + 0.005f, 1.0f, 0), near, feet,
+                               kRadius, kHeight))
       << "0.493 m from the axis";
-  EXPECT_FALSE(eyeInsidePlayer(feet + Eigen::Vector3f(0, 1.0f, 8.0f), p, feet, kRadius, kHeight))
+  EXPECT_FALSE(eyeInsidePlayer(feet + Eigen::Vector3f(0, 1.0f, 8.0f), near, feet, kRadius, kHeight))
       << "a third-person camera 8 m away";
 }
 
 TEST(EyeInsidePlayer, MeasuresFromTheCapsulesRoundEnds) {
   const Eigen::Vector3f feet(0.0f, 0.5f, 0.0f);  // axis y 0.85 .. 1.95 m
-  const Eigen::Matrix4f p = perspective();
-  EXPECT_TRUE(eyeInsidePlayer({0, 1.95f + kReach - 0.005f, 0}, p, feet, kRadius, kHeight));
-  EXPECT_FALSE(eyeInsidePlayer({0, 1.95f + kReach + 0.005f, 0}, p, feet, kRadius, kHeight));
+  const float near = nearRadius();
+  EXPECT_TRUE(eyeInsidePlayer({0, 1.95f + kReach - 0.005f, 0}, near, feet, kRadius, kHeight));
+  EXPECT_FALSE(eyeInsidePlayer({0, 1.95f + kReach + 0.005f, 0}, near, feet, kRadius, kHeight));
   // Diagonally above the top: 0.3 m up and 0.3 m out from the axis' end is 0.424 m.
-  EXPECT_TRUE(eyeInsidePlayer({0.3f, 2.25f, 0}, p, feet, kRadius, kHeight));
+  EXPECT_TRUE(eyeInsidePlayer({0.3f, 2.25f, 0}, near, feet, kRadius, kHeight));
   // ... and 0.36 m each way is 0.509 m.
-  EXPECT_FALSE(eyeInsidePlayer({0.36f, 2.31f, 0}, p, feet, kRadius, kHeight));
-  EXPECT_TRUE(eyeInsidePlayer({0, 0.85f - kReach + 0.005f, 0}, p, feet, kRadius, kHeight));
-  EXPECT_FALSE(eyeInsidePlayer({0, 0.85f - kReach - 0.005f, 0}, p, feet, kRadius, kHeight));
+  EXPECT_FALSE(eyeInsidePlayer({0.36f, 2.31f, 0}, near, feet, kRadius, kHeight));
+  EXPECT_TRUE(eyeInsidePlayer({0, 0.85f - kReach + 0.005f, 0}, near, feet, kRadius, kHeight));
+  EXPECT_FALSE(eyeInsidePlayer({0, 0.85f - kReach - 0.005f, 0}, near, feet, kRadius, kHeight));
 }
 
-TEST(EyeInsidePlayer, UsesTheRadiusAloneWithoutAPerspectiveProjection) {
+TEST(EyeInsidePlayer, UsesTheRadiusAloneWithoutANearSphere) {
   const Eigen::Vector3f feet(0, 0, 0);
-  const Eigen::Matrix4f ortho = Eigen::Matrix4f::Identity();
-  EXPECT_TRUE(eyeInsidePlayer({0.34f, 1.0f, 0}, ortho, feet, kRadius, kHeight));
-  EXPECT_FALSE(eyeInsidePlayer({0.36f, 1.0f, 0}, ortho, feet, kRadius, kHeight));
+  EXPECT_TRUE(eyeInsidePlayer({0.34f, 1.0f, 0}, 0.0f, feet, kRadius, kHeight));
+  EXPECT_FALSE(eyeInsidePlayer({0.36f, 1.0f, 0}, 0.0f, feet, kRadius, kHeight));
 }
 
 // A third-person camera at angle 0, distance 8 behind a player at the origin looking
@@ -83,6 +72,7 @@ TEST(FrameComposer, HidesThePlayerFromTheMainViewOnlyWhenTheCameraIsInsideIt) {
   s.camera = &camera;
   s.playerRadius = kRadius;
   s.playerHeight = kHeight;
+  s.nearRadius = nearRadius();
   s.playerFeet = {0.0f, -1.2f, 0.0f};  // where the camera looks: 8 m away
   EXPECT_TRUE(composer.compose(s).player.inMainView);
   // The same camera with the player backed into it (a wall behind the player pushed
@@ -106,6 +96,7 @@ TEST(FrameComposer, SaysInTheHudWhenTheCameraIsInsideThePlayer) {
   s.camera = &camera;
   s.playerRadius = kRadius;
   s.playerHeight = kHeight;
+  s.nearRadius = nearRadius();
   s.playerFeet = {0.0f, -1.2f, 0.0f};
   ASSERT_FALSE(composer.compose(s).hud.lines.empty());
   EXPECT_EQ(composer.compose(s).hud.lines.back().text, "player visible");
