@@ -161,9 +161,9 @@ def read_telemetry(path):
         for rec in reader:
             row = {}
             for k, v in rec.items():
-                if k in ("mode", "avoidance"):
+                if k in ("mode", "avoidance", "shot_fault"):
                     row[k] = v
-                elif k in ("frame", "occluded", "sphere_contacts"):
+                elif k in ("frame", "occluded", "sphere_contacts", "bad_shot"):
                     row[k] = int(v)
                 else:
                     row[k] = float(v)

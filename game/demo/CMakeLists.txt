@@ -12,6 +12,7 @@ add_library(gamecam_demo
   frame_output.cpp
   golden.cpp
   ground_truth.cpp
+  shot_quality.cpp
   level_assets.cpp
   split_screen.cpp
   telemetry.cpp

@@ -197,7 +197,7 @@ void DemoGame::Update(const GameTime& gameTime) {
 
   // Ground truth against the level itself.
   const CameraPose pose = camera_.pose();
-  const GroundTruth truth = measureGroundTruth(*world_, pose.position, focus, nearRadius_);
+  const GroundTruth truth = measureGroundTruth(*world_, shotView(), shotSubject(focus));
   clock.lap(timings_.groundTruth);
 
   TelemetryRow row;
@@ -218,11 +218,36 @@ void DemoGame::Update(const GameTime& gameTime) {
   row.tpcDistance = camera_.tpcDistance();
   row.rayHit = report.rayHit;
   row.sphereContacts = report.sphereContacts;
+  row.seenFraction = truth.shot.seenFraction;
+  row.screenHeight = truth.shot.screenHeight;
+  row.badShot = truth.shot.bad();
+  row.shotFaults = truth.shot.faults;
   rows_.push_back(row);
   whole.lap(timings_.total);
   progress_->update(static_cast<int>(gameTime.Frame + 1));
 
   if (gameTime.Frame + 1 >= script_.frameCount()) Exit();
+}
+
+ShotView DemoGame::shotView() const {
+  ShotView v;
+  v.eye = camera_.pose().position;
+  v.view = camera_.viewMatrix();
+  v.projection = camera_.projectionMatrix();
+  return v;
+}
+
+ShotSubject DemoGame::shotSubject(const Eigen::Vector3f& focus) const {
+  ShotSubject s;
+  s.capsule.feet = player_->feetPosition();
+  s.capsule.radius = player_->settings().radius;
+  s.capsule.height = player_->settings().height;
+  s.focus = focus;
+  s.nearRadius = nearRadius_;
+  s.mode = camera_.mode();
+  s.tpcDistance = camera_.tpcDistance();
+  s.tpcAngleDeg = camera_.tpcAngle();
+  return s;
 }
 
 FrameState DemoGame::frameState() const {
@@ -240,6 +265,10 @@ FrameState DemoGame::frameState() const {
   s.occluded = row.occluded;
   s.penetration = row.penetration;
   s.rayHit = row.rayHit;
+  s.seenFraction = row.seenFraction;
+  s.screenHeight = row.screenHeight;
+  s.shotJudged = row.mode != "first_person";
+  s.shotFaults = row.shotFaults;
   return s;
 }
 

@@ -25,6 +25,7 @@
 #include "camera_glue.h"
 #include "frame_output.h"
 #include "play_options.h"
+#include "shot_quality.h"
 #include "telemetry.h"
 
 namespace gamecam::game {
@@ -64,6 +65,10 @@ class DemoGame : public Game {
 
  private:
   void setAvoidance(const std::string& name);
+  /// The picture of this frame, for the shot's ground truth.
+  ShotView shotView() const;
+  /// The player as the shot's ground truth judges it, framed at `focus`.
+  ShotSubject shotSubject(const Eigen::Vector3f& focus) const;
   bool pressed(const GamePadState& now, Buttons button) const;
 
   const Script& script_;

@@ -28,13 +28,24 @@ Eigen::Vector3f headingForward(float yawDeg) {
 
 }  // namespace
 
-bool eyeInsidePlayer(const Eigen::Vector3f& eye, float nearRadius, const Eigen::Vector3f& feet,
-                     float radius, float height) {
-  const float r = std::max(radius, 0.0f);
-  const float h = std::max(height, 2.0f * r);
-  const float bottom = feet.y() + r, top = feet.y() + h - r;  // the axis' end points
-  const Eigen::Vector3f nearest(feet.x(), std::clamp(eye.y(), bottom, top), feet.z());
-  return (eye - nearest).norm() < r + std::max(nearRadius, 0.0f);
+render::HudLine shotLine(const FrameState& s) {
+  if (!s.shotJudged) {
+    return {"first person: shot not judged", Eigen::Vector4f(0.75f, 0.8f, 0.85f, 1)};
+  }
+  char text[128];
+  if (s.shotFaults == kShotGood) {
+    std::snprintf(text, sizeof(text), "good shot  seen %3.0f %%  height %3.0f %%",
+                  100.0f * s.seenFraction, 100.0f * std::min(s.screenHeight, 9.99f));
+    return {text, Eigen::Vector4f(0.35f, 0.95f, 0.4f, 1)};
+  }
+  const char* why = (s.shotFaults & kShotInside) ? "camera inside player"
+                    : (s.shotFaults & kShotUnseen) && (s.shotFaults & kShotClose)
+                        ? "player unseen, too close"
+                    : (s.shotFaults & kShotUnseen) ? "player unseen"
+                                                   : "player too close";
+  std::snprintf(text, sizeof(text), "BAD SHOT: %s  seen %3.0f %%  height %3.0f %%", why,
+                100.0f * s.seenFraction, 100.0f * std::min(s.screenHeight, 9.99f));
+  return {text, Eigen::Vector4f(1, 0.25f, 0.15f, 1)};
 }
 
 FrameComposer::FrameComposer(const render::SceneData& scene, const FrameComposerOptions& options)
@@ -68,18 +79,13 @@ render::Frame FrameComposer::compose(const FrameState& s) const {
   if (!options_.overlay) return f;
 
   // HUD: time, mode, avoidance, TPC angle and distance, camera-player distance and
-  // penetration, the occluded flag; small enough to leave the picture readable (font
+  // penetration, the shot's judgement; small enough to leave the picture readable (font
   // scale 1 at 360p, 2 at 720p, 3 at 1080p). Without the details: the flag first, then
   // the penetration, for tiles too small to carry more.
   f.hud.scale = options_.hudScale > 0 ? options_.hudScale : std::max(1, options_.height / 320);
   char line[128];
   const Eigen::Vector4f white(1, 1, 1, 1), dim(0.75f, 0.8f, 0.85f, 1);
-  // The line of sight first; a clear one from inside the capsule says so, as the main view
-  // then leaves the player out.
-  const render::HudLine flag =
-      s.occluded ? render::HudLine{"OCCLUDED", Eigen::Vector4f(1, 0.2f, 0.15f, 1)}
-      : pushedIn ? render::HudLine{"camera inside player", Eigen::Vector4f(1, 0.55f, 0.1f, 1)}
-                 : render::HudLine{"player visible", Eigen::Vector4f(0.35f, 0.95f, 0.4f, 1)};
+  const render::HudLine flag = shotLine(s);
   const Eigen::Vector4f penetrationColor =
       s.penetration > 0.01f ? Eigen::Vector4f(1, 0.55f, 0.1f, 1) : dim;
   if (options_.hudDetails) {

@@ -12,6 +12,8 @@
 #include <gamecam/render/frame.h>
 #include <gamecam/render/scene_data.h>
 
+#include "shot_quality.h"
+
 namespace gamecam::game {
 
 /// What one frame shows, handed over by the game after its update.
@@ -23,11 +25,15 @@ struct FrameState {
   float playerYaw = 0.0f;               ///< deg
   float playerRadius = 0.35f;           ///< m
   float playerHeight = 1.8f;            ///< m
-  float nearRadius = 0.0f;   ///< m, the camera's near-plane sphere (nearPlaneSphereRadius())
-  std::string avoidance;     ///< strategy name
-  bool occluded = false;     ///< ground truth
-  float penetration = 0.0f;  ///< m, ground truth
-  float rayHit = -1.0f;      ///< m, the t reported this frame, -1: none
+  float nearRadius = 0.0f;    ///< m, the camera's near-plane sphere (nearPlaneSphereRadius())
+  std::string avoidance;      ///< strategy name
+  bool occluded = false;      ///< ground truth
+  float penetration = 0.0f;   ///< m, ground truth
+  float rayHit = -1.0f;       ///< m, the t reported this frame, -1: none
+  float seenFraction = 0.0f;  ///< ground truth: of the player's samples seen
+  float screenHeight = 0.0f;  ///< ground truth: picture heights the player covers
+  bool shotJudged = false;    ///< third person or isometric
+  unsigned shotFaults = 0;    ///< ground truth: ShotFault bits (0: a good shot)
 };
 
 /// How frames are composed.
@@ -41,13 +47,10 @@ struct FrameComposerOptions {
   double trailSeconds = 3.0;  ///< s of camera trail in the director's view
 };
 
-/// Whether a camera at `eye` (m) is inside the player's capsule (feet in m, radius and height
-/// in m, as render::PlayerGlyph draws it) or so close that its near plane may cut into it: the
-/// eye is nearer to the capsule's surface than `nearRadius` (m, the sphere around the eye that
-/// holds the near rectangle, nearPlaneSphereRadius()). Such a camera sees the capsule from
-/// inside.
-bool eyeInsidePlayer(const Eigen::Vector3f& eye, float nearRadius, const Eigen::Vector3f& feet,
-                     float radius, float height);
+/// The HUD's shot line: "good shot" with the seen fraction and the player's height in the
+/// picture (green), "BAD SHOT: <why>" with the same figures (red), or "first person: shot not
+/// judged".
+render::HudLine shotLine(const FrameState& state);
 
 class FrameComposer {
  public:

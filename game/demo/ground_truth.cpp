@@ -1,4 +1,4 @@
-// Ground truth occlusion and penetration.
+// Ground truth occlusion, penetration and shot quality.
 #include "ground_truth.h"
 
 #include <cmath>
@@ -15,6 +15,13 @@ GroundTruth measureGroundTruth(const CollisionWorld& world, const Eigen::Vector3
   GroundTruth g;
   g.occluded = world.segmentBlocked(camera, focus);
   g.penetration = world.penetrationDepth(camera, nearRadius);
+  return g;
+}
+
+GroundTruth measureGroundTruth(const CollisionWorld& world, const ShotView& view,
+                               const ShotSubject& subject) {
+  GroundTruth g = measureGroundTruth(world, view.eye, subject.focus, subject.nearRadius);
+  g.shot = judgeShot(world, view, subject);
   return g;
 }
 

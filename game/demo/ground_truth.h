@@ -1,17 +1,20 @@
 // Ground truth of a frame, measured by the game against the level itself,
 // independent of what the camera was told: is the player occluded, how deep
-// does the camera's near plane reach into geometry.
+// does the camera's near plane reach into geometry, and is the shot a good one.
 #pragma once
 
 #include <Eigen/Core>
 
 #include <gamecam/game/collision_world.h>
 
+#include "shot_quality.h"
+
 namespace gamecam::game {
 
 struct GroundTruth {
   bool occluded = false;     ///< the segment camera -> focus point hits level geometry
   float penetration = 0.0f;  ///< m, how far the near-plane sphere reaches into geometry
+  ShotQuality shot;          ///< what the picture shows of the player (shot_quality.h)
 };
 
 /// Radius of the sphere around the eye that encloses the near-plane rectangle, m:
@@ -22,5 +25,10 @@ float nearPlaneSphereRadius(float nearPlane, float fovYDeg, float aspect);
 /// `nearRadius` around the camera.
 GroundTruth measureGroundTruth(const CollisionWorld& world, const Eigen::Vector3f& camera,
                                const Eigen::Vector3f& focus, float nearRadius);
+
+/// The same, and the judgement of the picture `view` of `subject` (subject.focus and
+/// subject.nearRadius are the focus and near radius measured).
+GroundTruth measureGroundTruth(const CollisionWorld& world, const ShotView& view,
+                               const ShotSubject& subject);
 
 }  // namespace gamecam::game

@@ -6,24 +6,28 @@
 #include <cstdio>
 #include <sstream>
 
+#include "shot_quality.h"
+
 namespace gamecam::game {
 
 std::string telemetryHeader() {
   return "frame,time,mode,player_x,player_y,player_z,player_yaw,cam_x,cam_y,cam_z,cam_yaw,"
          "cam_pitch,des_x,des_y,des_z,occluded,penetration,avoidance,focus_x,focus_y,focus_z,"
-         "tpc_angle,tpc_distance,ray_hit,sphere_contacts";
+         "tpc_angle,tpc_distance,ray_hit,sphere_contacts,seen_fraction,screen_height,bad_shot,"
+         "shot_fault";
 }
 
 std::string telemetryLine(const TelemetryRow& r) {
-  char buf[640];
+  char buf[720];
   std::snprintf(buf, sizeof(buf),
                 "%d,%.6f,%s,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%.5f,%.5f,%d,%.5f,"
-                "%s,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%d",
+                "%s,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%d,%.4f,%.4f,%d,%s",
                 r.frame, r.time, r.mode.c_str(), r.player.x(), r.player.y(), r.player.z(),
                 r.playerYaw, r.camera.x(), r.camera.y(), r.camera.z(), r.cameraYaw, r.cameraPitch,
                 r.desired.x(), r.desired.y(), r.desired.z(), r.occluded ? 1 : 0, r.penetration,
                 r.avoidance.c_str(), r.focus.x(), r.focus.y(), r.focus.z(), r.tpcAngle,
-                r.tpcDistance, r.rayHit, r.sphereContacts);
+                r.tpcDistance, r.rayHit, r.sphereContacts, r.seenFraction, r.screenHeight,
+                r.badShot ? 1 : 0, shotFaultName(r.shotFaults));
   return buf;
 }
 
@@ -73,6 +77,64 @@ int countReversals(const std::vector<double>& x, double amplitude) {
   return reversals;
 }
 
+bool rowFinite(const TelemetryRow& r) {
+  return r.player.allFinite() && r.focus.allFinite() && r.camera.allFinite() &&
+         r.desired.allFinite() && std::isfinite(r.playerYaw) && std::isfinite(r.cameraYaw) &&
+         std::isfinite(r.cameraPitch) && std::isfinite(r.penetration) &&
+         std::isfinite(r.seenFraction) && std::isfinite(r.screenHeight) &&
+         std::isfinite(r.tpcAngle) && std::isfinite(r.tpcDistance);
+}
+
+// Occlusion, penetration, distance, stuck time and the camera's motion derivatives.
+void addMotion(Summary& s, const std::vector<TelemetryRow>& rows, std::size_t i, double dt,
+               const MetricThresholds& th) {
+  const TelemetryRow& r = rows[i];
+  if (r.penetration > th.penetratingDepth) ++s.penetratingFrames;
+  s.maxPenetration = std::max(s.maxPenetration, double(r.penetration));
+  if (i > 0) {
+    const double speed = (r.camera - rows[i - 1].camera).cast<double>().norm() / dt;
+    const double off = (r.camera - r.desired).cast<double>().norm();
+    if (off > th.stuckDistance && speed < th.stuckSpeed) s.stuckTime += dt;
+  }
+  if (i >= 2) {
+    const Eigen::Vector3d a =
+        (rows[i].camera.cast<double>() - 2.0 * rows[i - 1].camera.cast<double>() +
+         rows[i - 2].camera.cast<double>()) /
+        (dt * dt);
+    s.maxAcceleration = std::max(s.maxAcceleration, a.norm());
+    if (r.mode != "first_person") {
+      s.maxJudgedAcceleration = std::max(s.maxJudgedAcceleration, a.norm());
+      if (a.norm() > th.cutAcceleration) ++s.cuts;
+    }
+  }
+  if (i >= 3) {
+    const Eigen::Vector3d j =
+        (rows[i].camera.cast<double>() - 3.0 * rows[i - 1].camera.cast<double>() +
+         3.0 * rows[i - 2].camera.cast<double>() - rows[i - 3].camera.cast<double>()) /
+        (dt * dt * dt);
+    s.maxJerk = std::max(s.maxJerk, j.norm());
+  }
+}
+
+// The shot counters of one row; `badRun` counts the current stretch of bad shots.
+void addShot(Summary& s, const TelemetryRow& r, int& badRun, int& longestBadRun, double& seenSum) {
+  if (r.mode == "first_person") {
+    badRun = 0;
+    return;
+  }
+  ++s.judgedFrames;
+  seenSum += r.seenFraction;
+  if (!r.badShot) {
+    badRun = 0;
+    return;
+  }
+  ++s.badShotFrames;
+  longestBadRun = std::max(longestBadRun, ++badRun);
+  if (r.shotFaults & kShotUnseen) ++s.unseenFrames;
+  if (r.shotFaults & kShotInside) ++s.insideFrames;
+  if (r.shotFaults & kShotClose) ++s.closeFrames;
+}
+
 }  // namespace
 
 Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const MetricThresholds& th) {
@@ -80,7 +142,8 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   s.frames = static_cast<int>(rows.size());
   s.duration = s.frames * dt;
   s.stateHash = 14695981039346656037ull;
-  int run = 0, longestRun = 0;
+  int run = 0, longestRun = 0, badRun = 0, longestBadRun = 0;
+  double seenSum = 0.0;
   std::vector<double> distances;
   distances.reserve(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -92,34 +155,21 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
     } else {
       run = 0;
     }
-    if (r.penetration > th.penetratingDepth) ++s.penetratingFrames;
-    s.maxPenetration = std::max(s.maxPenetration, double(r.penetration));
+    if (!rowFinite(r)) ++s.nonFiniteValues;
     distances.push_back((r.camera - r.focus).cast<double>().norm());
-    if (i > 0) {
-      const double speed = (r.camera - rows[i - 1].camera).cast<double>().norm() / dt;
-      const double off = (r.camera - r.desired).cast<double>().norm();
-      if (off > th.stuckDistance && speed < th.stuckSpeed) s.stuckTime += dt;
-    }
-    if (i >= 2) {
-      const Eigen::Vector3d a =
-          (rows[i].camera.cast<double>() - 2.0 * rows[i - 1].camera.cast<double>() +
-           rows[i - 2].camera.cast<double>()) /
-          (dt * dt);
-      s.maxAcceleration = std::max(s.maxAcceleration, a.norm());
-    }
-    if (i >= 3) {
-      const Eigen::Vector3d j =
-          (rows[i].camera.cast<double>() - 3.0 * rows[i - 1].camera.cast<double>() +
-           3.0 * rows[i - 2].camera.cast<double>() - rows[i - 3].camera.cast<double>()) /
-          (dt * dt * dt);
-      s.maxJerk = std::max(s.maxJerk, j.norm());
-    }
+    addMotion(s, rows, i, dt, th);
+    addShot(s, r, badRun, longestBadRun, seenSum);
   }
   if (s.frames > 0) {
     s.occludedFraction = double(s.occludedFrames) / s.frames;
     s.penetratingFraction = double(s.penetratingFrames) / s.frames;
   }
+  if (s.judgedFrames > 0) {
+    s.badShotFraction = double(s.badShotFrames) / s.judgedFrames;
+    s.meanSeenFraction = seenSum / s.judgedFrames;
+  }
   s.longestOccluded = longestRun * dt;
+  s.longestBadShot = longestBadRun * dt;
   if (s.duration > 0) {
     s.distanceReversalsPerSecond = countReversals(distances, th.reversalAmplitude) / s.duration;
   }
@@ -175,6 +225,17 @@ std::string summaryJson(const Summary& s,
   num("distance_reversals_per_s", s.distanceReversalsPerSecond, "%.4f");
   num("max_acceleration_m_s2", s.maxAcceleration, "%.3f");
   num("max_jerk_m_s3", s.maxJerk, "%.3f");
+  o << "  \"judged_frames\": " << s.judgedFrames << ",\n";
+  o << "  \"bad_shot_frames\": " << s.badShotFrames << ",\n";
+  num("bad_shot_fraction", s.badShotFraction, "%.6f");
+  num("longest_bad_shot_s", s.longestBadShot, "%.4f");
+  o << "  \"unseen_frames\": " << s.unseenFrames << ",\n";
+  o << "  \"inside_frames\": " << s.insideFrames << ",\n";
+  o << "  \"close_frames\": " << s.closeFrames << ",\n";
+  num("mean_seen_fraction", s.meanSeenFraction, "%.4f");
+  o << "  \"cuts\": " << s.cuts << ",\n";
+  num("max_judged_acceleration_m_s2", s.maxJudgedAcceleration, "%.3f");
+  o << "  \"non_finite_values\": " << s.nonFiniteValues << ",\n";
   std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(s.stateHash));
   o << "  \"state_hash\": \"" << b << "\"\n}\n";
   return o.str();

@@ -30,6 +30,10 @@ struct TelemetryRow {
   float tpcDistance = 0.0f;          ///< m
   float rayHit = -1.0f;              ///< m, the t reported to the camera, -1: none
   int sphereContacts = 0;            ///< triangles touching the camera's sphere
+  float seenFraction = 0.0f;         ///< of the player's 17 samples seen (shot_quality.h)
+  float screenHeight = 0.0f;         ///< picture heights the player's feet-to-crown covers
+  bool badShot = false;              ///< a judged frame (not first person) failing the rules
+  unsigned shotFaults = 0;           ///< ShotFault bits of a bad shot
 };
 
 /// The CSV header: the contract columns first (interfaces.md §2), then extras.
@@ -44,6 +48,10 @@ struct MetricThresholds {
   float stuckSpeed = 0.1f;          ///< m/s: ...while slower than this counts as stuck
   float reversalAmplitude = 0.05f;  ///< m: camera-player distance swings smaller than this
                                     ///< are noise, not a reversal
+  float cutAcceleration = 5000.0f;  ///< m/s^2: a frame outside first person whose camera
+                                    ///< acceleration (second difference of the position)
+                                    ///< exceeds this is a cut: ~1.4 m of position change in
+                                    ///< one 60 Hz frame, what a viewer sees as a jump
 };
 
 /// The metrics of a playthrough (summary.json).
@@ -59,9 +67,20 @@ struct Summary {
   double maxPenetration = 0.0;  ///< m
   double stuckTime = 0.0;       ///< s
   double distanceReversalsPerSecond = 0.0;
-  double maxAcceleration = 0.0;  ///< m/s^2, of the camera position
-  double maxJerk = 0.0;          ///< m/s^3
-  std::uint64_t stateHash = 0;   ///< FNV-1a over every row's line: the determinism gate
+  double maxAcceleration = 0.0;   ///< m/s^2, of the camera position
+  double maxJerk = 0.0;           ///< m/s^3
+  int judgedFrames = 0;           ///< third-person and isometric frames (shots judged)
+  int badShotFrames = 0;          ///< judged frames that are bad shots
+  double badShotFraction = 0.0;   ///< of judged frames
+  double longestBadShot = 0.0;    ///< s, longest run of consecutive bad shots
+  int unseenFrames = 0;           ///< bad shots with fewer than half the samples seen
+  int insideFrames = 0;           ///< bad shots with the camera inside the player
+  int closeFrames = 0;            ///< bad shots with the player too big in the picture
+  double meanSeenFraction = 0.0;  ///< over judged frames
+  int cuts = 0;                   ///< frames outside first person accelerating > cutAcceleration
+  double maxJudgedAcceleration = 0.0;  ///< m/s^2, the largest outside first person
+  int nonFiniteValues = 0;             ///< rows with a non-finite number (none in a sound run)
+  std::uint64_t stateHash = 0;         ///< FNV-1a over every row's line: the determinism gate
 };
 
 /// Computes the summary of rows taken at a fixed step `dt` (s).

@@ -5,6 +5,7 @@ add_executable(demo_tests
   camera_glue_test.cpp
   compare_test.cpp
   frame_composer_test.cpp
+  shot_quality_test.cpp
   telemetry_test.cpp
   playthrough_test.cpp
   situation_scripts_test.cpp

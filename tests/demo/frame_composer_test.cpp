@@ -86,7 +86,7 @@ TEST(FrameComposer, HidesThePlayerFromTheMainViewOnlyWhenTheCameraIsInsideIt) {
   EXPECT_FALSE(composer.compose(s).player.inMainView) << "first person";
 }
 
-TEST(FrameComposer, SaysInTheHudWhenTheCameraIsInsideThePlayer) {
+TEST(FrameComposer, ShowsTheShotsJudgementAsTheHudsLastLine) {
   const render::SceneData scene;
   FrameComposerOptions options;
   options.overlay = true;
@@ -98,16 +98,28 @@ TEST(FrameComposer, SaysInTheHudWhenTheCameraIsInsideThePlayer) {
   s.playerHeight = kHeight;
   s.nearRadius = nearRadius();
   s.playerFeet = {0.0f, -1.2f, 0.0f};
+  s.shotJudged = true;
+  s.seenFraction = 16.0f / 17.0f;
+  s.screenHeight = 0.254f;
   ASSERT_FALSE(composer.compose(s).hud.lines.empty());
-  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "player visible");
-  s.playerFeet = {-8.2f, -1.0f, 0.0f};
-  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "camera inside player");
-  s.occluded = true;
-  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "OCCLUDED") << "the line of sight first";
-  s.occluded = false;
-  camera.setMode(CamMode::FirstPerson);
-  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "player visible")
-      << "first person is inside the player by design";
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "good shot  seen  94 %  height  25 %");
+  s.shotFaults = kShotInside | kShotUnseen;
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text,
+            "BAD SHOT: camera inside player  seen  94 %  height  25 %")
+      << "inside says so first: the main view then leaves the player out";
+  s.shotFaults = kShotUnseen | kShotClose;
+  s.seenFraction = 0.0f;
+  s.screenHeight = 12.0f;
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text,
+            "BAD SHOT: player unseen, too close  seen   0 %  height 999 %");
+  s.shotFaults = kShotClose;
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text,
+            "BAD SHOT: player too close  seen   0 %  height 999 %");
+  s.shotFaults = kShotUnseen;
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text,
+            "BAD SHOT: player unseen  seen   0 %  height 999 %");
+  s.shotJudged = false;
+  EXPECT_EQ(composer.compose(s).hud.lines.back().text, "first person: shot not judged");
 }
 
 }  // namespace

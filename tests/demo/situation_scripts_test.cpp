@@ -22,7 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// telemetry.csv as rows of named columns (numbers; `mode` and `avoidance` kept as text).
+/// telemetry.csv as rows of named columns (numbers; `mode` kept as text, `avoidance` and
+/// `shot_fault` left out).
 struct Telemetry {
   std::vector<std::map<std::string, double>> rows;
   std::vector<std::string> modes;  ///< the mode column, per row
@@ -66,7 +67,7 @@ Telemetry playSituation(const std::string& name) {
     for (std::string cell; std::getline(ls, cell, ',') && i < header.size(); ++i) {
       if (header[i] == "mode") {
         t.modes.push_back(cell);
-      } else if (header[i] != "avoidance") {
+      } else if (header[i] != "avoidance" && header[i] != "shot_fault") {
         row[header[i]] = std::stod(cell);
       }
     }

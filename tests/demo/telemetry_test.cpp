@@ -2,8 +2,12 @@
 #include "telemetry.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
+
+#include "shot_quality.h"
 
 namespace gamecam::game {
 namespace {
@@ -78,6 +82,48 @@ TEST(Summary, MeasuresAccelerationAndJerkByFiniteDifferences) {
   EXPECT_NEAR(s.maxJerk, 0.0, 1e-2);
 }
 
+TEST(Summary, CountsBadShotsOfJudgedFramesAndTheirLongestStretch) {
+  std::vector<TelemetryRow> rows = still(20);  // 10 Hz
+  for (int i = 0; i < 20; ++i) rows[i].seenFraction = 1.0f;
+  for (int i : {2, 3, 4}) {
+    rows[i].badShot = true;
+    rows[i].shotFaults = kShotUnseen;
+    rows[i].seenFraction = 0.25f;
+  }
+  rows[5].badShot = true;
+  rows[5].shotFaults = kShotInside | kShotClose;
+  for (int i : {10, 11, 12, 13}) rows[i].mode = "first_person";  // not judged
+  rows[14].badShot = true;
+  rows[14].shotFaults = kShotClose;
+  const Summary s = summarize(rows, 0.1);
+  EXPECT_EQ(s.judgedFrames, 16);
+  EXPECT_EQ(s.badShotFrames, 5);
+  EXPECT_DOUBLE_EQ(s.badShotFraction, 5.0 / 16.0);
+  EXPECT_NEAR(s.longestBadShot, 0.4, 1e-12);  // frames 2..5
+  EXPECT_EQ(s.unseenFrames, 3);
+  EXPECT_EQ(s.insideFrames, 1);
+  EXPECT_EQ(s.closeFrames, 2);
+  EXPECT_NEAR(s.meanSeenFraction, (13.0 + 3 * 0.25) / 16.0, 1e-6);
+}
+
+TEST(Summary, CountsCutsOutsideFirstPersonAndNonFiniteRows) {
+  std::vector<TelemetryRow> rows = still(8);  // 10 Hz: 5000 m/s^2 is 50 m of second difference
+  rows[3].camera.x() = rows[4].camera.x() = rows[5].camera.x() = rows[6].camera.x() =
+      rows[7].camera.x() = 55.0f;  // a jump of 60 m: +-6000 m/s^2 at frames 3 and 4
+  const Summary s = summarize(rows, 0.1);
+  EXPECT_EQ(s.cuts, 2);
+  EXPECT_NEAR(s.maxJudgedAcceleration, 6000.0, 1e-2);
+  rows[3].mode = rows[4].mode = "first_person";  // a first-person jump is the head's
+  const Summary fp = summarize(rows, 0.1);
+  EXPECT_EQ(fp.cuts, 0);
+  EXPECT_NEAR(fp.maxAcceleration, 6000.0, 1e-2);
+  EXPECT_NEAR(fp.maxJudgedAcceleration, 0.0, 1e-9);
+  EXPECT_EQ(fp.nonFiniteValues, 0);
+  rows[6].seenFraction = std::nanf("");
+  rows[7].camera.y() = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(summarize(rows, 0.1).nonFiniteValues, 2);
+}
+
 TEST(Summary, StateHashChangesWithAnyRow) {
   std::vector<TelemetryRow> a = still(10), b = still(10);
   EXPECT_EQ(summarize(a, 0.1).stateHash, summarize(b, 0.1).stateHash);
@@ -91,7 +137,9 @@ TEST(Summary, JsonHasEveryMetric) {
        {"\"frames\": 5", "\"occluded_fraction\"", "\"longest_occluded_s\"",
         "\"penetrating_fraction\"", "\"max_penetration_m\"", "\"max_acceleration_m_s2\"",
         "\"max_jerk_m_s3\"", "\"wall_time_s\"", "\"stuck_time_s\"", "\"distance_reversals_per_s\"",
-        "\"state_hash\"", "\"script\": \"a\\\"b.yaml\""}) {
+        "\"state_hash\"", "\"bad_shot_fraction\"", "\"longest_bad_shot_s\"", "\"cuts\"",
+        "\"max_judged_acceleration_m_s2\"", "\"non_finite_values\"", "\"judged_frames\"",
+        "\"script\": \"a\\\"b.yaml\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key;
   }
 }

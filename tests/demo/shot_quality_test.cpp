@@ -1,0 +1,160 @@
+// The shot-quality judge on hand-worked pictures: a 16:9 camera with a 50 deg vertical field of
+// view (tan 25 deg = 0.466308) looking at a capsule of radius 0.35 m and height 1.8 m with its
+// feet at the origin, in real Bullet worlds made of boxes.
+#include "shot_quality.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "box_scene.h"
+#include "ground_truth.h"
+
+namespace gamecam::game {
+namespace {
+
+constexpr float kTan25 = 0.4663077f;
+
+PlayerCapsule capsule() { return PlayerCapsule{{0, 0, 0}, 0.35f, 1.8f}; }
+
+// A level camera at `eye` looking along +X (its right is +Z), OpenGL look-at.
+ShotView lookingAlongX(const Eigen::Vector3f& eye) {
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  ShotView v;
+  v.eye = eye;
+  v.projection = camera.projectionMatrix();
+  v.view << 0, 0, 1, -eye.z(), 0, 1, 0, -eye.y(), -1, 0, 0, eye.x(), 0, 0, 0, 1;
+  return v;
+}
+
+ShotSubject subject(CamMode mode) {
+  ShotSubject s;
+  s.capsule = capsule();
+  s.focus = {0, 1.2f, 0};
+  s.nearRadius = nearPlaneSphereRadius(0.1f, 50.0f, 16.0f / 9.0f);
+  s.mode = mode;
+  return s;
+}
+
+TEST(ShotSamples, LieOnTheAxisTheSilhouetteEdgesTheCrownAndTheFeet) {
+  const auto s = shotSamples(capsule(), {-8, 1.2f, 0}, {0, 0, 1});
+  const float heights[5] = {0.35f, 0.625f, 0.9f, 1.175f, 1.45f};  // r .. h - r in 4 steps
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR((s[i] - Eigen::Vector3f(0, heights[i], 0)).norm(), 0.0f, 1e-6f) << i;
+    // seen from -X the silhouette edges are across the line of sight: +-0.9 r along Z
+    EXPECT_NEAR((s[5 + i] - Eigen::Vector3f(0, heights[i], -0.315f)).norm(), 0.0f, 1e-6f) << i;
+    EXPECT_NEAR((s[10 + i] - Eigen::Vector3f(0, heights[i], 0.315f)).norm(), 0.0f, 1e-6f) << i;
+  }
+  EXPECT_NEAR((s[15] - Eigen::Vector3f(0, 1.8f, 0)).norm(), 0.0f, 1e-6f);
+  EXPECT_NEAR(s[16].norm(), 0.0f, 1e-6f);
+}
+
+TEST(ShotSamples, UseTheCamerasRightVectorStraightAbove) {
+  const auto s = shotSamples(capsule(), {0, 9, 0}, {1, 0, 0});
+  EXPECT_NEAR(std::abs(s[5].x()), 0.315f, 1e-6f);
+  EXPECT_NEAR(s[5].z(), 0.0f, 1e-6f);
+}
+
+TEST(ShotFrustum, EndsAtThePicturesEdgesAndTheNearPlane) {
+  const ShotView v = lookingAlongX({-8, 1.2f, 0});
+  // 8 m ahead the picture is 8 tan 25 = 3.7305 m above and below the centre, 16/9 of that wide
+  EXPECT_TRUE(inFrustum(v, {0, 1.2f + 3.72f, 0}));
+  EXPECT_FALSE(inFrustum(v, {0, 1.2f + 3.74f, 0}));
+  EXPECT_TRUE(inFrustum(v, {0, 1.2f, 6.62f}));
+  EXPECT_FALSE(inFrustum(v, {0, 1.2f, 6.64f}));
+  EXPECT_FALSE(inFrustum(v, {-8.05f, 1.2f, 0})) << "before the near plane (0.1 m)";
+  EXPECT_TRUE(inFrustum(v, {-7.85f, 1.2f, 0}));
+  EXPECT_FALSE(inFrustum(v, {-9, 1.2f, 0})) << "behind the eye";
+}
+
+TEST(ShotScreenHeight, IsTheFeetToCrownExtentInPictureHeights) {
+  // level at mid height, 8 m away: 1.8 / (2 * 8 * tan 25) = 0.24125
+  EXPECT_NEAR(screenHeight(lookingAlongX({-8, 0.9f, 0}), capsule()), 0.24125f, 1e-4f);
+  // 1 m away the crown and feet lie outside the picture: 1.8 / (2 tan 25) = 1.930
+  EXPECT_NEAR(screenHeight(lookingAlongX({-1, 0.9f, 0}), capsule()), 1.9300f, 1e-3f);
+  EXPECT_FLOAT_EQ(screenHeight(lookingAlongX({0.5f, 0.9f, 0}), capsule()), 9.99f)
+      << "behind the camera";
+}
+
+TEST(ShotScreenHeight, OfTheOpenSpaceThirdPersonShot) {
+  const Eigen::Matrix4f p = lookingAlongX({0, 0, 0}).projection;
+  // 8 m at 30 deg: the eye at focus + (-6.928, 4, 0) pitched -30 deg. The crown lies 7.7 m deep
+  // and 0.5196 m up, the feet 8.6 m deep and 1.0392 m down: (0.14471 + 0.25913) / 2
+  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 8.0f, 30.0f, p), 0.20192f, 1e-4f);
+  // 1 m at 30 deg: 0.7 m deep and 0.5196 m up, 1.6 m deep and 1.0392 down: (1.5918 + 1.3929) / 2
+  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 1.0f, 30.0f, p), 1.4924f, 1e-3f);
+  // so the user's 1 m allows 1.1 x 1.4924, and 8 m allows the rule's 0.8
+  EXPECT_NEAR(allowedScreenHeight(capsule(), {0, 1.2f, 0}, 1.0f, 30.0f, p), 1.6416f, 1e-3f);
+  EXPECT_FLOAT_EQ(allowedScreenHeight(capsule(), {0, 1.2f, 0}, 8.0f, 30.0f, p), 0.8f);
+}
+
+TEST(JudgeShot, SeesTheWholePlayerInOpenSpace) {
+  render::SceneData scene;
+  test::addBox(scene, {-20, -5, -20}, {20, -0.01f, 20});  // a floor just under the feet
+  const CollisionWorld world(scene);
+  const ShotQuality q =
+      judgeShot(world, lookingAlongX({-8, 0.9f, 0}), subject(CamMode::ThirdPerson));
+  EXPECT_TRUE(q.judged);
+  EXPECT_FLOAT_EQ(q.seenFraction, 1.0f);
+  EXPECT_NEAR(q.screenHeight, 0.24125f, 1e-4f);
+  EXPECT_FLOAT_EQ(q.allowedHeight, 0.8f);
+  EXPECT_FALSE(q.bad());
+}
+
+TEST(JudgeShot, CountsSamplesBehindALowWallAsUnseen) {
+  // a wall x -4 .. -3.8 up to 1 m between the eye (0.9 m up, 8 m back) and the player: the line
+  // to a sample at height y crosses x = -4 at 0.45 + y / 2 and x = -3.8 at 0.4275 + 0.525 y, so
+  // every sample below 1.09 m is hidden: feet, and 0.35, 0.625, 0.9 m on the three columns
+  render::SceneData scene;
+  test::addBox(scene, {-4, -1, -5}, {-3.8f, 1.0f, 5});
+  const CollisionWorld world(scene);
+  const ShotQuality q =
+      judgeShot(world, lookingAlongX({-8, 0.9f, 0}), subject(CamMode::ThirdPerson));
+  EXPECT_NEAR(q.seenFraction, 7.0f / 17.0f, 1e-6f);
+  EXPECT_EQ(q.faults, unsigned(kShotUnseen));
+  // a wall up to 0.6 m hides the feet only: 16 of 17 seen, a good shot
+  render::SceneData low;
+  test::addBox(low, {-4, -1, -5}, {-3.8f, 0.6f, 5});
+  const CollisionWorld lowWorld(low);
+  const ShotQuality g =
+      judgeShot(lowWorld, lookingAlongX({-8, 0.9f, 0}), subject(CamMode::ThirdPerson));
+  EXPECT_NEAR(g.seenFraction, 16.0f / 17.0f, 1e-6f);
+  EXPECT_FALSE(g.bad());
+}
+
+TEST(JudgeShot, FaultsACameraTooCloseOrInsideAndJudgesNoFirstPerson) {
+  render::SceneData scene;
+  test::addBox(scene, {50, -1, -1}, {51, 1, 1});  // far away
+  const CollisionWorld world(scene);
+  // 1 m away: 1.93 picture heights, over the 0.8 allowed for the user's 8 m
+  const ShotQuality close =
+      judgeShot(world, lookingAlongX({-1, 0.9f, 0}), subject(CamMode::ThirdPerson));
+  EXPECT_EQ(close.faults & kShotClose, unsigned(kShotClose));
+  // 1.5 m away, 1.8 / (2 * 1.5 * tan 25) = 1.2867: too close for the user's 8 m, but the
+  // user's own 1 m asks for such a shot (1.1 x 1.4924 allowed)
+  EXPECT_EQ(
+      judgeShot(world, lookingAlongX({-1.5f, 0.9f, 0}), subject(CamMode::ThirdPerson)).faults &
+          kShotClose,
+      unsigned(kShotClose));
+  ShotSubject near = subject(CamMode::ThirdPerson);
+  near.tpcDistance = 1.0f;
+  EXPECT_EQ(judgeShot(world, lookingAlongX({-1.5f, 0.9f, 0}), near).faults & kShotClose, 0u);
+  // isometric shots are not framed
+  EXPECT_EQ(judgeShot(world, lookingAlongX({-1, 0.9f, 0}), subject(CamMode::Isometric)).faults &
+                kShotClose,
+            0u);
+  // 0.4 m from the axis is within 0.35 + 0.138 of it: inside
+  const ShotQuality inside =
+      judgeShot(world, lookingAlongX({-0.4f, 0.9f, 0}), subject(CamMode::Isometric));
+  EXPECT_EQ(inside.faults & kShotInside, unsigned(kShotInside));
+  const ShotQuality fp =
+      judgeShot(world, lookingAlongX({-0.4f, 0.9f, 0}), subject(CamMode::FirstPerson));
+  EXPECT_FALSE(fp.judged);
+  EXPECT_FALSE(fp.bad());
+  EXPECT_STREQ(shotFaultName(kShotUnseen | kShotClose), "unseen+close");
+  EXPECT_STREQ(shotFaultName(kShotGood), "-");
+}
+
+}  // namespace
+}  // namespace gamecam::game
