@@ -5,12 +5,18 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 add_library(gamecam_camera
+  src/camera_core.cpp
+  src/camera_settings.cpp
   src/collision_response.cpp
   src/control_routines.cpp
   src/game_camera.cpp
+  src/integrator.cpp
   src/line_of_sight.cpp
+  src/line_of_sight_stage.cpp
   src/pad_controls.cpp
   src/ray_correction.cpp
+  src/ray_stage.cpp
+  src/sphere_stage.cpp
   src/view_matrices.cpp
 )
 add_library(gamecam::camera ALIAS gamecam_camera)

@@ -1,14 +1,14 @@
-// Avoidance strategy names to query flags.
+// Avoidance strategy names to the camera's strategies.
 #include "avoidance.h"
 
 namespace gamecam::game {
 
-AvoidanceFlags avoidanceFlags(std::string_view name) {
-  if (name == "ray") return {true, false};
-  if (name == "sphere") return {false, true};
-  if (name == "ray+sphere") return {true, true};
-  if (name == "smart") return {false, false, true};
-  return {};
+Avoidance cameraAvoidance(std::string_view name) {
+  if (name == "ray") return Avoidance::Ray;
+  if (name == "sphere") return Avoidance::Sphere;
+  if (name == "ray+sphere") return Avoidance::Ray | Avoidance::Sphere;
+  if (name == "smart") return Avoidance::LineOfSight;
+  return Avoidance::None;
 }
 
 }  // namespace gamecam::game

@@ -1,20 +1,16 @@
-// What each avoidance strategy name asks the camera glue to do: which of the
-// camera's query shapes the game tests and reports.
+// The camera strategies each avoidance name of the demo selects (the camera then publishes
+// their queries, and the camera glue answers whatever it publishes).
 #pragma once
 
 #include <string_view>
 
+#include <gamecam/camera_types.h>
+
 namespace gamecam::game {
 
-/// The queries a strategy reports to the camera (interfaces.md §3 avoidance names).
-struct AvoidanceFlags {
-  bool ray = false;     ///< cast intersectionRay(), report the closest hit
-  bool sphere = false;  ///< contact-test boundingSphere(), report C_avg and P_sub
-  bool sweep = false;   ///< sweep both sphereSweep()s, report each first contact ("smart")
-};
-
-/// The flags of a strategy name from kAvoidanceNames (framework/avoidance.h);
-/// unknown names give no queries.
-AvoidanceFlags avoidanceFlags(std::string_view name);
+/// The camera's strategies for a name of kAvoidanceNames (framework/avoidance.h): "none",
+/// "ray", "sphere", "ray+sphere" (the thesis's), "smart" (the swept line of sight); unknown
+/// names select none.
+Avoidance cameraAvoidance(std::string_view name);
 
 }  // namespace gamecam::game

@@ -99,9 +99,9 @@ void CameraGlue::reportRay(GameCamera& camera, GlueReport& out) {
   }
 }
 
-void CameraGlue::reportSphere(GameCamera& camera, bool test, GlueReport& out) {
+void CameraGlue::reportSphere(GameCamera& camera, GlueReport& out) {
   const BoundingSphere sphere = camera.boundingSphere();
-  if (test && sphere.radius > 0.0f) {
+  if (sphere.radius > 0.0f) {
     const bool moved = previousCenter_ && (sphere.center - *previousCenter_).norm() > sphere.radius;
     if (moved) {
       const SphereContactAlong along =

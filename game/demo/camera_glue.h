@@ -10,8 +10,6 @@
 #include <gamecam/game/collision_world.h>
 #include <gamecam/game_camera.h>
 
-#include "avoidance.h"
-
 namespace gamecam::game {
 
 /// What the glue found and told the camera this frame.
@@ -43,25 +41,27 @@ class CameraGlue {
  public:
   explicit CameraGlue(const CollisionWorld& world) : world_(world) {}
 
-  /// Call after camera.update(): casts intersectionRay() (closest hit) and reports t
-  /// when `flags.ray`; contact-tests boundingSphere() when `flags.sphere`, sub-stepping
-  /// from the previous frame's centre when the camera moved more than a radius, and
-  /// reports C_avg (the mean nearest point of the contacting triangles) and the
-  /// sub-step position where the contact was first found; sweeps both sphereSweep()s
-  /// and reports each first contact (or the sweep's length when clear) when `flags.sweep`.
-  GlueReport report(GameCamera& camera, const AvoidanceFlags& flags) {
+  /// Call after camera.update(): answers every query the camera published (those of the
+  /// strategies it runs; the others have nothing to test). Casts intersectionRay() (closest
+  /// hit) and reports t; contact-tests boundingSphere(), sub-stepping from the previous frame's
+  /// centre when the camera moved more than a radius, and reports C_avg (the mean nearest point
+  /// of the contacting triangles) and the sub-step position where the contact was first found;
+  /// sweeps every sphereSweep() and reports each first contact (or the sweep's length when
+  /// clear).
+  GlueReport report(GameCamera& camera) {
     GlueReport out;
-    if (flags.ray) reportRay(camera, out);
-    if (flags.sweep) reportSweeps(camera, out);
-    reportSphere(camera, flags.sphere, out);
+    reportRay(camera, out);
+    reportSweeps(camera, out);
+    reportSphere(camera, out);
     return out;
   }
-  /// The ray half of report().
+  /// The ray part of report().
   void reportRay(GameCamera& camera, GlueReport& out);
   /// The sweep part of report(): every sweep with something to test is reported, hit or not.
   void reportSweeps(GameCamera& camera, GlueReport& out);
-  /// The sphere half of report(); `test` false only remembers the sphere's position.
-  void reportSphere(GameCamera& camera, bool test, GlueReport& out);
+  /// The sphere part of report(); a sphere of radius 0 is only remembered (for the next
+  /// frame's sub-steps).
+  void reportSphere(GameCamera& camera, GlueReport& out);
 
   /// Forget the previous sphere position (after a cut or a teleport).
   void reset() { previousCenter_.reset(); }

@@ -133,7 +133,7 @@ void DemoGame::LoadContent() {
 
 void DemoGame::setAvoidance(const std::string& name) {
   avoidance_ = name;
-  flags_ = avoidanceFlags(name);
+  camera_.setAvoidance(cameraAvoidance(name));
 }
 
 bool DemoGame::pressed(const GamePadState& now, Buttons button) const {
@@ -188,11 +188,11 @@ void DemoGame::Update(const GameTime& gameTime) {
   camera_.update(dt, focus, player_->orientation(), camPad);
   clock.lap(timings_.camera);
   GlueReport report;
-  if (flags_.ray) glue_->reportRay(camera_, report);
+  glue_->reportRay(camera_, report);
   clock.lap(timings_.ray);
-  if (flags_.sweep) glue_->reportSweeps(camera_, report);
+  glue_->reportSweeps(camera_, report);
   clock.lap(timings_.sweeps);
-  glue_->reportSphere(camera_, flags_.sphere, report);
+  glue_->reportSphere(camera_, report);
   clock.lap(timings_.sphere);
 
   // Ground truth against the level itself.

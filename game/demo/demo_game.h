@@ -80,7 +80,6 @@ class DemoGame : public Game {
   std::unique_ptr<CameraGlue> glue_;
   GameCamera camera_;
   std::string avoidance_ = "smart";
-  AvoidanceFlags flags_;
   GamePadState previousPad_;
   float nearRadius_ = 0.0f;
   std::vector<TelemetryRow> rows_;

@@ -50,6 +50,7 @@ TEST(GameCameraUpdate, AllocatesNothingInAnyMode) {
 
 TEST(GameCameraUpdate, AllocatesNothingInAnyModeWithSmartSweepsReported) {
   GameCamera camera;
+  camera.setAvoidance(Avoidance::LineOfSight);
   camera.initialize(16.0f / 9.0f, 50.0f);
   PadInput pad;
   pad.rightStick = {0.2f, 0.3f};

@@ -37,7 +37,7 @@ TEST(PenaltyForce, GivesNoForceInTheDegenerateCases) {
 
 TEST(GameCameraCollision, ABoundingSphereReportPushesTheCameraAway) {
   CameraSettings s;
-  s.sphereRadius = 0.5f;
+  s.sphere.radius = 0.5f;
   GameCamera a(s), b(s);
   for (GameCamera* c : {&a, &b}) c->update(1.0f / 60, {0, 0, 0}, headingVector(0), PadInput{});
   const BoundingSphere sphere = b.boundingSphere();

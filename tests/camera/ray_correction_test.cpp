@@ -96,7 +96,7 @@ TEST(GameCameraRay, IsometricHitBacksOff) {
   camera.setMode(CamMode::Isometric);
   camera.update(1.0f / 60, {0, 0, 0}, headingVector(0), PadInput{});
   const Ray r = camera.intersectionRay();
-  EXPECT_NEAR(r.maxT, camera.settings().icClearance, 1e-6f);
+  EXPECT_NEAR(r.maxT, camera.settings().ray.icClearance, 1e-6f);
   expectNear(r.position, {34.641016f, 34.641016f, 34.641016f}, 1e-4f);
   camera.setRayCastParameter(2.0f);  // geometry 2 m in front: back off 3 m along -L
   camera.update(1.0f / 60, {0, 0, 0}, headingVector(0), PadInput{});

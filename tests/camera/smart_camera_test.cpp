@@ -23,6 +23,7 @@ const Eigen::Vector3f kOrigin(0, 0, 0);
 // has its desired position at (-8, 0, 0); the near-plane sphere is 0.138 m.
 GameCamera flatCamera(CameraSettings s = CameraSettings{}, float angle = 0.0f) {
   GameCamera camera(s);
+  camera.setAvoidance(Avoidance::LineOfSight);
   camera.initialize(16.0f / 9.0f, 50.0f);
   camera.setTpcAngle(angle);
   camera.setTpcDistance(8.0f);
@@ -124,8 +125,8 @@ TEST(SmartCamera, PullsTheDesiredDistanceInAtOnceOnAContact) {
 // releaseDelay 0.25 s = 16 updates of 1/64 s, releaseRate 4 m/s = 1/16 m per update.
 TEST(SmartCamera, HoldsAPulledInDistanceForTheDelayThenReleasesItAtTheRate) {
   CameraSettings s;
-  s.releaseDelay = 0.25f;
-  s.releaseRate = 4.0f;
+  s.lineOfSight.releaseDelay = 0.25f;
+  s.lineOfSight.releaseRate = 4.0f;
   GameCamera camera = flatCamera(s);
   camera.setSweepResult(SweepKind::Desired, 5.0f);
   camera.setSweepResult(SweepKind::Current, 8.0f);
@@ -371,16 +372,16 @@ TEST(SmartCamera, RejectsInvalidLineOfSightSettings) {
   GameCamera camera;
   const std::uint64_t rejected = camera.diagnostics().rejectedInputs;
   CameraSettings s;
-  s.clampRadius = -0.1f;
+  s.lineOfSight.clampRadius = -0.1f;
   camera.setSettings(s);
   s = CameraSettings{};
-  s.modeBlendTime = std::numeric_limits<float>::quiet_NaN();
+  s.lineOfSight.modeBlendTime = std::numeric_limits<float>::quiet_NaN();
   camera.setSettings(s);
   s = CameraSettings{};
-  s.releaseRate = -1.0f;
+  s.lineOfSight.releaseRate = -1.0f;
   camera.setSettings(s);
   EXPECT_EQ(camera.diagnostics().rejectedInputs, rejected + 3);
-  EXPECT_FLOAT_EQ(camera.settings().clampRadius, 0.2f);
+  EXPECT_FLOAT_EQ(camera.settings().lineOfSight.clampRadius, 0.2f);
 }
 
 }  // namespace

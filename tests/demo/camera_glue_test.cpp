@@ -18,8 +18,10 @@ render::SceneData wallScene() {
   return s;
 }
 
-GameCamera flatCamera() {  // TPC at angle 0, distance 8: desired (-8, 0, 0) for a player at 0
+// TPC at angle 0, distance 8: desired (-8, 0, 0) for a player at 0
+GameCamera flatCamera(Avoidance strategies) {
   GameCamera camera;
+  camera.setAvoidance(strategies);
   camera.setTpcAngle(0.0f);
   camera.setTpcDistance(8.0f);
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
@@ -30,21 +32,23 @@ TEST(CameraGlue, ReportsTheRayHitAtAKnownWall) {
   const render::SceneData scene = wallScene();
   CollisionWorld world(scene);
   CameraGlue glue(world);
-  GameCamera camera = flatCamera();
-  const GlueReport r = glue.report(camera, {true, false});
+  GameCamera camera = flatCamera(Avoidance::Ray);
+  const GlueReport r = glue.report(camera);
   EXPECT_TRUE(r.rayTested);
   EXPECT_NEAR(r.rayHit, 5.0f, 1e-4f);  // from the player along -X to the plane x = -5
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
-  EXPECT_NEAR(camera.desiredPose().position.x(), -(5.0f - camera.settings().rayMargin), 1e-4f);
+  EXPECT_NEAR(camera.desiredPose().position.x(), -(5.0f - camera.settings().ray.margin), 1e-4f);
 }
 
 TEST(CameraGlue, ReportsNothingWithAvoidanceNone) {
   const render::SceneData scene = wallScene();
   CollisionWorld world(scene);
   CameraGlue glue(world);
-  GameCamera camera = flatCamera();
-  const GlueReport r = glue.report(camera, {false, false});
+  GameCamera camera = flatCamera(Avoidance::None);
+  const GlueReport r = glue.report(camera);
   EXPECT_FALSE(r.rayTested);
+  EXPECT_EQ(r.sweepsTested, 0);
+  EXPECT_FALSE(r.sphereReported);
   EXPECT_EQ(r.rayHit, -1.0f);
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
   EXPECT_NEAR(camera.desiredPose().position.x(), -8.0f, 1e-4f);  // walks into the wall
@@ -66,11 +70,12 @@ TEST(CameraGlue, ReportsTheMeanNearestPointOfASphereTouchingTwoWalls) {
 
   // Through the glue: a first-person camera (no ray) whose sphere sits in that corner.
   GameCamera camera;
+  camera.setAvoidance(Avoidance::Sphere);
   camera.setMode(CamMode::FirstPerson);
   camera.setFpcOffset({0, 0, 0});
   camera.update(1.0f / 60, {0.8f, 0, 0.8f}, {1, 0, 0}, PadInput{});
   CameraGlue glue(world);
-  const GlueReport r = glue.report(camera, {false, true});
+  const GlueReport r = glue.report(camera);
   ASSERT_TRUE(r.sphereReported);
   EXPECT_NEAR(r.avgPoint.x(), 0.9f, 1e-4f);
   EXPECT_NEAR(r.avgPoint.z(), 0.9f, 1e-4f);
@@ -88,13 +93,14 @@ TEST(CameraGlue, SubstepsAFastMoveThroughAThinWall) {
   CollisionWorld world(scene);
   CameraGlue glue(world);
   GameCamera camera;
+  camera.setAvoidance(Avoidance::Sphere);
   camera.setMode(CamMode::FirstPerson);
   camera.setFpcOffset({0, 0, 0});
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
-  glue.report(camera, {false, true});  // remembers the start
+  glue.report(camera);  // remembers the start
   camera.update(1.0f / 60, {10, 0, 0}, {1, 0, 0}, PadInput{});
   camera.snapToDesired();  // jumps 10 m through the wall in one frame
-  const GlueReport r = glue.report(camera, {false, true});
+  const GlueReport r = glue.report(camera);
   ASSERT_TRUE(r.sphereReported);
   EXPECT_GT(r.substeps, 10);
   EXPECT_NEAR(r.substep.x(), 4.9f - 0.3f, 0.31f);  // caught at the wall, not at x = 10

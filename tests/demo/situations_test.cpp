@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include "avoidance.h"
 #include "box_scene.h"
 #include "camera_glue.h"
 #include "demo_game.h"
@@ -85,12 +86,9 @@ TEST(CameraGlue, ReportsBothSweepsAndTheCameraPullsIn) {
   camera.initialize(16.0f / 9.0f, 50.0f);  // near-plane sphere 0.138 m
   camera.setTpcAngle(0.0f);
   camera.setTpcDistance(8.0f);
+  camera.setAvoidance(cameraAvoidance("smart"));
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
-  AvoidanceFlags smart = avoidanceFlags("smart");
-  EXPECT_TRUE(smart.sweep);
-  EXPECT_FALSE(smart.ray);
-  EXPECT_FALSE(smart.sphere);
-  const GlueReport r = glue.report(camera, smart);
+  const GlueReport r = glue.report(camera);
   EXPECT_EQ(r.sweepsTested, 3);  // desired, current, look-ahead (a player at rest: no path)
   EXPECT_NEAR(r.desiredSweepContact, 4.7f, 1e-3f);
   EXPECT_NEAR(r.aheadSweepContact, 4.7f, 1e-3f);  // at rest: the desired line itself
@@ -110,8 +108,9 @@ TEST(CameraGlue, ReportsClearSweepsAsTheirLength) {
   const CollisionWorld world(scene);
   CameraGlue glue(world);
   GameCamera camera;
+  camera.setAvoidance(cameraAvoidance("smart"));
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
-  const GlueReport r = glue.report(camera, avoidanceFlags("smart"));
+  const GlueReport r = glue.report(camera);
   EXPECT_EQ(r.sweepsTested, 3);
   EXPECT_EQ(r.desiredSweepContact, -1.0f);
   EXPECT_EQ(r.currentSweepContact, -1.0f);

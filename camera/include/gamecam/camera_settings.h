@@ -1,45 +1,32 @@
-// Tuning of the game camera: servo stiffness and damping, integration step,
-// collision response, swept-sphere line of sight, pad control rates and clamps,
-// projection planes.
-// Every field: default, unit, typical range.
+// Tuning of the game camera: servo stiffness and damping, integration step, pad control rates
+// and clamps, projection planes, and one group per avoidance strategy (ray, sphere, swept line
+// of sight, viewpoint search) and for the framed subject.
+// Every field: default, unit, typical range. Each group says whether it is valid.
 #pragma once
 
 namespace gamecam {
 
-/// Tuning of a GameCamera. The defaults give a critically damped camera with a
-/// natural frequency of 6 rad/s: no overshoot, within 1 cm of a 5 m step in ~1.4 s.
-struct CameraSettings {
-  // --- servo unit (thesis 3.5.1): force = stiffness * (desired - current) ---
-  float positionStiffness = 36.0f;  ///< k_pos, 1/s^2 (omega^2); typical 9 .. 400
-  float yawStiffness = 36.0f;       ///< k_yaw, 1/s^2; typical 9 .. 400
-  float pitchStiffness = 36.0f;     ///< k_pitch, 1/s^2; typical 9 .. 400
-  float stiffnessScale = 1.0f;      ///< global multiplier of all three stiffnesses (the thesis's
-                                    ///< "stiffness"), unitless; typical 0.25 .. 4
-  float dampingRatio = 1.0f;        ///< zeta: velocity friction c = 2 * zeta * sqrt(k) per degree
-                                    ///< of freedom, unitless; 1 = critical (no overshoot);
-                                    ///< typical 0.7 .. 1.5
+/// The thesis's ray correction (4.4, 4.8).
+struct RaySettings {
+  float margin = 0.3f;       ///< m: a third-person ray hit puts the camera this far in front of
+                             ///< the surface (eq. 4.4 + margin); 0 reproduces the thesis;
+                             ///< typical 0 .. 1
+  float icClearance = 5.0f;  ///< d_offset, m: clearance the isometric camera keeps along its
+                             ///< look direction (eqs. 4.5-4.8); typical 1 .. 20
+  bool valid() const;
+};
 
-  // --- leap-frog integration (thesis 3.5.2) ---
-  float maxSubstep = 1.0f / 240.0f;  ///< h_max, s: each update is split into equal sub-steps no
-                                     ///< longer than this; typical 1/480 .. 1/120
-  float maxElapsed = 0.25f;          ///< s: longer updates (a hitch) are capped to this;
-                                     ///< typical 0.1 .. 0.5
-  bool exactForceImpulse = true;     ///< true: v = v exp(-c h) + F (1 - exp(-c h)) / c, the force
-                                     ///< integrated exactly under the friction (frame-rate
-                                     ///< invariant lag); false: the literal v = v exp(-c h) + F h
-
-  // --- geometry interface (thesis ch. 4) ---
-  float sphereRadius = 0.3f;        ///< r_bound, m: bounding sphere around the camera; typical
+/// The thesis's bounding sphere and penalty force (4.4, eqs. 4.9-4.13).
+struct SphereSettings {
+  float radius = 0.3f;              ///< r_bound, m: bounding sphere around the camera; typical
                                     ///< 0.15 .. 1 (must enclose the near plane: >= ~0.14 m here)
   float penaltyStiffness = 200.0f;  ///< k_penalty, m/s^2: acceleration at full penetration
                                     ///< (eq. 4.13); typical 50 .. 1000
-  float rayMargin = 0.3f;           ///< m: a third-person ray hit puts the camera this far in front
-                                    ///< of the surface (eq. 4.4 + margin); default = sphereRadius,
-                                    ///< 0 reproduces the thesis; typical 0 .. 1
-  float icClearance = 5.0f;         ///< d_offset, m: clearance the isometric camera keeps along its
-                                    ///< look direction (eqs. 4.5-4.8); typical 1 .. 20
+  bool valid() const;
+};
 
-  // --- swept-sphere line of sight ("smart" strategy; active only while sweeps are reported) ---
+/// The swept-sphere line of sight (beyond the thesis; active only while sweeps are reported).
+struct LineOfSightSettings {
   float sweepRadius = 0.3f;     ///< m: radius of the desired sweep: the desired position keeps
                                 ///< this clearance from geometry; typical 0.2 .. 0.6
   float clampRadius = 0.2f;     ///< m: radius of the current-position sweep; the camera is kept
@@ -72,6 +59,35 @@ struct CameraSettings {
                                ///< desired sweep's contact without hysteresis meanwhile, as the
                                ///< line itself turns); 0: the straight flight of the thesis;
                                ///< typical 0.5 .. 2
+  bool valid() const;
+};
+
+/// Tuning of a GameCamera. The defaults give a critically damped camera with a
+/// natural frequency of 6 rad/s: no overshoot, within 1 cm of a 5 m step in ~1.4 s.
+struct CameraSettings {
+  // --- servo unit (thesis 3.5.1): force = stiffness * (desired - current) ---
+  float positionStiffness = 36.0f;  ///< k_pos, 1/s^2 (omega^2); typical 9 .. 400
+  float yawStiffness = 36.0f;       ///< k_yaw, 1/s^2; typical 9 .. 400
+  float pitchStiffness = 36.0f;     ///< k_pitch, 1/s^2; typical 9 .. 400
+  float stiffnessScale = 1.0f;      ///< global multiplier of all three stiffnesses (the thesis's
+                                    ///< "stiffness"), unitless; typical 0.25 .. 4
+  float dampingRatio = 1.0f;        ///< zeta: velocity friction c = 2 * zeta * sqrt(k) per degree
+                                    ///< of freedom, unitless; 1 = critical (no overshoot);
+                                    ///< typical 0.7 .. 1.5
+
+  // --- leap-frog integration (thesis 3.5.2) ---
+  float maxSubstep = 1.0f / 240.0f;  ///< h_max, s: each update is split into equal sub-steps no
+                                     ///< longer than this; typical 1/480 .. 1/120
+  float maxElapsed = 0.25f;          ///< s: longer updates (a hitch) are capped to this;
+                                     ///< typical 0.1 .. 0.5
+  bool exactForceImpulse = true;     ///< true: v = v exp(-c h) + F (1 - exp(-c h)) / c, the force
+                                     ///< integrated exactly under the friction (frame-rate
+                                     ///< invariant lag); false: the literal v = v exp(-c h) + F h
+
+  // --- avoidance strategies (the geometry interface, thesis ch. 4 and beyond) ---
+  RaySettings ray;
+  SphereSettings sphere;
+  LineOfSightSettings lineOfSight;
 
   // --- pad controls (appendix A.2.5), per second, never per frame ---
   float tpcAngleRate = 78.0f;     ///< deg/s at full right-stick y (the thesis's 1.3 deg/frame at
@@ -87,6 +103,9 @@ struct CameraSettings {
   // --- projection ---
   float nearPlane = 0.1f;    ///< m; typical 0.05 .. 0.5
   float farPlane = 1000.0f;  ///< m; typical 100 .. 10000
+
+  /// Whether every field is finite and in range (setSettings() rejects invalid settings).
+  bool valid() const;
 };
 
 }  // namespace gamecam

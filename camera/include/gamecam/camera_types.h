@@ -1,5 +1,5 @@
-// Plain value types of the camera's interface: modes, pad input, the query
-// shapes the camera publishes (ray, sphere, sphere sweeps), poses and diagnostics.
+// Plain value types of the camera's interface: modes, the avoidance strategies, pad input,
+// the query shapes the camera publishes (ray, sphere, sphere sweeps), poses and diagnostics.
 // Units: metres, seconds, degrees.
 #pragma once
 
@@ -13,6 +13,25 @@ namespace gamecam {
 /// switching is smooth because the servo drives the change.
 enum class CamMode { FirstPerson, ThirdPerson, Isometric };
 constexpr int kNumModes = 3;
+
+/// The avoidance strategies a GameCamera runs, combinable with |. The camera publishes the
+/// queries of the selected strategies only (the others have nothing to test).
+enum class Avoidance : unsigned {
+  None = 0,
+  Ray = 1u << 0,          ///< the thesis's ray correction (camera_settings.h: RaySettings)
+  Sphere = 1u << 1,       ///< the thesis's bounding sphere and penalty force (SphereSettings)
+  LineOfSight = 1u << 2,  ///< swept spheres: distance limit, pull-in, clamp (LineOfSightSettings)
+  Thesis = Ray | Sphere,  ///< the thesis's "ray and sphere" (the default)
+};
+
+constexpr Avoidance operator|(Avoidance a, Avoidance b) {
+  return static_cast<Avoidance>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
+}
+/// Whether `set` includes every strategy of `strategy`.
+constexpr bool includes(Avoidance set, Avoidance strategy) {
+  return (static_cast<unsigned>(set) & static_cast<unsigned>(strategy)) ==
+         static_cast<unsigned>(strategy);
+}
 
 /// What the camera reads of a game pad. Each stick axis in [-1, 1], y up.
 struct PadInput {

@@ -1,0 +1,124 @@
+// CameraCore: GameCamera's state and its update pipeline, in camera/MODEL.md's order:
+// input -> pad controls -> desired pose -> corrections (the selected avoidance stages) ->
+// servo + integration -> constraints -> published queries and matrices.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "camera_state.h"
+#include "gamecam/camera_settings.h"
+#include "gamecam/camera_types.h"
+#include "integrator.h"
+#include "line_of_sight_stage.h"
+#include "ray_stage.h"
+#include "sphere_stage.h"
+
+namespace gamecam::detail {
+
+class CameraCore {
+ public:
+  explicit CameraCore(const CameraSettings& settings);
+
+  void initialize(float aspectRatio, float fovYDeg);
+  void update(float elapsedSeconds, const Eigen::Vector3f& playerPosition,
+              const Eigen::Vector3f& playerOrientation, const PadInput& pad);
+
+  CamMode mode() const { return mode_; }
+  void setMode(CamMode mode);
+  double tpcAngle() const { return tpcAngle_; }
+  void setTpcAngle(float deg);
+  double tpcDistance() const { return tpcDistance_; }
+  void setTpcDistance(float metres);
+  const Eigen::Vector3d& fpcOffset() const { return fpcOffset_; }
+  void setFpcOffset(const Eigen::Vector3f& offset);
+  double icDistance() const { return icDistance_; }
+  void setIcDistance(float metres);
+  const Eigen::Vector3d& icLookDir() const { return icLookDir_; }
+  void setIcLookDir(const Eigen::Vector3f& dir);
+  Avoidance avoidance() const { return avoidance_; }
+  void setAvoidance(Avoidance strategies);
+
+  const Eigen::Matrix4f& viewMatrix() const { return view_; }
+  const Eigen::Matrix4f& projectionMatrix() const { return projection_; }
+
+  const RayD& ray() const { return ray_.ray(); }
+  void reportRay(float t);
+  double sphereRadius() const;
+  void reportCollision(const Eigen::Vector3f& avgCollisionPoint,
+                       const Eigen::Vector3f& substepPosition);
+  SphereSweep sweep(SweepKind which) const;
+  void reportSweep(SweepKind which, float contactDistance);
+  double lineOfSightLimit() const { return lineOfSight_.limit(); }
+
+  const Body& body() const { return body_; }
+  const Pose& desired() const { return desired_; }
+  void snapToDesired();
+
+  const CameraSettings& settings() const { return settings_; }
+  void setSettings(const CameraSettings& settings);
+  const CameraDiagnostics& diagnostics() const { return diagnostics_; }
+  bool initialized() const { return initialized_; }
+
+ private:
+  bool acceptInput(float elapsedSeconds, const Eigen::Vector3f& playerPosition,
+                   const Eigen::Vector3f& playerOrientation, const PadInput& pad, Frame& frame);
+  void trackPlayer(Frame& frame);
+  Eigen::Vector2d sanitizedRightStick(const PadInput& pad);
+  void applyPadControls(const Frame& frame, const PadInput& pad);
+  Pose routineDesired(const Eigen::Vector3d& player) const;
+  void placeAtDesired(const Frame& frame, const Pose& desired);
+  Target correctedTarget(const Frame& frame, const Pose& desired);
+  void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty);
+  void publish(const Frame& frame, const Pose& uncorrected);
+  Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
+  bool uses(Avoidance strategy) const { return includes(avoidance_, strategy); }
+  void rebuildView();
+  void rebuildProjection();
+
+  CameraSettings settings_;
+  CameraDiagnostics diagnostics_;
+  Avoidance avoidance_ = Avoidance::Thesis;
+  CamMode mode_ = CamMode::ThirdPerson;
+  bool modeChanged_ = false;
+
+  // mode parameters
+  double tpcAngle_ = 30.0;
+  double tpcDistance_ = 8.0;
+  Eigen::Vector3d fpcOffset_{0.0, 1.5, 0.0};
+  double icDistance_ = 60.0;
+  Eigen::Vector3d icLookDir_;
+
+  // projection
+  double aspect_ = 800.0 / 600.0;
+  double fovYDeg_ = 50.0;
+  double nearSphereRadius_ = 0.0;  // m, the sphere around the eye holding the near rectangle
+
+  // the physical camera and the integrator's coefficients for the last sub-step length
+  Body body_;
+  StepCoefficients step_;
+
+  // player tracking
+  bool initialized_ = false;
+  Eigen::Vector3d lastPlayer_{0, 0, 0};
+  Eigen::Vector3d lastOrientation_{1, 0, 0};
+  double playerYaw_ = 0.0;  // wrapped yaw of the last valid orientation
+  double playerPitch_ = 0.0;
+  double desiredYawCont_ = 0.0;  // continuous desired yaw for first/third person
+  Eigen::Vector2d lastRightStick_{0, 0};
+  double lastDt_ = 0.0;
+
+  // desired poses: the last update's uncorrected one (the interpolation starts there) and the
+  // corrected one the camera is driven to
+  Pose previousDesired_;
+  Pose desired_;
+
+  // the avoidance stages, each with its published queries and pending reports
+  RayStage ray_;
+  SphereStage sphere_;
+  LineOfSightStage lineOfSight_;
+
+  Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity();
+  Eigen::Matrix4f projection_ = Eigen::Matrix4f::Identity();
+};
+
+}  // namespace gamecam::detail

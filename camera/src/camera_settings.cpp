@@ -1,0 +1,48 @@
+// Validation of the camera's settings, group by group.
+#include "gamecam/camera_settings.h"
+
+#include <cmath>
+#include <initializer_list>
+
+namespace gamecam {
+
+namespace {
+bool allFinite(std::initializer_list<float> values) {
+  for (float v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool RaySettings::valid() const {
+  return allFinite({margin, icClearance}) && margin >= 0 && icClearance >= 0;
+}
+
+bool SphereSettings::valid() const {
+  return allFinite({radius, penaltyStiffness}) && radius >= 0 && penaltyStiffness >= 0;
+}
+
+bool LineOfSightSettings::valid() const {
+  return allFinite({sweepRadius, clampRadius, releaseDelay, releaseRate, sweepLookAhead,
+                    lookAheadTime, pullInFrequency, pullInMaxAcceleration, modeBlendTime}) &&
+         sweepRadius >= 0 && clampRadius >= 0 && releaseDelay >= 0 && releaseRate >= 0 &&
+         sweepLookAhead >= 0 && modeBlendTime >= 0 && lookAheadTime >= 0 && pullInFrequency > 0 &&
+         pullInMaxAcceleration > 0;
+}
+
+bool CameraSettings::valid() const {
+  const bool finite = allFinite({positionStiffness, yawStiffness, pitchStiffness, stiffnessScale,
+                                 dampingRatio, maxSubstep, maxElapsed, tpcAngleRate, zoomRate,
+                                 tpcAngleMin, tpcAngleMax, tpcDistanceMin, tpcDistanceMax,
+                                 icDistanceMin, icDistanceMax, nearPlane, farPlane});
+  return finite && positionStiffness > 0 && yawStiffness > 0 && pitchStiffness > 0 &&
+         stiffnessScale > 0 && dampingRatio >= 0 && maxSubstep > 0 && maxElapsed > 0 &&
+         tpcAngleRate >= 0 && zoomRate >= 0 && tpcAngleMin <= tpcAngleMax &&
+         tpcAngleMin >= -89.9f && tpcAngleMax <= 89.9f && tpcDistanceMin > 0 &&
+         tpcDistanceMin <= tpcDistanceMax && icDistanceMin > 0 && icDistanceMin <= icDistanceMax &&
+         nearPlane > 0 && farPlane > nearPlane && ray.valid() && sphere.valid() &&
+         lineOfSight.valid();
+}
+
+}  // namespace gamecam

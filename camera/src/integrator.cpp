@@ -1,0 +1,55 @@
+// Servo forces and leap-frog sub-steps of the camera's body.
+#include "integrator.h"
+
+#include <cmath>
+
+#include "control_routines.h"
+#include "leapfrog.h"
+#include "servo.h"
+
+namespace gamecam::detail {
+
+StepCoefficients stepCoefficients(const CameraSettings& s, double h) {
+  StepCoefficients c;
+  const bool exact = s.exactForceImpulse;
+  c.h = h;
+  c.kPos = double(s.positionStiffness) * s.stiffnessScale;
+  c.kYaw = double(s.yawStiffness) * s.stiffnessScale;
+  c.kPitch = double(s.pitchStiffness) * s.stiffnessScale;
+  const double cPos = frictionFor(c.kPos, s.dampingRatio);
+  const double cYaw = frictionFor(c.kYaw, s.dampingRatio);
+  const double cPitch = frictionFor(c.kPitch, s.dampingRatio);
+  c.decayPos = std::exp(-cPos * h);
+  c.decayYaw = std::exp(-cYaw * h);
+  c.decayPitch = std::exp(-cPitch * h);
+  c.gPos = forceImpulse(cPos, h, exact);
+  c.gYaw = forceImpulse(cYaw, h, exact);
+  c.gPitch = forceImpulse(cPitch, h, exact);
+  return c;
+}
+
+void integrateSubstep(Body& b, const StepCoefficients& c, const Pose& target,
+                      const Eigen::Vector3d& extraForce) {
+  const Eigen::Vector3d force = positionForce(c.kPos, target.position, b.position) + extraForce;
+  leapfrogStep(b.position, b.velocity, force, c.decayPos, c.gPos, c.h);
+  leapfrogStep(b.yaw, b.yawVelocity, yawForce(c.kYaw, target.yawDeg, b.yaw), c.decayYaw, c.gYaw,
+               c.h);
+  leapfrogStep(b.pitch, b.pitchVelocity, pitchForce(c.kPitch, target.pitchDeg, b.pitch),
+               c.decayPitch, c.gPitch, c.h);
+  if (b.pitch > kPitchLimitDeg || b.pitch < -kPitchLimitDeg) {
+    b.pitch = clamp(b.pitch, -kPitchLimitDeg, kPitchLimitDeg);
+    b.pitchVelocity = 0.0;
+  }
+}
+
+Eigen::Vector3d predictedPosition(const Body& body, const StepCoefficients& c,
+                                  const Eigen::Vector3d& target, int substeps, double extrapolate) {
+  Eigen::Vector3d p = body.position;
+  Eigen::Vector3d v = body.velocity;
+  for (int i = 0; i < substeps; ++i) {
+    leapfrogStep(p, v, positionForce(c.kPos, target, p), c.decayPos, c.gPos, c.h);
+  }
+  return p + v * extrapolate;
+}
+
+}  // namespace gamecam::detail

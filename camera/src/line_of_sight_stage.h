@@ -1,0 +1,107 @@
+// The swept-sphere line of sight as a stage of the camera (beyond the thesis): four sphere sweeps
+// from the player's focus limit the desired distance with hysteresis, a fast bounded spring
+// pulls the camera in, the camera is clamped into the space its sweeps proved free, and
+// third-person <-> isometric switches pivot around the player. The math is line_of_sight.h;
+// camera/MODEL.md states the model.
+#pragma once
+
+#include <cstdint>
+
+#include "camera_state.h"
+#include "gamecam/camera_settings.h"
+#include "gamecam/camera_types.h"
+#include "line_of_sight.h"
+
+namespace gamecam::detail {
+
+class LineOfSightStage {
+ public:
+  /// The published sweep `kind` (radius 0: nothing to test).
+  SphereSweep sweep(SweepKind kind) const;
+  /// Takes the reported first-contact distance (>= 0, finite) of sweep `kind`.
+  void report(SweepKind kind, double contactDistance);
+  /// Whether any sweep report is pending: the stage acts only in updates that received some.
+  bool reported() const;
+  /// The limit on the desired distance, m; kNoLimit when there is none.
+  double limit() const { return limit_.limit; }
+  /// Whether a third-person <-> isometric pivot is under way.
+  bool pivoting() const { return blending_; }
+
+  /// Before the desired pose: starts the pivot of a mode switch from where `body` is, or ends
+  /// one that no longer applies.
+  void beginUpdate(const Frame& frame, const Body& body, const LineOfSightSettings& settings);
+  /// The routine's desired pose `routine`, pivoted around the player while a pivot runs.
+  Pose pivoted(const Pose& routine, const Frame& frame, const LineOfSightSettings& settings);
+  /// The desired offset's extrapolation for the look-ahead, from the previous and the new
+  /// uncorrected desired positions (the first update: `previousDesired` = the new one).
+  void trackOffset(const Frame& frame, const Eigen::Vector3d& previousDesired,
+                   const Eigen::Vector3d& newDesired, double lookAheadTime);
+  /// The first update: forgets the reports and starts the look-ahead from `offset`.
+  void start(const Eigen::Vector3d& offset);
+
+  /// Consumes the reports: limits both ends of `target` along the desired line, proves free
+  /// capsules for the clamp and starts or stops the pull-in. `heldDesired` is the last
+  /// update's desired position, held while a report is for the previous mode's line.
+  void limitTarget(const Frame& frame, const Eigen::Vector3d& heldDesired,
+                   const LineOfSightSettings& settings, double nearRadius, Target& target,
+                   std::uint64_t& ignored);
+  /// Whether this update keeps the camera within the pull-in distance.
+  bool pulling() const { return pulling_; }
+  /// Before sub-step s (fraction of the update) of length h towards `targetPosition`.
+  void beforeSubstep(const Frame& frame, const Body& body, const Eigen::Vector3d& targetPosition,
+                     double s, double h, const LineOfSightSettings& settings);
+  /// After that sub-step, ending at fraction `sEnd`: the camera held on or within the pull-in.
+  void afterSubstep(const Frame& frame, Body& body, const Eigen::Vector3d& targetPosition,
+                    double sEnd);
+  /// After the integration: the camera moved into the free capsules, counted in diagnostics.
+  void clamp(Body& body, CameraDiagnostics& diagnostics) const;
+
+  /// The point the current sweep's prediction aims at: the uncorrected desired position
+  /// limited along its line.
+  Eigen::Vector3d limitedDesired(const Eigen::Vector3d& player,
+                                 const Eigen::Vector3d& uncorrected) const;
+  /// Publishes the sweeps for the next update (radius 0 when `enabled` is false).
+  /// `predictedCamera`: where the camera will be after one more update like this one, m.
+  void publish(bool enabled, const Frame& frame, const Eigen::Vector3d& uncorrected,
+               const Eigen::Vector3d& predictedCamera, const LineOfSightSettings& settings);
+
+ private:
+  struct Sweeps {
+    SweepD published[kNumSweeps];
+    bool pending[kNumSweeps] = {false, false, false, false};
+    double contact[kNumSweeps] = {0.0, 0.0, 0.0, 0.0};
+    CamMode mode = CamMode::ThirdPerson;  // of the published desired sweep
+  };
+  struct Pivot {
+    double elapsed = 0.0;
+    Eigen::Vector3d direction{1, 0, 0};  // unit, player -> camera at the switch
+    double distance = 0.0;               // m, at the switch
+  };
+
+  /// The look-ahead's limit on the distance (kNoLimit: none); `usable` when its start was
+  /// reachable and it was published for this mode's line.
+  double aheadAllowed(bool usable, std::uint64_t& ignored);
+  bool aheadReachable(std::uint64_t& ignored);
+  bool limitDesired(const Frame& frame, double allowed, const Eigen::Vector3d& heldDesired,
+                    const LineOfSightSettings& settings, double nearRadius, Target& target,
+                    std::uint64_t& ignored);
+  void updateLimit(double allowed, double fullDistance, double dt,
+                   const LineOfSightSettings& settings);
+  void addCapsule(SweepKind kind, double nearRadius, std::uint64_t& ignored);
+
+  Sweeps sweeps_;
+  DistanceLimit limit_;
+  PullIn pullIn_;
+  bool pulling_ = false;
+  bool pinned_ = false;  // held at the pull-in distance (a spring arm) while the limit holds it
+  FreeCapsule capsules_[kNumSweeps];
+  int capsuleCount_ = 0;
+  Eigen::Vector3d predictedOffset_{0, 0, 0};  // m, focus -> desired in lookAheadTime
+  double aheadPathFraction_ = 1.0;  // of the predicted path the last Path report proved free
+  double aheadStart_ = 0.0;         // m along it, where the published look-ahead starts
+  double pivotReleaseRate_ = 0.0;   // m/s, a release begun in a pivot; 0: the hysteresis's
+  bool blending_ = false;
+  Pivot pivot_;
+};
+
+}  // namespace gamecam::detail
