@@ -16,8 +16,10 @@ add_library(gamecam_camera
   src/pad_controls.cpp
   src/ray_correction.cpp
   src/ray_stage.cpp
+  src/shot_model.cpp
   src/sphere_stage.cpp
   src/view_matrices.cpp
+  src/viewpoint_search.cpp
 )
 add_library(gamecam::camera ALIAS gamecam_camera)
 set_target_properties(gamecam_camera PROPERTIES EXPORT_NAME camera OUTPUT_NAME gamecam_camera

@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "angles.h"
 #include "control_routines.h"
 #include "leapfrog.h"
 #include "pad_controls.h"
+#include "shot_model.h"
 #include "view_matrices.h"
 
 namespace gamecam::detail {
@@ -107,12 +110,27 @@ void CameraCore::setIcLookDir(const Eigen::Vector3f& dir) {
 
 void CameraCore::setAvoidance(Avoidance strategies) {
   const unsigned known =
-      static_cast<unsigned>(Avoidance::Ray | Avoidance::Sphere | Avoidance::LineOfSight);
+      static_cast<unsigned>(Avoidance::Ray | Avoidance::Sphere | Avoidance::Smart);
   if ((static_cast<unsigned>(strategies) & ~known) != 0u) {
     ++diagnostics_.rejectedInputs;
     return;
   }
   avoidance_ = strategies;
+  if (!uses(Avoidance::ViewpointSearch)) search_.reset();
+}
+
+const ViewProbe& CameraCore::viewProbe(int index) const {
+  static const ViewProbe kNone{};
+  return index >= 0 && index < search_.probeCount() ? search_.probe(index) : kNone;
+}
+
+void CameraCore::reportViewProbe(int index, float contactDistance, std::uint32_t blockedTargets) {
+  if (index < 0 || index >= search_.probeCount() || !finite(contactDistance) ||
+      contactDistance < 0.0f) {
+    ++diagnostics_.rejectedInputs;
+    return;
+  }
+  search_.report(index, contactDistance, blockedTargets);
 }
 
 void CameraCore::reportRay(float t) {
@@ -164,11 +182,15 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   if (!acceptInput(elapsedSeconds, playerPosition, playerOrientation, pad, f)) return;  // 1
   trackPlayer(f);
   applyPadControls(f, pad);  // 2
-  if (initialized_) lineOfSight_.beginUpdate(f, body_, settings_.lineOfSight);
-  const Pose desired =  // 3: the routine's pose, pivoted around the player on a switch
-      lineOfSight_.pivoted(routineDesired(f.player), f, settings_.lineOfSight);
+  const bool searching = uses(Avoidance::ViewpointSearch);
+  if (initialized_) lineOfSight_.beginUpdate(f, body_, settings_.lineOfSight, !searching);
+  // 3: the routine's pose, pivoted around the player on a switch, or the search's viewpoint
+  const Pose routine = routineDesired(f.player);
+  const SearchContext context = searchContext(f, routine);
+  Pose desired = lineOfSight_.pivoted(routine, f, settings_.lineOfSight);
+  if (initialized_ && searching) desired = search_.steer(f, context, routine, settings_.search);
   if (!initialized_) {
-    placeAtDesired(f, desired);
+    placeAtDesired(f, desired, context);
     return;
   }
   lineOfSight_.trackOffset(f, previousDesired_.position, desired.position,
@@ -179,7 +201,7 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   previousDesired_ = desired;
   desired_ = target.to;
   modeChanged_ = false;
-  publish(f, desired);  // 7
+  publish(f, desired, context);  // 7
 }
 
 bool CameraCore::acceptInput(float elapsedSeconds, const Eigen::Vector3f& playerPosition,
@@ -283,7 +305,37 @@ Pose CameraCore::routineDesired(const Eigen::Vector3d& player) const {
   return Pose{d.position, d.yawDeg, d.pitchDeg};
 }
 
-void CameraCore::placeAtDesired(const Frame& f, const Pose& desired) {
+SearchContext CameraCore::searchContext(const Frame& f, const Pose& routine) const {
+  SearchContext c;
+  if (mode_ == CamMode::Isometric) {
+    c.baseHeadingDeg = std::atan2(-icLookDir_.z(), -icLookDir_.x()) * kRadToDeg;
+    c.baseElevationDeg = std::asin(clamp(-icLookDir_.y(), -1.0, 1.0)) * kRadToDeg;
+    c.userDistance = icDistance_;
+  } else {
+    c.baseHeadingDeg = desiredYawCont_ + 180.0;
+    c.baseElevationDeg = tpcAngle_;
+    c.userDistance = tpcDistance_;
+  }
+  const ViewpointSearchSettings& s = settings_.search;
+  c.subject = subjectAt(f.player, settings_.subject);
+  c.lens = Lens{std::tan(0.5 * fovYDeg_ * kDegToRad), double(settings_.nearPlane)};
+  c.allowedHeight = mode_ == CamMode::ThirdPerson
+                        ? allowedScreenHeight(c.subject, tpcDistance_, tpcAngle_, c.lens,
+                                              s.maxScreenHeight, s.closeShotSlack)
+                        : double(s.maxScreenHeight);
+  c.nearRadius = nearSphereRadius_;
+  c.camera = body_.position;
+  c.routineYawDeg = routine.yawDeg;
+  return c;
+}
+
+bool CameraCore::aiming(const Frame& f) const {
+  return uses(Avoidance::ViewpointSearch) && f.mode != CamMode::FirstPerson &&
+         search_.status().active;
+}
+
+void CameraCore::placeAtDesired(const Frame& f, const Pose& desired,
+                                const SearchContext& context) {
   initialized_ = true;
   modeChanged_ = false;
   ray_.reset();
@@ -292,7 +344,7 @@ void CameraCore::placeAtDesired(const Frame& f, const Pose& desired) {
   previousDesired_ = desired_ = desired;
   body_ =
       Body{desired.position, Eigen::Vector3d::Zero(), desired.yawDeg, 0.0, desired.pitchDeg, 0.0};
-  publish(f, desired);
+  publish(f, desired, context);
 }
 
 Target CameraCore::correctedTarget(const Frame& f, const Pose& desired) {
@@ -301,20 +353,41 @@ Target CameraCore::correctedTarget(const Frame& f, const Pose& desired) {
   // the reported ray hit corrects the previous and the new desired pose alike
   ray_.correct(f, desired.position, settings_.ray, icLookDir_, t, diagnostics_.ignoredReports);
   // the swept line of sight limits the distance at both ends of the interpolation
-  lineOfSight_.limitTarget(f, desired_.position, settings_.lineOfSight, nearSphereRadius_, t,
-                           diagnostics_.ignoredReports);
+  lineOfSight_.limitTarget(f, desired_.position, settings_.lineOfSight, nearSphereRadius_,
+                           search_.swinging(), t, diagnostics_.ignoredReports);
   return t;
 }
+
+namespace {
+// The target's orientation replaced by the look at `focus` from `eye` (kept where the two are
+// too close to tell a direction; the heading kept where the eye is straight above or below).
+void aimAt(Pose& target, const Eigen::Vector3d& eye, const Eigen::Vector3d& focus,
+           double currentYawDeg) {
+  const Eigen::Vector3d d = focus - eye;
+  const double horizontal = std::hypot(d.x(), d.z());
+  if (d.norm() < 0.3) return;
+  if (horizontal > 0.2) {
+    target.yawDeg = nearestEquivalent(std::atan2(d.z(), d.x()) * kRadToDeg, currentYawDeg);
+  }
+  target.pitchDeg = clamp(std::atan2(d.y(), horizontal) * kRadToDeg, -kPitchLimitDeg,
+                          kPitchLimitDeg);
+}
+}  // namespace
 
 void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Vector3d& penalty) {
   const int n = substepCount(f.dt, settings_.maxSubstep);
   const double h = f.dt / n;
-  if (h != step_.h) step_ = stepCoefficients(settings_, h);
+  if (h != step_.h) {
+    step_ = stepCoefficients(settings_, h);
+    aimStep_ = stepCoefficients(settings_, h, settings_.search.aimStiffness);
+  }
+  const bool aim = aiming(f);
   for (int i = 0; i < n; ++i) {  // the target sampled at each sub-step's start time
     const double s = static_cast<double>(i) / n;
-    const Pose at = target.at(s);
+    Pose at = target.at(s);
+    if (aim) aimAt(at, body_.position, f.playerAt(s), body_.yaw);
     lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
-    integrateSubstep(body_, step_, at, penalty);
+    integrateSubstep(body_, aim ? aimStep_ : step_, at, penalty);
     lineOfSight_.afterSubstep(f, body_, at.position, static_cast<double>(i + 1) / n);
   }
 }
@@ -324,8 +397,9 @@ Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const
   return predictedPosition(body_, step_, target, n, settings_.lineOfSight.sweepLookAhead);
 }
 
-void CameraCore::publish(const Frame& f, const Pose& uncorrected) {
+void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchContext& context) {
   ray_.publish(uses(Avoidance::Ray), mode_, f.player, uncorrected, icLookDir_, settings_.ray);
+  search_.publish(uses(Avoidance::ViewpointSearch), f, context, settings_.search);
   const Eigen::Vector3d aim = lineOfSight_.limitedDesired(f.player, uncorrected.position);
   lineOfSight_.publish(uses(Avoidance::LineOfSight), f, uncorrected.position, predictedCamera(aim),
                        settings_.lineOfSight);

@@ -12,6 +12,7 @@
 #include "line_of_sight_stage.h"
 #include "ray_stage.h"
 #include "sphere_stage.h"
+#include "viewpoint_search.h"
 
 namespace gamecam::detail {
 
@@ -49,6 +50,10 @@ class CameraCore {
   SphereSweep sweep(SweepKind which) const;
   void reportSweep(SweepKind which, float contactDistance);
   double lineOfSightLimit() const { return lineOfSight_.limit(); }
+  int viewProbeCount() const { return search_.probeCount(); }
+  const ViewProbe& viewProbe(int index) const;
+  void reportViewProbe(int index, float contactDistance, std::uint32_t blockedTargets);
+  ViewpointStatus viewpointStatus() const { return search_.status(); }
 
   const Body& body() const { return body_; }
   const Pose& desired() const { return desired_; }
@@ -66,10 +71,12 @@ class CameraCore {
   Eigen::Vector2d sanitizedRightStick(const PadInput& pad);
   void applyPadControls(const Frame& frame, const PadInput& pad);
   Pose routineDesired(const Eigen::Vector3d& player) const;
-  void placeAtDesired(const Frame& frame, const Pose& desired);
+  SearchContext searchContext(const Frame& frame, const Pose& routine) const;
+  bool aiming(const Frame& frame) const;
+  void placeAtDesired(const Frame& frame, const Pose& desired, const SearchContext& context);
   Target correctedTarget(const Frame& frame, const Pose& desired);
   void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty);
-  void publish(const Frame& frame, const Pose& uncorrected);
+  void publish(const Frame& frame, const Pose& uncorrected, const SearchContext& context);
   Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
   bool uses(Avoidance strategy) const { return includes(avoidance_, strategy); }
   void rebuildView();
@@ -96,6 +103,7 @@ class CameraCore {
   // the physical camera and the integrator's coefficients for the last sub-step length
   Body body_;
   StepCoefficients step_;
+  StepCoefficients aimStep_;  // the same with the viewpoint search's aim stiffness
 
   // player tracking
   bool initialized_ = false;
@@ -116,6 +124,7 @@ class CameraCore {
   RayStage ray_;
   SphereStage sphere_;
   LineOfSightStage lineOfSight_;
+  ViewpointSearch search_;
 
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection_ = Eigen::Matrix4f::Identity();

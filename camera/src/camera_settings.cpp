@@ -1,6 +1,8 @@
 // Validation of the camera's settings, group by group.
 #include "gamecam/camera_settings.h"
 
+#include "gamecam/camera_types.h"
+
 #include <cmath>
 #include <initializer_list>
 
@@ -29,6 +31,25 @@ bool LineOfSightSettings::valid() const {
          sweepRadius >= 0 && clampRadius >= 0 && releaseDelay >= 0 && releaseRate >= 0 &&
          sweepLookAhead >= 0 && modeBlendTime >= 0 && lookAheadTime >= 0 && pullInFrequency > 0 &&
          pullInMaxAcceleration > 0;
+}
+
+bool SubjectSettings::valid() const {
+  return allFinite({radius, height, focusHeight}) && radius >= 0 && height >= 2 * radius &&
+         focusHeight >= 0 && focusHeight <= height;
+}
+
+bool ViewpointSearchSettings::valid() const {
+  return allFinite({probeRadius, minSeenFraction, maxScreenHeight, closeShotSlack, framingMargin,
+                    probeMaxAge, predictionTime, returnDelay, switchMargin, yawCost,
+                    elevationCost, pullInCost, travelCost, swingRate, swingAcceleration,
+                    minElevation, maxElevation, aimStiffness, modeBlendTime}) &&
+         probesPerUpdate >= 1 && probesPerUpdate < kMaxViewProbes && probeRadius > 0 &&
+         minSeenFraction >= 0 && minSeenFraction <= 1 && maxScreenHeight > 0 &&
+         closeShotSlack > 0 && framingMargin > 0 && probeMaxAge > 0 && predictionTime >= 0 &&
+         returnDelay >= 0 && switchMargin >= 0 && yawCost >= 0 && elevationCost >= 0 &&
+         pullInCost >= 0 && travelCost >= 0 && swingRate > 0 && swingAcceleration > 0 &&
+         minElevation >= -89.9f && maxElevation <= 89.9f && minElevation <= maxElevation &&
+         aimStiffness > 0 && modeBlendTime >= 0;
 }
 
 bool CameraSettings::valid() const {

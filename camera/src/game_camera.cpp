@@ -66,6 +66,14 @@ void GameCamera::setSweepResult(SweepKind which, float contactDistance) {
 }
 float GameCamera::lineOfSightLimit() const { return static_cast<float>(core_->lineOfSightLimit()); }
 
+int GameCamera::viewProbeCount() const { return core_->viewProbeCount(); }
+const ViewProbe& GameCamera::viewProbe(int index) const { return core_->viewProbe(index); }
+void GameCamera::setViewProbeResult(int index, float contactDistance,
+                                    std::uint32_t blockedTargets) {
+  core_->reportViewProbe(index, contactDistance, blockedTargets);
+}
+ViewpointStatus GameCamera::viewpointStatus() const { return core_->viewpointStatus(); }
+
 CameraPose GameCamera::pose() const {
   const detail::Body& b = core_->body();
   return CameraPose{b.position.cast<float>(), static_cast<float>(b.yaw),

@@ -9,13 +9,15 @@
 
 namespace gamecam::detail {
 
-StepCoefficients stepCoefficients(const CameraSettings& s, double h) {
+StepCoefficients stepCoefficients(const CameraSettings& s, double h,
+                                  double orientationStiffness) {
   StepCoefficients c;
   const bool exact = s.exactForceImpulse;
   c.h = h;
   c.kPos = double(s.positionStiffness) * s.stiffnessScale;
-  c.kYaw = double(s.yawStiffness) * s.stiffnessScale;
-  c.kPitch = double(s.pitchStiffness) * s.stiffnessScale;
+  const bool aim = orientationStiffness > 0.0;
+  c.kYaw = (aim ? orientationStiffness : double(s.yawStiffness)) * s.stiffnessScale;
+  c.kPitch = (aim ? orientationStiffness : double(s.pitchStiffness)) * s.stiffnessScale;
   const double cPos = frictionFor(c.kPos, s.dampingRatio);
   const double cYaw = frictionFor(c.kYaw, s.dampingRatio);
   const double cPitch = frictionFor(c.kPitch, s.dampingRatio);

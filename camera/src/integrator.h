@@ -19,8 +19,10 @@ struct StepCoefficients {
   double gPos = 0, gYaw = 0, gPitch = 0;
 };
 
-/// The coefficients of `settings` for sub-steps of h seconds.
-StepCoefficients stepCoefficients(const CameraSettings& settings, double h);
+/// The coefficients of `settings` for sub-steps of h seconds; with `orientationStiffness` > 0
+/// (1/s^2, before stiffnessScale) the yaw and pitch springs take that stiffness instead.
+StepCoefficients stepCoefficients(const CameraSettings& settings, double h,
+                                  double orientationStiffness = 0.0);
 
 /// One leap-frog sub-step of `body` towards `target` with `extraForce` (m/s^2) added to the
 /// position's spring force; the pitch is clamped to +-89.9 deg (its velocity zeroed there).

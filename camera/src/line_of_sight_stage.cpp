@@ -32,9 +32,10 @@ bool LineOfSightStage::reported() const {
   return sweeps_.pending[0] || sweeps_.pending[1] || sweeps_.pending[2] || sweeps_.pending[3];
 }
 
-void LineOfSightStage::beginUpdate(const Frame& f, const Body& body, const LineOfSightSettings& s) {
+void LineOfSightStage::beginUpdate(const Frame& f, const Body& body, const LineOfSightSettings& s,
+                                   bool pivot) {
   const bool any = reported();
-  if (f.modeChanged && any && s.modeBlendTime > 0.0f && sweeps_.mode != CamMode::FirstPerson &&
+  if (pivot && f.modeChanged && any && s.modeBlendTime > 0.0f && sweeps_.mode != CamMode::FirstPerson &&
       f.mode != CamMode::FirstPerson && (body.position - f.player).norm() > 1e-6) {
     blending_ = true;  // pivot from where the camera is
     pivot_.elapsed = 0.0;
@@ -118,13 +119,17 @@ double LineOfSightStage::aheadAllowed(bool usable, std::uint64_t& ignored) {
 }
 
 void LineOfSightStage::updateLimit(double allowed, double fullDistance, double dt,
-                                   const LineOfSightSettings& s) {
+                                   bool lineTurns, const LineOfSightSettings& s) {
   if (blending_) {  // the line itself turns: follow its contact without a hold, released at the
                     // pivot's mean distance rate (a ramp: the spring's force stays smooth)
     const double pivotRate = std::max(
         double(s.releaseRate), std::abs(pivot_.distance - fullDistance) / double(s.modeBlendTime));
     limit_ = updatedDistanceLimit(limit_, allowed, fullDistance, dt, 0.0, pivotRate);
     pivotReleaseRate_ = limit_.limit != kNoLimit ? pivotRate : 0.0;
+    return;
+  }
+  if (lineTurns) {  // turned by another stage: no hold, released at the release rate
+    limit_ = updatedDistanceLimit(limit_, allowed, fullDistance, dt, 0.0, s.releaseRate);
     return;
   }
   // a release begun in a pivot goes on at its rate; a new pull-in restores the hysteresis
@@ -138,8 +143,8 @@ void LineOfSightStage::updateLimit(double allowed, double fullDistance, double d
 
 bool LineOfSightStage::limitDesired(const Frame& f, double allowed,
                                     const Eigen::Vector3d& heldDesired,
-                                    const LineOfSightSettings& s, double nearRadius, Target& target,
-                                    std::uint64_t& ignored) {
+                                    const LineOfSightSettings& s, double nearRadius,
+                                    bool lineTurns, Target& target, std::uint64_t& ignored) {
   sweeps_.pending[kDesired] = false;
   const SweepD& sweep = sweeps_.published[kDesired];
   const double length = sweepLength(sweep);
@@ -153,7 +158,7 @@ bool LineOfSightStage::limitDesired(const Frame& f, double allowed,
     return false;
   }
   if (testable(sweep)) {
-    updateLimit(allowed, (target.to.position - f.player).norm(), f.dt, s);
+    updateLimit(allowed, (target.to.position - f.player).norm(), f.dt, lineTurns, s);
   } else {
     ++ignored;
   }
@@ -174,8 +179,8 @@ void LineOfSightStage::addCapsule(SweepKind kind, double nearRadius, std::uint64
 }
 
 void LineOfSightStage::limitTarget(const Frame& f, const Eigen::Vector3d& heldDesired,
-                                   const LineOfSightSettings& s, double nearRadius, Target& target,
-                                   std::uint64_t& ignored) {
+                                   const LineOfSightSettings& s, double nearRadius,
+                                   bool lineTurns, Target& target, std::uint64_t& ignored) {
   capsuleCount_ = 0;
   // the look-ahead's contact, when it has one for this mode's line (a sphere touching already at
   // its start, e.g. a predicted focus inside a wall the player will stop at, tells nothing)
@@ -183,7 +188,8 @@ void LineOfSightStage::limitTarget(const Frame& f, const Eigen::Vector3d& heldDe
   const double allowed = aheadAllowed(reachable && sweeps_.mode == f.mode, ignored);
   bool lineTracked = false;  // this update limits the distance along this mode's line
   if (sweeps_.pending[kDesired]) {
-    lineTracked = limitDesired(f, allowed, heldDesired, s, nearRadius, target, ignored);
+    lineTracked =
+        limitDesired(f, allowed, heldDesired, s, nearRadius, lineTurns, target, ignored);
   } else {
     limit_ = DistanceLimit{};  // no sweeps reported: the thesis's model
   }

@@ -29,7 +29,9 @@ class LineOfSightStage {
 
   /// Before the desired pose: starts the pivot of a mode switch from where `body` is, or ends
   /// one that no longer applies.
-  void beginUpdate(const Frame& frame, const Body& body, const LineOfSightSettings& settings);
+  /// `pivot` false: no pivot starts (another stage steers the desired pose on switches).
+  void beginUpdate(const Frame& frame, const Body& body, const LineOfSightSettings& settings,
+                   bool pivot);
   /// The routine's desired pose `routine`, pivoted around the player while a pivot runs.
   Pose pivoted(const Pose& routine, const Frame& frame, const LineOfSightSettings& settings);
   /// The desired offset's extrapolation for the look-ahead, from the previous and the new
@@ -41,10 +43,12 @@ class LineOfSightStage {
 
   /// Consumes the reports: limits both ends of `target` along the desired line, proves free
   /// capsules for the clamp and starts or stops the pull-in. `heldDesired` is the last
-  /// update's desired position, held while a report is for the previous mode's line.
+  /// update's desired position, held while a report is for the previous mode's line;
+  /// `lineTurns`: the desired line is being turned around the player (its limit then follows
+  /// the contact without the hold).
   void limitTarget(const Frame& frame, const Eigen::Vector3d& heldDesired,
-                   const LineOfSightSettings& settings, double nearRadius, Target& target,
-                   std::uint64_t& ignored);
+                   const LineOfSightSettings& settings, double nearRadius, bool lineTurns,
+                   Target& target, std::uint64_t& ignored);
   /// Whether this update keeps the camera within the pull-in distance.
   bool pulling() const { return pulling_; }
   /// Before sub-step s (fraction of the update) of length h towards `targetPosition`.
@@ -83,9 +87,9 @@ class LineOfSightStage {
   double aheadAllowed(bool usable, std::uint64_t& ignored);
   bool aheadReachable(std::uint64_t& ignored);
   bool limitDesired(const Frame& frame, double allowed, const Eigen::Vector3d& heldDesired,
-                    const LineOfSightSettings& settings, double nearRadius, Target& target,
-                    std::uint64_t& ignored);
-  void updateLimit(double allowed, double fullDistance, double dt,
+                    const LineOfSightSettings& settings, double nearRadius, bool lineTurns,
+                    Target& target, std::uint64_t& ignored);
+  void updateLimit(double allowed, double fullDistance, double dt, bool lineTurns,
                    const LineOfSightSettings& settings);
   void addCapsule(SweepKind kind, double nearRadius, std::uint64_t& ignored);
 

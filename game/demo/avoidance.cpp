@@ -7,7 +7,7 @@ Avoidance cameraAvoidance(std::string_view name) {
   if (name == "ray") return Avoidance::Ray;
   if (name == "sphere") return Avoidance::Sphere;
   if (name == "ray+sphere") return Avoidance::Ray | Avoidance::Sphere;
-  if (name == "smart") return Avoidance::LineOfSight;
+  if (name == "smart") return Avoidance::Smart;
   return Avoidance::None;
 }
 

@@ -48,24 +48,25 @@ std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vecto
   return sweepFromClearStart(world, from, to, radius);
 }
 
+std::optional<float> CameraGlue::sweepContact(const Eigen::Vector3f& from,
+                                              const Eigen::Vector3f& to, float radius) {
+  if (!(from == testedStart_) || radius != testedRadius_) {
+    testedStart_ = from;
+    testedRadius_ = radius;
+    startTouches_ = touchesAt(world_, from, radius);
+  }
+  return startTouches_ ? std::optional<float>(0.0f)
+                       : sweepFromClearStart(world_, from, to, radius);
+}
+
 void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {
-  // Three of the four sweeps start at the focus point: its contact test is done once.
-  Eigen::Vector3f testedStart(NAN, NAN, NAN);
-  float testedRadius = NAN;
-  bool startTouches = false;
+  testedStart_ = Eigen::Vector3f(NAN, NAN, NAN);  // the level may have changed since
   for (const SweepKind kind :
        {SweepKind::Desired, SweepKind::Current, SweepKind::Ahead, SweepKind::Path}) {
     const SphereSweep sweep = camera.sphereSweep(kind);
     if (!validSweep(sweep.from, sweep.to, sweep.radius)) continue;
     ++out.sweepsTested;
-    if (!(sweep.from == testedStart) || sweep.radius != testedRadius) {
-      testedStart = sweep.from;
-      testedRadius = sweep.radius;
-      startTouches = touchesAt(world_, sweep.from, sweep.radius);
-    }
-    const std::optional<float> contact =
-        startTouches ? std::optional<float>(0.0f)
-                     : sweepFromClearStart(world_, sweep.from, sweep.to, sweep.radius);
+    const std::optional<float> contact = sweepContact(sweep.from, sweep.to, sweep.radius);
     const float length = (sweep.to - sweep.from).norm();
     camera.setSweepResult(kind, contact ? *contact : length);
     if (contact) {
@@ -84,6 +85,24 @@ void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {
           break;
       }
     }
+  }
+}
+
+void CameraGlue::reportProbes(GameCamera& camera, GlueReport& out) {
+  for (int i = 0; i < camera.viewProbeCount(); ++i) {
+    const ViewProbe& p = camera.viewProbe(i);
+    if (!validSweep(p.from, p.to, p.radius)) continue;
+    ++out.probesTested;
+    const float length = (p.to - p.from).norm();
+    const std::optional<float> contact = sweepContact(p.from, p.to, p.radius);
+    const float free = contact ? *contact : length;
+    const Eigen::Vector3f stop = p.from + (p.to - p.from) * (free / length);
+    std::uint32_t blocked = 0;
+    for (int k = 0; k < p.targetCount && k < kMaxProbeTargets; ++k) {
+      ++out.probeRays;
+      if (world_.segmentBlocked(stop, p.targets[k])) blocked |= 1u << k;
+    }
+    camera.setViewProbeResult(i, free, blocked);
   }
 }
 

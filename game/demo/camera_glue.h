@@ -3,6 +3,7 @@
 // sweeps against the level with Bullet and report the results for the next update.
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include <Eigen/Core>
@@ -26,6 +27,8 @@ struct GlueReport {
   float currentSweepContact = -1.0f;  ///< m, first contact of the current sweep; -1: clear
   float aheadSweepContact = -1.0f;    ///< m, first contact of the look-ahead sweep; -1: clear
   float pathSweepContact = -1.0f;     ///< m, first contact of the focus-path sweep; -1: clear
+  int probesTested = 0;               ///< view probes answered (viewpoint search)
+  int probeRays = 0;                  ///< sight segments tested for them
 };
 
 /// The distance from `from` to the centre of a sphere of `radius` moving to `to` when it first
@@ -52,6 +55,7 @@ class CameraGlue {
     GlueReport out;
     reportRay(camera, out);
     reportSweeps(camera, out);
+    reportProbes(camera, out);
     reportSphere(camera, out);
     return out;
   }
@@ -59,6 +63,9 @@ class CameraGlue {
   void reportRay(GameCamera& camera, GlueReport& out);
   /// The sweep part of report(): every sweep with something to test is reported, hit or not.
   void reportSweeps(GameCamera& camera, GlueReport& out);
+  /// The view probes of report(): each probe's sweep, then the sight segments from where its
+  /// sphere stopped to each target.
+  void reportProbes(GameCamera& camera, GlueReport& out);
   /// The sphere part of report(); a sphere of radius 0 is only remembered (for the next
   /// frame's sub-steps).
   void reportSphere(GameCamera& camera, GlueReport& out);
@@ -67,8 +74,16 @@ class CameraGlue {
   void reset() { previousCenter_.reset(); }
 
  private:
+  /// The first contact of a valid sweep (nullopt: clear); the start's contact test is kept for
+  /// the next sweeps from the same start and radius (most start at the player's focus).
+  std::optional<float> sweepContact(const Eigen::Vector3f& from, const Eigen::Vector3f& to,
+                                    float radius);
+
   const CollisionWorld& world_;
   std::optional<Eigen::Vector3f> previousCenter_;
+  Eigen::Vector3f testedStart_{NAN, NAN, NAN};  // of the last start contact test
+  float testedRadius_ = NAN;
+  bool startTouches_ = false;
   SphereContacts contacts_;  // reused storage
 };
 

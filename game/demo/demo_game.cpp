@@ -2,6 +2,7 @@
 #include "demo_game.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -191,6 +192,7 @@ void DemoGame::Update(const GameTime& gameTime) {
   glue_->reportRay(camera_, report);
   clock.lap(timings_.ray);
   glue_->reportSweeps(camera_, report);
+  glue_->reportProbes(camera_, report);
   clock.lap(timings_.sweeps);
   glue_->reportSphere(camera_, report);
   clock.lap(timings_.sphere);
@@ -222,6 +224,11 @@ void DemoGame::Update(const GameTime& gameTime) {
   row.screenHeight = truth.shot.screenHeight;
   row.badShot = truth.shot.bad();
   row.shotFaults = truth.shot.faults;
+  const ViewpointStatus view = camera_.viewpointStatus();
+  row.viewYaw = view.active ? view.yawOffsetDeg : 0.0f;
+  row.viewElevation = view.active ? view.elevationOffsetDeg : 0.0f;
+  const float limit = camera_.lineOfSightLimit();
+  row.losLimit = std::isfinite(limit) ? limit : -1.0f;
   rows_.push_back(row);
   whole.lap(timings_.total);
   progress_->update(static_cast<int>(gameTime.Frame + 1));

@@ -14,20 +14,21 @@ std::string telemetryHeader() {
   return "frame,time,mode,player_x,player_y,player_z,player_yaw,cam_x,cam_y,cam_z,cam_yaw,"
          "cam_pitch,des_x,des_y,des_z,occluded,penetration,avoidance,focus_x,focus_y,focus_z,"
          "tpc_angle,tpc_distance,ray_hit,sphere_contacts,seen_fraction,screen_height,bad_shot,"
-         "shot_fault";
+         "shot_fault,view_yaw,view_elevation,los_limit";
 }
 
 std::string telemetryLine(const TelemetryRow& r) {
   char buf[720];
   std::snprintf(buf, sizeof(buf),
                 "%d,%.6f,%s,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%.5f,%.5f,%d,%.5f,"
-                "%s,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%d,%.4f,%.4f,%d,%s",
+                "%s,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%d,%.4f,%.4f,%d,%s,%.1f,%.1f,%.4f",
                 r.frame, r.time, r.mode.c_str(), r.player.x(), r.player.y(), r.player.z(),
                 r.playerYaw, r.camera.x(), r.camera.y(), r.camera.z(), r.cameraYaw, r.cameraPitch,
                 r.desired.x(), r.desired.y(), r.desired.z(), r.occluded ? 1 : 0, r.penetration,
                 r.avoidance.c_str(), r.focus.x(), r.focus.y(), r.focus.z(), r.tpcAngle,
                 r.tpcDistance, r.rayHit, r.sphereContacts, r.seenFraction, r.screenHeight,
-                r.badShot ? 1 : 0, shotFaultName(r.shotFaults));
+                r.badShot ? 1 : 0, shotFaultName(r.shotFaults), r.viewYaw, r.viewElevation,
+                r.losLimit);
   return buf;
 }
 

@@ -34,6 +34,9 @@ struct TelemetryRow {
   float screenHeight = 0.0f;         ///< picture heights the player's feet-to-crown covers
   bool badShot = false;              ///< a judged frame (not first person) failing the rules
   unsigned shotFaults = 0;           ///< ShotFault bits of a bad shot
+  float viewYaw = 0.0f;              ///< deg, the viewpoint search's chosen heading offset
+  float viewElevation = 0.0f;        ///< deg, its elevation offset (0, 0: the user's viewpoint)
+  float losLimit = -1.0f;            ///< m, the line of sight's distance limit; -1: none
 };
 
 /// The CSV header: the contract columns first (interfaces.md §2), then extras.

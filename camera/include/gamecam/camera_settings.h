@@ -62,6 +62,58 @@ struct LineOfSightSettings {
   bool valid() const;
 };
 
+/// The subject the camera frames: the player's capsule around the focus point the game passes
+/// to update(). The viewpoint search aims at it, probes its visibility and keeps it framed.
+struct SubjectSettings {
+  float radius = 0.35f;      ///< m, the capsule's radius; typical 0.2 .. 1
+  float height = 1.8f;       ///< m, feet to crown (>= 2 radius); typical 1 .. 3
+  float focusHeight = 1.2f;  ///< m, the focus point above the feet; typical 0.5 .. height
+  bool valid() const;
+};
+
+/// The viewpoint search (beyond the thesis): candidate viewpoints around the player, probed by
+/// the game a few per update, scored by the shot they give; the camera swings, rises or lowers
+/// to the best one, and pulls in only where nothing else is free.
+struct ViewpointSearchSettings {
+  int probesPerUpdate = 4;       ///< candidate probes published per update (besides the path
+                                 ///< probe), 1 .. kMaxViewProbes - 1; each costs the game one
+                                 ///< sweep and a few rays
+  float probeRadius = 0.3f;      ///< m, radius of the probes' sweeps (the clearance a viewpoint
+                                 ///< keeps from geometry); typical 0.2 .. 0.6
+  float minSeenFraction = 0.7f;  ///< of a probe's sight targets that must be unblocked for a good
+                                 ///< shot; typical 0.5 .. 0.9
+  float maxScreenHeight = 0.8f;  ///< picture heights the subject may cover (unless the user's own
+                                 ///< distance asks for a closer shot); typical 0.5 .. 0.9
+  float closeShotSlack = 1.1f;   ///< a closer user distance allows this times its open shot
+  float framingMargin = 0.85f;   ///< the search keeps the subject within this fraction of what is
+                                 ///< allowed; typical 0.7 .. 1
+  float probeMaxAge = 0.5f;      ///< s: a candidate probed longer ago is not chosen; typical
+                                 ///< 0.2 .. 1
+  float predictionTime = 0.6f;   ///< s: candidates are probed from where the player's focus will
+                                 ///< be this much later (its velocity extrapolated, as far as a
+                                 ///< path probe finds free), so the camera moves before the shot
+                                 ///< turns bad; 0: from the focus itself; typical 0.3 .. 1
+  float returnDelay = 0.3f;      ///< s the user's viewpoint must stay good before the camera goes
+                                 ///< back to it; typical 0.1 .. 1
+  float switchMargin = 0.15f;    ///< cost a new viewpoint must save over the current one to be
+                                 ///< chosen (hysteresis); typical 0.05 .. 0.5
+  float yawCost = 1.0f;          ///< cost of a 90 deg swing from the user's heading
+  float elevationCost = 0.6f;    ///< cost of a 45 deg change of the user's elevation
+  float pullInCost = 1.5f;       ///< cost of pulling in all the way (linear in the distance lost)
+  float travelCost = 0.3f;       ///< cost per 90 deg between the planned and a new viewpoint
+  float swingRate = 150.0f;      ///< deg/s, the planned viewpoint's top angular speed around the
+                                 ///< player; typical 60 .. 300
+  float swingAcceleration = 600.0f;  ///< deg/s^2, its angular acceleration; typical 200 .. 2000
+  float minElevation = -20.0f;   ///< deg, lowest candidate elevation above the focus
+  float maxElevation = 85.0f;    ///< deg, highest candidate elevation (89.9 at most)
+  float aimStiffness = 144.0f;   ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
+                                 ///< from where the camera is, with this stiffness (omega^2);
+                                 ///< typical 36 .. 400
+  float modeBlendTime = 0.8f;    ///< s: after a mode switch the planned distance blends to the
+                                 ///< new mode's over this time (smoothstep); typical 0.3 .. 2
+  bool valid() const;
+};
+
 /// Tuning of a GameCamera. The defaults give a critically damped camera with a
 /// natural frequency of 6 rad/s: no overshoot, within 1 cm of a 5 m step in ~1.4 s.
 struct CameraSettings {
@@ -88,6 +140,8 @@ struct CameraSettings {
   RaySettings ray;
   SphereSettings sphere;
   LineOfSightSettings lineOfSight;
+  ViewpointSearchSettings search;
+  SubjectSettings subject;
 
   // --- pad controls (appendix A.2.5), per second, never per frame ---
   float tpcAngleRate = 78.0f;     ///< deg/s at full right-stick y (the thesis's 1.3 deg/frame at

@@ -21,7 +21,10 @@ enum class Avoidance : unsigned {
   Ray = 1u << 0,          ///< the thesis's ray correction (camera_settings.h: RaySettings)
   Sphere = 1u << 1,       ///< the thesis's bounding sphere and penalty force (SphereSettings)
   LineOfSight = 1u << 2,  ///< swept spheres: distance limit, pull-in, clamp (LineOfSightSettings)
-  Thesis = Ray | Sphere,  ///< the thesis's "ray and sphere" (the default)
+  ViewpointSearch = 1u << 3,  ///< candidate viewpoints around the player, probed by the game;
+                              ///< the camera moves to a good shot (ViewpointSearchSettings)
+  Thesis = Ray | Sphere,      ///< the thesis's "ray and sphere" (the default)
+  Smart = LineOfSight | ViewpointSearch,  ///< the search, with the line of sight as safety net
 };
 
 constexpr Avoidance operator|(Avoidance a, Avoidance b) {
@@ -76,6 +79,38 @@ struct SphereSweep {
   Eigen::Vector3f from{0, 0, 0};  ///< start of the centre's path (the player's focus), metres
   Eigen::Vector3f to{0, 0, 0};    ///< end of the centre's path, metres; == from: nothing to test
   float radius = 0.0f;            ///< metres; 0: nothing to test
+};
+
+/// The most view probes the camera publishes in one update.
+constexpr int kMaxViewProbes = 6;
+/// The most sight targets of one view probe.
+constexpr int kMaxProbeTargets = 8;
+
+/// A candidate viewpoint the game should test after update() (Avoidance::ViewpointSearch): sweep
+/// a sphere of `radius` from `from` (the player's focus) to `to` (the candidate camera position)
+/// as for a SphereSweep; then, from the point where the sphere's centre stopped (`to` when it
+/// touched nothing), test the segment to each of the first `targetCount` `targets` (points on
+/// the player) against the geometry. Report the sweep's contact distance and which segments
+/// are blocked.
+struct ViewProbe {
+  Eigen::Vector3f from{0, 0, 0};  ///< metres
+  Eigen::Vector3f to{0, 0, 0};    ///< metres
+  float radius = 0.0f;            ///< metres; 0: nothing to test
+  int targetCount = 0;            ///< 0 .. kMaxProbeTargets
+  Eigen::Vector3f targets[kMaxProbeTargets];  ///< metres, on the player
+};
+
+/// What the viewpoint search is doing, for HUDs and tests.
+struct ViewpointStatus {
+  bool active = false;       ///< the search runs (third person or isometric, selected)
+  bool userViewpoint = true;  ///< the camera is driven to the user's own viewpoint
+  float yawOffsetDeg = 0.0f;  ///< the chosen viewpoint's heading around the player, relative to
+                              ///< the user's, degrees (positive: counter-clockwise seen from
+                              ///< above)
+  float elevationDeg = 0.0f;  ///< the chosen viewpoint's elevation above the focus, degrees
+  float elevationOffsetDeg = 0.0f;  ///< relative to the user's, degrees
+  bool goodShot = true;       ///< the chosen viewpoint is expected to give a good shot
+  float distance = 0.0f;      ///< m, the planned distance from the focus
 };
 
 /// The 5 degrees of freedom: position, yaw (heading around +Y, 0 looks along +X,

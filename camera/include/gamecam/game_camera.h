@@ -43,6 +43,7 @@
 // (src/line_of_sight.h). update() allocates nothing.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include <Eigen/Core>
@@ -139,6 +140,19 @@ class GameCamera {
   /// The limit the desired sweeps currently put on the distance from the player to the
   /// desired position, metres; +infinity when there is none.
   float lineOfSightLimit() const;
+
+  /// The view probes to test after update() (Avoidance::ViewpointSearch; none in first person
+  /// or when it is not selected): candidate viewpoints around the player, a few each update.
+  int viewProbeCount() const;
+  /// Probe `index` in [0, viewProbeCount()).
+  const ViewProbe& viewProbe(int index) const;
+  /// Reports probe `index`: the sweep's first-contact distance as for setSweepResult() (the
+  /// length when clear), and bit i of `blockedTargets` set when the segment from where the
+  /// sphere stopped to target i hits geometry. Report every probe every update; the next update
+  /// scores the candidates with them. A bad index or distance is rejected and counted.
+  void setViewProbeResult(int index, float contactDistance, std::uint32_t blockedTargets);
+  /// What the viewpoint search is doing (inactive when not selected or in first person).
+  ViewpointStatus viewpointStatus() const;
 
   /// The current 5 degrees of freedom.
   CameraPose pose() const;

@@ -1,0 +1,51 @@
+// The camera's own model of a shot, without geometry: the subject's capsule around the focus,
+// the sight targets a view probe asks about, the subject's height in the picture from a
+// viewpoint aiming at the focus, and whether a viewpoint lies inside the subject.
+// Metres; screen heights in picture heights.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "gamecam/camera_settings.h"
+
+namespace gamecam::detail {
+
+/// The framed subject: a vertical capsule (SubjectSettings) placed at the focus.
+struct Subject {
+  Eigen::Vector3d focus{0, 0, 0};  ///< m
+  Eigen::Vector3d feet{0, 0, 0};   ///< m, the capsule's bottom
+  double radius = 0.35;            ///< m
+  double height = 1.8;             ///< m, feet to crown
+};
+
+/// The subject whose focus is `focus`.
+Subject subjectAt(const Eigen::Vector3d& focus, const SubjectSettings& settings);
+
+/// Number of sight targets of a probe: the feet, three points on the axis (the lower and upper
+/// hemisphere's centres and between them), the crown, and the two silhouette edges (0.9 radius
+/// across the line of sight) at mid height.
+constexpr int kSightTargets = 7;
+
+/// The sight targets of `subject` seen from `eye`, written to out[0 .. kSightTargets).
+void sightTargets(const Subject& subject, const Eigen::Vector3d& eye, Eigen::Vector3f* out);
+
+/// The perspective the camera frames with: tan of half the vertical field of view, near plane.
+struct Lens {
+  double tanHalfFovY = 0.4663077;  ///< tan(25 deg)
+  double nearPlane = 0.1;          ///< m
+};
+
+/// The subject's feet-to-crown extent in picture heights seen from `eye` aiming at its focus;
+/// `behind` when the feet or the crown lie behind the near plane.
+double screenHeightFrom(const Subject& subject, const Eigen::Vector3d& eye, const Lens& lens,
+                        double behind = 9.99);
+
+/// The largest screen height a third-person shot may have: maxScreenHeight, or slack times the
+/// open-space shot of the user's `distance` at `angleDeg` when that is closer.
+double allowedScreenHeight(const Subject& subject, double distance, double angleDeg,
+                           const Lens& lens, double maxScreenHeight, double slack);
+
+/// Whether `eye` lies inside the subject's capsule grown by `nearRadius` (m).
+bool insideSubject(const Subject& subject, const Eigen::Vector3d& eye, double nearRadius);
+
+}  // namespace gamecam::detail
