@@ -1,7 +1,10 @@
 # assets/levelgen: the level generator. gamecam_levelgen is the library (LevelBuilder, the
 # level definitions; also used by the benchmarks for dense levels), levelgen the program that
 # writes assets/levels/*.obj|mtl.
-add_library(gamecam_levelgen STATIC level_builder.cpp levels.cpp)
+add_library(gamecam_levelgen STATIC
+  level_builder.cpp
+  levels.cpp
+  palette.cpp)
 target_include_directories(gamecam_levelgen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gamecam_levelgen PUBLIC gamecam_scene)
 gamecam_warnings(gamecam_levelgen)

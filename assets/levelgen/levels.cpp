@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include <gamecam/levelgen/levels.h>
+#include <gamecam/levelgen/palette.h>
 
 namespace gamecam::game {
 namespace {
@@ -25,40 +26,6 @@ constexpr double kCameraHeight = kFocusHeight + 4.0;  // TPC at 30 deg, 8 m
 constexpr double kCameraBehind = 6.93;                // 8 m * cos(30 deg)
 constexpr double kTile = 2.0;                         // floor checker tile, m
 constexpr int kPillarSegments = 16;
-
-/// Materials with distinct, readable colours, declared on first use.
-class Palette {
- public:
-  explicit Palette(LevelBuilder& b) : b_(b) {}
-  int operator()(const std::string& name) {
-    static const std::map<std::string, Vec3> kColours = {
-        {"ground_light", {0.78, 0.76, 0.70}},  // sand
-        {"ground_dark", {0.52, 0.50, 0.46}},   // dark sand
-        {"perimeter", {0.50, 0.46, 0.43}},     // grey stone, outer walls 4 m
-        {"wall_high", {0.72, 0.24, 0.18}},     // brick red, 4 m walls
-        {"wall_low", {0.96, 0.58, 0.12}},      // orange, 1 m walls
-        {"pillar", {0.93, 0.93, 0.89}},        // marble white
-        {"tunnel", {0.22, 0.33, 0.62}},        // dark blue
-        {"stairs", {0.96, 0.84, 0.22}},        // yellow
-        {"platform", {0.33, 0.63, 0.33}},      // green
-        {"bridge", {0.55, 0.37, 0.20}},        // wood brown
-        {"parapet", {0.88, 0.46, 0.58}},       // pink, 1 m
-        {"canopy", {0.56, 0.34, 0.72}},        // purple
-        {"ramp", {0.18, 0.66, 0.66}},          // teal
-        {"corridor", {0.46, 0.76, 0.93}},      // sky blue, 7 m
-        {"corner", {0.86, 0.22, 0.62}},        // magenta, 7 m
-        {"crate", {0.66, 0.47, 0.27}},         // light wood
-        {"beam", {0.90, 0.74, 0.16}},          // gold
-        {"marker", {0.20, 0.20, 0.22}},        // near black
-    };
-    const auto it = kColours.find(name);
-    if (it == kColours.end()) throw std::logic_error("levels: no colour for material " + name);
-    return b_.material(name, it->second);
-  }
-
- private:
-  LevelBuilder& b_;
-};
 
 void Ground(LevelBuilder& b, Palette& m, double half, double thickness) {
   b.object("ground");

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +35,8 @@ class LevelBuilder {
 
   /// Faces longer than `metres` are split into a grid (0: never). For dense benchmark levels.
   void setMaxCellSize(double metres) { maxCell_ = metres; }
+  /// The command the OBJ header says regenerates the file (default: the committed levels').
+  void setRegenerateCommand(std::string command) { regenerate_ = std::move(command); }
 
   /// Declares (or finds) a material; returns its index. rgb in [0, 1] (written as MTL Kd).
   int material(const std::string& name, const Eigen::Vector3d& rgb);
@@ -101,6 +104,7 @@ class LevelBuilder {
   static Frame HorizontalFrame(const Eigen::Vector3d& origin, const Eigen::Vector2d& direction);
 
   std::string name_, description_;
+  std::string regenerate_ = "levelgen --out assets/levels";
   double maxCell_ = 0;
   std::vector<Material> materials_;
   std::vector<std::string> objects_;
