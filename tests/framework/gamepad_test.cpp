@@ -1,5 +1,6 @@
 // Tests of GamePad::GetState, the installed source and GamePadState's button queries.
 #include <memory>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -60,6 +61,24 @@ TEST_F(GamePadTest, BeginFrameReachesTheInstalledSource) {
   EXPECT_EQ(GamePad::Source(), source);
   GamePad::BeginFrame(42);
   EXPECT_EQ(source->lastFrame, 42);
+}
+
+TEST_F(GamePadTest, EachThreadHasItsOwnSource) {
+  auto mine = std::make_shared<FixedSource>(GamePadState{});
+  GamePad::SetSource(mine);
+  std::shared_ptr<GamePadSource> seenThere = mine;
+  auto theirs = std::make_shared<FixedSource>(GamePadState{});
+  std::thread other([&] {
+    seenThere = GamePad::Source();  // nothing installed on this thread yet
+    GamePad::SetSource(theirs);
+    GamePad::BeginFrame(7);
+    GamePad::SetSource(nullptr);
+  });
+  other.join();
+  EXPECT_EQ(seenThere, nullptr);
+  EXPECT_EQ(GamePad::Source(), mine);  // untouched by the other thread
+  EXPECT_EQ(theirs->lastFrame, 7);
+  EXPECT_EQ(mine->lastFrame, -1);
 }
 
 TEST(GamePadState, IsButtonDownNeedsEveryButtonOfTheSet) {

@@ -1,4 +1,4 @@
-// GamePad: the process-wide pad source.
+// GamePad: the pad source, one per thread.
 #include <utility>
 
 #include <gamecam/game/gamepad.h>
@@ -6,8 +6,10 @@
 namespace gamecam::game {
 namespace {
 
+// thread_local: each thread runs its own game with its own pads (gamecam random --jobs plays
+// several scripts at once); within a thread it is XNA's one static pad state.
 std::shared_ptr<GamePadSource>& InstalledSource() {
-  static std::shared_ptr<GamePadSource> source;
+  thread_local std::shared_ptr<GamePadSource> source;
   return source;
 }
 

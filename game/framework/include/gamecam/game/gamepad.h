@@ -23,7 +23,8 @@ class GamePadSource {
   virtual GamePadState GetRawState(PlayerIndex player) const = 0;
 };
 
-/// Static access to the pads, as in XNA. Single-threaded: install the source before Run().
+/// Static access to the pads, as in XNA, per thread: install the source before Run() on the
+/// thread that runs the game; games on other threads have their own (none until installed).
 class GamePad {
  public:
   GamePad() = delete;
