@@ -13,12 +13,14 @@ add_library(gamecam_demo
   golden.cpp
   ground_truth.cpp
   level_assets.cpp
+  random_play.cpp
   split_screen.cpp
   telemetry.cpp
 )
 target_include_directories(gamecam_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gamecam_demo PUBLIC gamecam::camera gamecam_framework gamecam_level
                                           gamecam_player gamecam_render gamecam_output
+                                          gamecam_levelgen
                                    PRIVATE gamecam_compare CLI11::CLI11 yaml-cpp)
 gamecam_warnings(gamecam_demo)
 

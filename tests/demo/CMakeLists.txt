@@ -1,12 +1,13 @@
 # Demo game tests: the camera glue against real Bullet worlds, ground truth,
 # telemetry and summary, playthroughs of the real scripts, the gamecam CLI, the
-# --compare split screen.
+# --compare split screen, random scripts.
 add_executable(demo_tests
   camera_glue_test.cpp
   compare_test.cpp
   frame_composer_test.cpp
   telemetry_test.cpp
   playthrough_test.cpp
+  random_play_test.cpp
   situation_scripts_test.cpp
   situations_test.cpp
 )
@@ -16,3 +17,4 @@ target_compile_definitions(demo_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOUR
 add_dependencies(demo_tests gamecam)
 gamecam_warnings(demo_tests)
 gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
