@@ -14,7 +14,9 @@ add_library(gamecam_demo
   ground_truth.cpp
   level_assets.cpp
   random_play.cpp
+  random_run.cpp
   split_screen.cpp
+  summary_fields.cpp
   telemetry.cpp
 )
 target_include_directories(gamecam_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -24,7 +26,7 @@ target_link_libraries(gamecam_demo PUBLIC gamecam::camera gamecam_framework game
                                    PRIVATE gamecam_compare CLI11::CLI11 yaml-cpp)
 gamecam_warnings(gamecam_demo)
 
-add_executable(gamecam main.cpp bench.cpp)
+add_executable(gamecam main.cpp bench.cpp random_cli.cpp)
 target_link_libraries(gamecam PRIVATE gamecam_demo gamecam_compare CLI11::CLI11)
 target_compile_definitions(gamecam PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gamecam_warnings(gamecam)

@@ -1,6 +1,7 @@
 // gamecam: the demo program. Subcommands: play (a scripted playthrough,
 // headless, with screenshots, video and telemetry; --compare plays it under several
-// avoidance strategies as a split screen), compare (the golden-image comparator). With no arguments
+// avoidance strategies as a split screen), compare (the golden-image comparator), random
+// (generated levels played with random scripts), bench, golden. With no arguments
 // it plays the tour with the overlay and writes out/tour/tour.mp4, its screenshots, telemetry and
 // summary.
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include "compare_play.h"
 #include "golden.h"
 #include "play_options.h"
+#include "random_cli.h"
 
 #ifndef GAMECAM_SOURCE_DIR
 #define GAMECAM_SOURCE_DIR "."
@@ -120,6 +122,9 @@ int main(int argc, char** argv) {
   if (std::string(argv[1]) == "bench") {
     return gamecam::game::benchMain(argc - 1, argv + 1, tourScript().c_str());
   }
+  if (std::string(argv[1]) == "random") {
+    return gamecam::game::randomMain(argc - 1, argv + 1, tourScript());
+  }
   if (std::string(argv[1]) == "golden") {
     gamecam::render::tuneMallocForLlvmpipe();
     return gamecam::game::goldenMain(argc - 1, argv + 1,
@@ -160,6 +165,10 @@ int main(int argc, char** argv) {
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
   app.add_subcommand("bench",
                      "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
+  app.add_subcommand("random",
+                     "Generated levels played with random scripts, headless, per strategy: "
+                     "gamecam random [--level-seeds 1-20] [--minutes 2] ... (see gamecam random "
+                     "--help)");
   app.add_subcommand("golden",
                      "Golden-image checks: gamecam golden check|update SCRIPT... (see gamecam "
                      "golden --help)");

@@ -1,6 +1,6 @@
 # Demo game tests: the camera glue against real Bullet worlds, ground truth,
 # telemetry and summary, playthroughs of the real scripts, the gamecam CLI, the
-# --compare split screen, random scripts.
+# --compare split screen, random scripts and `gamecam random`.
 add_executable(demo_tests
   camera_glue_test.cpp
   compare_test.cpp
@@ -8,8 +8,10 @@ add_executable(demo_tests
   telemetry_test.cpp
   playthrough_test.cpp
   random_play_test.cpp
+  random_run_test.cpp
   situation_scripts_test.cpp
   situations_test.cpp
+  summary_fields_test.cpp
 )
 target_link_libraries(demo_tests PRIVATE gamecam_demo GTest::gtest_main)
 target_compile_definitions(demo_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -18,3 +20,10 @@ add_dependencies(demo_tests gamecam)
 gamecam_warnings(demo_tests)
 gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The CI set of `gamecam random` (20 generated levels x 2 min, every strategy, headless):
+# ctest -L random.
+add_executable(random_ci_tests random_ci_test.cpp)
+target_link_libraries(random_ci_tests PRIVATE gamecam_demo GTest::gtest_main)
+target_compile_definitions(random_ci_tests PRIVATE GAMECAM_EXE="$<TARGET_FILE:gamecam>")
+gamecam_warnings(random_ci_tests)
+gtest_discover_tests(random_ci_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS random TIMEOUT 600)
