@@ -11,12 +11,18 @@ file(GLOB GAMECAM_SITUATION_SCRIPTS CONFIGURE_DEPENDS
 # under these strategies, so each thesis situation is pinned at its key moments under the
 # thesis's best setting and under smart, the default.
 set(GAMECAM_GOLDEN_SITUATION_STRATEGIES ray smart)
+# Scripts (names as below: the path under scripts/ without .yaml) whose goldens are not made
+# yet: they get no golden test until their goldens are committed and the name leaves this list.
+set(GAMECAM_GOLDEN_PENDING house)
 
 set(report ${CMAKE_BINARY_DIR}/golden-report)
 set(golden_tests)
 foreach(script ${GAMECAM_SCRIPTS})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/scripts ${script})
   string(REGEX REPLACE "\\.yaml$" "" name ${rel})
+  if(name IN_LIST GAMECAM_GOLDEN_PENDING)
+    continue()
+  endif()
   add_test(NAME golden/${name}
            COMMAND gamecam golden check ${script} --report ${report} --quiet)
   list(APPEND golden_tests golden/${name})
