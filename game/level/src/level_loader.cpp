@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <mutex>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -28,6 +29,14 @@ namespace fs = std::filesystem;
 constexpr int kMaxNodeDepth = 1024;
 
 bool Finite(const Eigen::Vector3f& v) { return v.allFinite(); }
+
+/// assimp's importers share state between instances (ThreadSanitizer reports a race inside
+/// DefaultIOSystem::Open when two threads import at once, as `gamecam random --jobs` does), so
+/// imports run one at a time.
+std::mutex& ImportMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 std::string MeshLabel(const aiMesh& mesh, unsigned index) {
   std::string label = "mesh #" + std::to_string(index);
@@ -326,6 +335,7 @@ render::SceneData LoadLevel(const std::string& path, const LevelLoadOptions& opt
     throw LevelError(path + ": not a regular file; give the path of a model file");
   }
 
+  const std::lock_guard<std::mutex> oneImportAtATime(ImportMutex());
   Assimp::Importer importer;
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |

@@ -34,7 +34,7 @@ struct LevelLoadOptions {
 /// Materials take the glTF base colour, else the diffuse colour, times opacity in alpha; their
 /// texture (base colour, else diffuse) is read from the file next to the model or from the
 /// model's embedded images and decoded to RGBA8 with stb_image. Bounds are filled.
-/// Points and lines are ignored.
+/// Points and lines are ignored. Thread-safe: imports on several threads run one at a time.
 ///
 /// Throws LevelError naming the file when: the options are invalid, the file cannot be read,
 /// assimp rejects it (its own error text included), it has no triangles, a face indexes past
