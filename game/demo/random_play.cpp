@@ -60,15 +60,28 @@ long long Signed(SeededRandom& r, int lo, int hi) {
   return r.percent(50) ? v : -v;
 }
 
-/// Where the walk goes next, in hundredths of the stick.
+/// Where the walk goes next, in hundredths of the stick. (One draw per statement: the order
+/// of a call's arguments is the compiler's choice.)
 std::string Walk(SeededRandom& r) {
   const int kind = static_cast<int>(r.range(0, 99));
-  if (kind < 15) return Stick(0, 0);                                    // stand still
-  if (kind < 45) return Stick(r.range(-20, 20), r.range(50, 100));      // forward
-  if (kind < 62) return Stick(r.range(-20, 20), -r.range(50, 100));     // backward, into walls
-  if (kind < 77) return Stick(Signed(r, 50, 100), r.range(-15, 15));    // strafe
-  if (kind < 90) return Stick(Signed(r, 30, 100), Signed(r, 30, 100));  // diagonal
-  return Stick(Signed(r, 25, 50), Signed(r, 25, 50));                   // slow
+  long long x = 0, y = 0;         // below 15: stand still
+  if (kind >= 15 && kind < 45) {  // forward
+    x = r.range(-20, 20);
+    y = r.range(50, 100);
+  } else if (kind >= 45 && kind < 62) {  // backward, into walls
+    x = r.range(-20, 20);
+    y = -r.range(50, 100);
+  } else if (kind >= 62 && kind < 77) {  // strafe
+    x = Signed(r, 50, 100);
+    y = r.range(-15, 15);
+  } else if (kind >= 77 && kind < 90) {  // diagonal
+    x = Signed(r, 30, 100);
+    y = Signed(r, 30, 100);
+  } else if (kind >= 90) {  // slow
+    x = Signed(r, 25, 50);
+    y = Signed(r, 25, 50);
+  }
+  return Stick(x, y);
 }
 
 void LeftStick(SeededRandom& r, std::int64_t last, int rate, std::vector<Entry>& out) {
@@ -113,8 +126,9 @@ void AvoidanceRounds(SeededRandom& r, std::int64_t last, int rate, std::vector<E
   const std::int64_t presses = static_cast<std::int64_t>(std::size(kAvoidanceNames));
   for (std::int64_t f = Frames(r, 2.0, 15.0, rate); f + 2 * (presses - 1) < last;
        f += 2 * presses + Frames(r, 8.0, 30.0, rate)) {
-    for (std::int64_t i = 0; i < presses; ++i)
+    for (std::int64_t i = 0; i < presses; ++i) {
       out.push_back({f + 2 * i, kAvoidanceButton, "press: x"});
+    }
   }
 }
 

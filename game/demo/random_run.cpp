@@ -65,6 +65,8 @@ RandomRunOptions Checked(RandomRunOptions o) {
   for (const std::string& s : o.strategies) {
     Need(IsAvoidanceName(s),
          "--avoidance " + s + ": unknown strategy; use " + AvoidanceNameList(","));
+    Need(std::count(o.strategies.begin(), o.strategies.end(), s) == 1,
+         "--avoidance: " + s + " is listed twice; list each strategy once");
   }
   Need(!o.outDir.empty(), "--out: give a folder");
   Need(o.screenshots >= 0 && o.screenshots <= 100,
@@ -147,31 +149,37 @@ std::string RunLine(const RandomRunRecord& r) {
   return b;
 }
 
-/// Plays every record's script (records[i].script under records[i].strategy) on `jobs`
-/// threads; fills the summaries. Throws RandomRunError for the first record (in order) that
-/// failed.
+/// Plays the record's script headless under its strategy and keeps the summary; returns the
+/// error message when the play throws.
+std::optional<std::string> PlayOne(RandomRunRecord& r) {
+  PlayOptions play;
+  play.script = r.script;
+  play.outDir = r.outDir;
+  play.render = false;
+  play.avoidance = r.strategy;
+  play.quiet = true;
+  try {
+    r.summary = gamecam::game::play(play).summary;
+  } catch (const std::exception& e) {
+    return std::string(e.what());
+  } catch (...) {
+    return std::string("an unknown exception");
+  }
+  return std::nullopt;
+}
+
+/// Plays every record on `jobs` threads (each takes the next record not yet taken). Throws
+/// RandomRunError for the first record, in order, that failed.
 void PlayAll(std::vector<RandomRunRecord>& records, int jobs, bool quiet) {
-  std::vector<std::string> errors(records.size());
+  std::vector<std::optional<std::string>> errors(records.size());
   std::atomic<std::size_t> next{0};
   std::mutex printing;
   auto worker = [&] {
     for (std::size_t i = next++; i < records.size(); i = next++) {
-      RandomRunRecord& r = records[i];
-      PlayOptions play;
-      play.script = r.script;
-      play.outDir = r.outDir;
-      play.render = false;
-      play.avoidance = r.strategy;
-      play.quiet = true;
-      try {
-        r.summary = gamecam::game::play(play).summary;
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-        continue;
-      }
-      if (!quiet) {
+      errors[i] = PlayOne(records[i]);
+      if (!quiet && !errors[i]) {
         const std::lock_guard<std::mutex> lock(printing);
-        std::fputs(RunLine(r).c_str(), stdout);
+        std::fputs(RunLine(records[i]).c_str(), stdout);
         std::fflush(stdout);
       }
     }
@@ -182,12 +190,12 @@ void PlayAll(std::vector<RandomRunRecord>& records, int jobs, bool quiet) {
   worker();
   for (std::thread& t : threads) t.join();
   for (std::size_t i = 0; i < records.size(); ++i) {
-    if (errors[i].empty()) continue;
+    if (!errors[i]) continue;
     const RandomRunRecord& r = records[i];
     const std::string which =
         r.levelSeed ? "level seed " + std::to_string(*r.levelSeed) : std::string("the tour");
     throw RandomRunError("gamecam random: " + which + " (" + r.strategy + "), script " + r.script +
-                         ": " + errors[i]);
+                         ": " + *errors[i]);
   }
 }
 
@@ -224,17 +232,20 @@ std::string AggregateJson(const RandomRunResult& result, const std::string& stra
   for (const SummaryField& f : SummaryFields()) {
     const FieldAggregate a = Aggregate(f, runs);
     const std::string key = "\"" + std::string(f.key);
-    if (f.aggregate & kSumOverRuns)
+    if (f.aggregate & kSumOverRuns) {
       j += ",\n      " + key + "_sum\": " + JsonNumber(a.sum, f.decimals);
-    if (f.aggregate & kMeanOverRuns)
+    }
+    if (f.aggregate & kMeanOverRuns) {
       j += ",\n      " + key + "_mean\": " + JsonNumber(a.mean, f.decimals);
-    if (f.aggregate & kMaxOverRuns)
+    }
+    if (f.aggregate & kMaxOverRuns) {
       j += ",\n      " + key + "_max\": " + JsonNumber(a.max, f.decimals);
+    }
   }
   return j + "}";
 }
 
-std::string SummaryJson(const RandomRunOptions& o, const RandomRunResult& result) {
+std::string RandomSummaryJson(const RandomRunOptions& o, const RandomRunResult& result) {
   std::string seeds;
   for (std::uint64_t s : o.levelSeeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s);
   std::string strategies;
@@ -310,7 +321,7 @@ RandomRunResult runRandom(const RandomRunOptions& given) {
   }
   PlayAll(result.runs, o.jobs, o.quiet);
   result.summaryPath = (root / "random_summary.json").string();
-  render::writeFileAtomically(result.summaryPath, SummaryJson(o, result));
+  render::writeFileAtomically(result.summaryPath, RandomSummaryJson(o, result));
   return result;
 }
 

@@ -159,6 +159,9 @@ TEST(RandomRun, ParsesSeedListsAndRejectsBadOnesNamingThem) {
   RandomRunOptions o = TwoSeeds(tempDir("random_bad"), 1);
   o.levelSeeds = {3, 3};
   EXPECT_THROW(runRandom(o), std::invalid_argument);
+  o.levelSeeds = {3};
+  o.strategies = {"ray", "ray"};
+  EXPECT_THROW(runRandom(o), std::invalid_argument);
 }
 
 TEST(GamecamRandomCli, RunsAndWritesTheSummary) {
