@@ -28,6 +28,20 @@ const std::vector<SummaryField>& SummaryFields() {
        &SummaryValue<&Summary::distanceReversalsPerSecond>},
       {"max_acceleration_m_s2", nullptr, kMax, 3, false, &SummaryValue<&Summary::maxAcceleration>},
       {"max_jerk_m_s3", nullptr, kMax, 3, false, &SummaryValue<&Summary::maxJerk>},
+      {"judged_frames", nullptr, kSum, 0, false, &SummaryValue<&Summary::judgedFrames>},
+      {"bad_shot_frames", nullptr, kSum, 0, false, &SummaryValue<&Summary::badShotFrames>},
+      {"bad_shot_fraction", "bad_shot", kMean | kMax, 6, false,
+       &SummaryValue<&Summary::badShotFraction>},
+      {"longest_bad_shot_s", "longest_bad_s", kMax, 4, false,
+       &SummaryValue<&Summary::longestBadShot>},
+      {"unseen_frames", nullptr, kSum, 0, false, &SummaryValue<&Summary::unseenFrames>},
+      {"inside_frames", nullptr, kSum, 0, false, &SummaryValue<&Summary::insideFrames>},
+      {"close_frames", nullptr, kSum, 0, false, &SummaryValue<&Summary::closeFrames>},
+      {"mean_seen_fraction", nullptr, kMean, 4, false, &SummaryValue<&Summary::meanSeenFraction>},
+      {"cuts", "cuts", kSum | kMax, 0, false, &SummaryValue<&Summary::cuts>},
+      {"max_judged_acceleration_m_s2", "max_acc", kMax, 3, false,
+       &SummaryValue<&Summary::maxJudgedAcceleration>},
+      {"non_finite_values", "non_finite", kSum, 0, false, &SummaryValue<&Summary::nonFiniteValues>},
   };
   return kFields;
 }
