@@ -35,6 +35,7 @@ gamecam_warnings(gamecam_glad)
 
 add_library(gamecam_render STATIC
   backend.cpp
+  coverage_pass.cpp
   generated_meshes.cpp
   debug_geometry.cpp
   egl_backend.cpp

@@ -10,6 +10,7 @@
 
 #include <gamecam/render/renderer.h>
 
+#include "coverage_pass.h"
 #include "debug_geometry.h"
 #include "generated_meshes.h"
 #include "gl_loader.h"
@@ -135,6 +136,7 @@ struct Renderer::Impl {
   StaticMesh capsule, marker, ground, skyDome, fullSkyDome;
   float capsuleRadius = -1.0f, capsuleHeight = -1.0f;
   StreamBuffer lines, boxes, overlay;
+  std::unique_ptr<detail::CoveragePass> coverage;  // made on first use
 
   /// Per batch, the [first index, count) runs to draw in the current view.
   std::vector<std::vector<std::pair<GLsizei, GLsizei>>> visibleRuns;
@@ -209,6 +211,7 @@ struct Renderer::Impl {
     lines.abandon();
     boxes.abandon();
     overlay.abandon();
+    if (coverage) coverage->abandon();
   }
 
   /// Top-left-origin pixel rectangle -> GL viewport / scissor (bottom-left origin).
@@ -603,17 +606,23 @@ void Renderer::upload(const SceneData& scene) {
   impl_->scene.upload(scene);
 }
 
+namespace {
+
+void requireSoundPlayer(const PlayerGlyph& player) {
+  requireFinite(player.feetPosition.allFinite() && std::isfinite(player.yawDeg) &&
+                    std::isfinite(player.radius) && std::isfinite(player.height),
+                "player");
+  if (!(player.radius > 0.0f)) {
+    throw std::invalid_argument("Frame: player.radius must be > 0 metres");
+  }
+}
+
+}  // namespace
+
 void Renderer::draw(const Frame& frame) {
   requireFinite(frame.main.view.allFinite(), "main.view");
   requireFinite(frame.main.projection.allFinite(), "main.projection");
-  if (frame.player.visible) {
-    requireFinite(frame.player.feetPosition.allFinite() && std::isfinite(frame.player.yawDeg) &&
-                      std::isfinite(frame.player.radius) && std::isfinite(frame.player.height),
-                  "player");
-    if (!(frame.player.radius > 0.0f)) {
-      throw std::invalid_argument("Frame: player.radius must be > 0 metres");
-    }
-  }
+  if (frame.player.visible) requireSoundPlayer(frame.player);
   if (frame.director.enabled) {
     requireFinite(frame.director.view.view.allFinite(), "director.view.view");
     requireFinite(frame.director.view.projection.allFinite(), "director.view.projection");
@@ -625,6 +634,20 @@ void Renderer::draw(const Frame& frame) {
 void Renderer::render(const Frame& frame, Image& out) {
   draw(frame);
   backend_.readPixels(out);
+}
+
+PlayerCoverage Renderer::playerCoverage(const Frame& frame, Image* mask) {
+  requireFinite(frame.main.view.allFinite(), "main.view");
+  requireFinite(frame.main.projection.allFinite(), "main.projection");
+  requireSoundPlayer(frame.player);
+  backend_.makeCurrent();
+  if (!impl_->coverage) impl_->coverage = std::make_unique<detail::CoveragePass>();
+  const PixelRect full{0, 0, backend_.width(), backend_.height()};
+  const PixelRect rect = frame.main.viewport.empty() ? full : frame.main.viewport;
+  const PlayerCoverage c = impl_->coverage->count(impl_->scene, frame.main, rect, frame.player,
+                                                  backend_.height(), mask != nullptr);
+  if (mask) backend_.readPixels(*mask);
+  return c;
 }
 
 std::size_t Renderer::sceneTriangles() const { return impl_->scene.triangles(); }

@@ -19,8 +19,10 @@ add_executable(render_tests
   backend_test.cpp
   renderer_test.cpp
   overlay_test.cpp
+  player_coverage_test.cpp
   backend_error_test.cpp)
-target_link_libraries(render_tests PRIVATE render_test_support gamecam_output GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE render_test_support gamecam_render_internal gamecam_output
+                                           GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE GAMECAM_RENDER_PROBE="$<TARGET_FILE:render_probe>")
 add_dependencies(render_tests render_probe)
 gamecam_warnings(render_tests)

@@ -8,6 +8,7 @@
 
 #include <gamecam/render/backend.h>
 #include <gamecam/render/frame.h>
+#include <gamecam/render/player_coverage.h>
 #include <gamecam/render/scene_data.h>
 
 namespace gamecam::render {
@@ -70,6 +71,15 @@ class Renderer {
 
   /// draw(frame), then backend.readPixels(out).
   void render(const Frame& frame, Image& out);
+
+  /// Counts the player's pixels in `frame`'s main view: its capsule against the level's depth
+  /// and alone, on and off the picture (player_coverage.h). Draws the capsule whether or not
+  /// frame.player is visible or in the main view (its feet, yaw, radius and height count), with
+  /// occlusion queries into the backend's framebuffer at the main view's pixel size. Leaves the
+  /// colour buffer as it was (call it after render(), or before draw()) unless `mask` is given:
+  /// then `mask` receives the count's picture (the level dark grey, the visible capsule white,
+  /// black elsewhere; the framebuffer keeps it). Throws std::invalid_argument for a bad Frame.
+  PlayerCoverage playerCoverage(const Frame& frame, Image* mask = nullptr);
 
   /// Triangles of the uploaded scene.
   std::size_t sceneTriangles() const;
