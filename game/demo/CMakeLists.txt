@@ -13,6 +13,7 @@ add_library(gamecam_demo
   golden.cpp
   ground_truth.cpp
   shot_quality.cpp
+  shot_times.cpp
   level_assets.cpp
   split_screen.cpp
   telemetry.cpp

@@ -22,6 +22,7 @@
 
 #include "demo_game.h"
 #include "frame_composer.h"
+#include "shot_times.h"
 #include "split_screen.h"
 
 namespace gamecam::game {
@@ -116,6 +117,7 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
   checkStrategies(strategies, joinNames(strategies));
   PlayOptions options = given;
   const Script script = LoadScript(options.script);
+  const std::vector<TimedShot> timedShots = scheduleShots(options.shotsAt, script);
   if (options.outDir.empty()) options.outDir = defaultCompareOutDir(options.script);
   const Eigen::Vector2i size = options.size.value_or(script.resolution);
   std::vector<Eigen::Vector3f> colors;
@@ -212,6 +214,11 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
     for (const ScriptEvent& e : events.dueAt(frame)) {
       if (e.kind == ScriptEvent::Kind::Screenshot) {
         shots.push_back((fs::path(options.outDir) / (e.name + ".png")).string());
+      }
+    }
+    for (const TimedShot& t : timedShots) {
+      if (t.frame == frame) {
+        shots.push_back((fs::path(options.outDir) / (t.name + ".png")).string());
       }
     }
     if (video || frames || !shots.empty()) {

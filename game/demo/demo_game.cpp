@@ -80,7 +80,10 @@ const char* modeName(CamMode mode) {
 }
 
 DemoGame::DemoGame(const Script& script, const PlayOptions& options)
-    : script_(script), options_(options), events_(script) {
+    : script_(script),
+      options_(options),
+      events_(script),
+      timedShots_(scheduleShots(options.shotsAt, script)) {
   SetFrameRate(script.frameRate);
 }
 
@@ -162,6 +165,9 @@ void DemoGame::Update(const GameTime& gameTime) {
         screenshotsDue_.push_back(e.name);
         break;
     }
+  }
+  for (const TimedShot& shot : timedShots_) {
+    if (shot.frame == gameTime.Frame) screenshotsDue_.push_back(shot.name);
   }
   previousPad_ = pad;
 
@@ -295,6 +301,7 @@ PlayResult play(const PlayOptions& given) {
   const auto wallStart = std::chrono::steady_clock::now();
   const Script script = LoadScript(options.script);
   if (options.outDir.empty()) options.outDir = defaultOutDir(options.script);
+  scheduleShots(options.shotsAt, script);  // throws for a bad time before anything is written
   if (options.avoidance && !IsAvoidanceName(*options.avoidance)) {
     throw std::invalid_argument("--avoidance " + *options.avoidance + ": unknown strategy; use " +
                                 AvoidanceNameList());

@@ -26,6 +26,7 @@
 #include "frame_output.h"
 #include "play_options.h"
 #include "shot_quality.h"
+#include "shot_times.h"
 #include "telemetry.h"
 
 namespace gamecam::game {
@@ -84,6 +85,7 @@ class DemoGame : public Game {
   GamePadState previousPad_;
   float nearRadius_ = 0.0f;
   std::vector<TelemetryRow> rows_;
+  std::vector<TimedShot> timedShots_;  // --shots-at
   std::vector<std::string> screenshotsDue_;
   std::vector<std::string> screenshots_;
   FrameTimings timings_;

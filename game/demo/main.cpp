@@ -24,6 +24,7 @@
 #include "compare_play.h"
 #include "golden.h"
 #include "play_options.h"
+#include "shot_times.h"
 
 #ifndef GAMECAM_SOURCE_DIR
 #define GAMECAM_SOURCE_DIR "."
@@ -157,6 +158,10 @@ int main(int argc, char** argv) {
       "--compare", compare,
       "A,B,...: 2 to 4 strategies side by side in a labelled split screen (README 'Comparing "
       "strategies'); OUT/<strategy>/ gets each one's telemetry (default OUT out/<script>/compare)");
+  std::string shotsAt;
+  play->add_option("--shots-at", shotsAt,
+                   "T1,T2,...: also screenshots at these times (s, each the frame at or after "
+                   "it) as OUT/at_<T with 3 decimals>.png, e.g. at_12.350.png");
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
   app.add_subcommand("bench",
                      "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
@@ -185,6 +190,18 @@ int main(int argc, char** argv) {
     if (!o.render && (!o.video.empty() || !o.framesDir.empty())) {
       std::fprintf(stderr, "gamecam play: --video and --frames need rendering; drop --no-render\n");
       return 2;
+    }
+    if (!o.render && play->count("--shots-at") > 0) {
+      std::fprintf(stderr, "gamecam play: --shots-at needs rendering; drop --no-render\n");
+      return 2;
+    }
+    if (play->count("--shots-at") > 0) {
+      try {
+        o.shotsAt = gamecam::game::parseShotTimes(shotsAt);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "gamecam play: %s\n", e.what());
+        return 2;
+      }
     }
     if (play->count("--compare") > 0) {
       if (play->count("--avoidance") > 0) {

@@ -23,6 +23,7 @@ struct PlayOptions {
   bool overlay = false;                  ///< --overlay: HUD and director's view
   std::optional<std::string> avoidance;  ///< --avoidance, overrides the script's
   bool quiet = false;                    ///< --quiet: no progress line, no info lines
+  std::vector<double> shotsAt;           ///< --shots-at: extra screenshots at these times, s
   bool profile = false;                  ///< time the parts of each frame (gamecam bench)
 };
 

@@ -6,6 +6,7 @@ add_executable(demo_tests
   compare_test.cpp
   frame_composer_test.cpp
   shot_quality_test.cpp
+  shots_at_test.cpp
   telemetry_test.cpp
   playthrough_test.cpp
   situation_scripts_test.cpp

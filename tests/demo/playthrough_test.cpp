@@ -126,7 +126,7 @@ TEST(GamecamCli, HelpDocumentsEveryPlayOption) {
   std::string out;
   EXPECT_EQ(runGamecam("play --help", &out), 0);
   for (const char* opt : {"--out", "--backend", "--size", "--no-render", "--video", "--frames",
-                          "--overlay", "--avoidance", "--quiet"}) {
+                          "--overlay", "--avoidance", "--quiet", "--shots-at"}) {
     EXPECT_NE(out.find(opt), std::string::npos) << opt;
   }
 }
