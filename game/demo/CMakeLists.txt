@@ -12,6 +12,7 @@ add_library(gamecam_demo
   frame_output.cpp
   golden.cpp
   ground_truth.cpp
+  pixel_check.cpp
   shot_quality.cpp
   shot_times.cpp
   level_assets.cpp

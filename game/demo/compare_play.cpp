@@ -116,6 +116,11 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
   const auto wallStart = std::chrono::steady_clock::now();
   checkStrategies(strategies, joinNames(strategies));
   PlayOptions options = given;
+  if (options.pixelCheck) {
+    throw std::invalid_argument(
+        "--pixel-check does not combine with --compare; run --avoidance NAME --pixel-check "
+        "once per strategy");
+  }
   const Script script = LoadScript(options.script);
   const std::vector<TimedShot> timedShots = scheduleShots(options.shotsAt, script);
   if (options.outDir.empty()) options.outDir = defaultCompareOutDir(options.script);

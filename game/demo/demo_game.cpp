@@ -14,6 +14,7 @@
 
 #include "ground_truth.h"
 #include "level_assets.h"
+#include "pixel_check.h"
 
 namespace gamecam::game {
 
@@ -283,6 +284,9 @@ void DemoGame::Draw(const GameTime& gameTime) {
   if (!output_) return;
   const FrameState s = frameState();
   output_->record(s);
+  if (options_.pixelCheck) {
+    rows_.back().pixelSeenFraction = float(output_->playerCoverage(s).fraction());
+  }
   if (!output_->drawsEveryFrame() && screenshotsDue_.empty()) return;
   std::vector<std::string> paths;
   for (const std::string& name : screenshotsDue_) {
@@ -301,6 +305,9 @@ PlayResult play(const PlayOptions& given) {
   const auto wallStart = std::chrono::steady_clock::now();
   const Script script = LoadScript(options.script);
   if (options.outDir.empty()) options.outDir = defaultOutDir(options.script);
+  if (options.pixelCheck && !options.render) {
+    throw std::invalid_argument("--pixel-check counts rendered pixels; drop --no-render");
+  }
   scheduleShots(options.shotsAt, script);  // throws for a bad time before anything is written
   if (options.avoidance && !IsAvoidanceName(*options.avoidance)) {
     throw std::invalid_argument("--avoidance " + *options.avoidance + ": unknown strategy; use " +
@@ -336,8 +343,9 @@ PlayResult play(const PlayOptions& given) {
 
 void writeRunRecord(const DemoGame& game, const std::string& scriptPath, const Script& script,
                     double wallTime, PlayResult& result) {
-  std::string csv = telemetryHeader() + "\n";
-  for (const TelemetryRow& r : game.telemetry()) csv += telemetryLine(r) + "\n";
+  const bool pixels = game.pixelCheck();
+  std::string csv = telemetryHeader(pixels) + "\n";
+  for (const TelemetryRow& r : game.telemetry()) csv += telemetryLine(r, pixels) + "\n";
   result.telemetryPath = (std::filesystem::path(result.outDir) / "telemetry.csv").string();
   render::writeFileAtomically(result.telemetryPath, csv);
   result.summary = summarize(game.telemetry(), 1.0 / script.frameRate);
@@ -348,7 +356,9 @@ void writeRunRecord(const DemoGame& game, const std::string& scriptPath, const S
       {"level", script.level},
       {"avoidance", game.avoidance()},
       {"backend", result.backendName.empty() ? "none" : result.backendName}};
-  render::writeFileAtomically(result.summaryPath, summaryJson(result.summary, fields));
+  std::vector<std::string> members;
+  if (pixels) members.push_back(pixelCheckJson(comparePixelCheck(game.telemetry())));
+  render::writeFileAtomically(result.summaryPath, summaryJson(result.summary, fields, members));
 }
 
 }  // namespace gamecam::game

@@ -53,6 +53,8 @@ class DemoGame : public Game {
   const std::vector<std::string>& screenshots() const { return screenshots_; }
   const FrameTimings& timings() const { return timings_; }
   double loadSeconds() const { return loadSeconds_; }
+  /// Whether each frame's player pixels are counted (--pixel-check).
+  bool pixelCheck() const { return options_.pixelCheck; }
   /// Ends the progress line (if one was shown).
   void finishProgress() {
     if (progress_) progress_->finish();

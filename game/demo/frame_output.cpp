@@ -68,6 +68,10 @@ void FrameOutput::draw(const FrameState& s, const std::vector<std::string>& scre
   if (video_) video_->takeFrame(image_);
 }
 
+render::PlayerCoverage FrameOutput::playerCoverage(const FrameState& s, render::Image* mask) {
+  return renderer_->playerCoverage(compose(s), mask);
+}
+
 void FrameOutput::finish() {
   if (video_) video_->finish();
 }

@@ -12,6 +12,7 @@
 
 #include <gamecam/game_camera.h>
 #include <gamecam/render/frame.h>
+#include <gamecam/render/player_coverage.h>
 #include <gamecam/render/scene_data.h>
 
 #include "frame_composer.h"
@@ -49,6 +50,10 @@ class FrameOutput {
   bool drawsEveryFrame() const;
   /// Draws the frame and feeds the video / sequence; writes `screenshots` (full paths).
   void draw(const FrameState& state, const std::vector<std::string>& screenshots);
+  /// Counts the player's pixels in the frame draw() would render for `state`, seen and alone
+  /// (render::Renderer::playerCoverage); the pictures drawn are not touched. `mask`, when
+  /// given, receives the count's picture.
+  render::PlayerCoverage playerCoverage(const FrameState& state, render::Image* mask = nullptr);
   /// Closes the video (renames it into place). Throws std::runtime_error on failure.
   void finish();
 

@@ -162,6 +162,9 @@ int main(int argc, char** argv) {
   play->add_option("--shots-at", shotsAt,
                    "T1,T2,...: also screenshots at these times (s, each the frame at or after "
                    "it) as OUT/at_<T with 3 decimals>.png, e.g. at_12.350.png");
+  play->add_flag("--pixel-check", o.pixelCheck,
+                 "Also count the player's rendered pixels every frame: telemetry gets "
+                 "pixel_seen_fraction, summary.json pixel_check (README 'The pixel check')");
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
   app.add_subcommand("bench",
                      "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
@@ -191,8 +194,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "gamecam play: --video and --frames need rendering; drop --no-render\n");
       return 2;
     }
-    if (!o.render && play->count("--shots-at") > 0) {
-      std::fprintf(stderr, "gamecam play: --shots-at needs rendering; drop --no-render\n");
+    if (!o.render && (o.pixelCheck || play->count("--shots-at") > 0)) {
+      std::fprintf(stderr,
+                   "gamecam play: --pixel-check and --shots-at need rendering; drop "
+                   "--no-render\n");
       return 2;
     }
     if (play->count("--shots-at") > 0) {
@@ -213,6 +218,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "gamecam play: --compare draws a split screen; drop --no-render (for "
                      "figures alone run --avoidance NAME --no-render per strategy)\n");
+        return 2;
+      }
+      if (o.pixelCheck) {
+        std::fprintf(stderr,
+                     "gamecam play: --pixel-check does not combine with --compare; run "
+                     "--avoidance NAME --pixel-check once per strategy\n");
         return 2;
       }
       std::vector<std::string> strategies;

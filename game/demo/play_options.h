@@ -24,6 +24,7 @@ struct PlayOptions {
   std::optional<std::string> avoidance;  ///< --avoidance, overrides the script's
   bool quiet = false;                    ///< --quiet: no progress line, no info lines
   std::vector<double> shotsAt;           ///< --shots-at: extra screenshots at these times, s
+  bool pixelCheck = false;               ///< --pixel-check: count the player's pixels each frame
   bool profile = false;                  ///< time the parts of each frame (gamecam bench)
 };
 

@@ -10,14 +10,16 @@
 
 namespace gamecam::game {
 
-std::string telemetryHeader() {
-  return "frame,time,mode,player_x,player_y,player_z,player_yaw,cam_x,cam_y,cam_z,cam_yaw,"
-         "cam_pitch,des_x,des_y,des_z,occluded,penetration,avoidance,focus_x,focus_y,focus_z,"
-         "tpc_angle,tpc_distance,ray_hit,sphere_contacts,seen_fraction,screen_height,bad_shot,"
-         "shot_fault";
+std::string telemetryHeader(bool pixelCheck) {
+  return std::string(
+             "frame,time,mode,player_x,player_y,player_z,player_yaw,cam_x,cam_y,cam_z,cam_yaw,"
+             "cam_pitch,des_x,des_y,des_z,occluded,penetration,avoidance,focus_x,focus_y,focus_z,"
+             "tpc_angle,tpc_distance,ray_hit,sphere_contacts,seen_fraction,screen_height,bad_shot,"
+             "shot_fault") +
+         (pixelCheck ? ",pixel_seen_fraction" : "");
 }
 
-std::string telemetryLine(const TelemetryRow& r) {
+std::string telemetryLine(const TelemetryRow& r, bool pixelCheck) {
   char buf[720];
   std::snprintf(buf, sizeof(buf),
                 "%d,%.6f,%s,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.5f,%.5f,%.5f,%d,%.5f,"
@@ -28,7 +30,10 @@ std::string telemetryLine(const TelemetryRow& r) {
                 r.avoidance.c_str(), r.focus.x(), r.focus.y(), r.focus.z(), r.tpcAngle,
                 r.tpcDistance, r.rayHit, r.sphereContacts, r.seenFraction, r.screenHeight,
                 r.badShot ? 1 : 0, shotFaultName(r.shotFaults));
-  return buf;
+  if (!pixelCheck) return buf;
+  char pixel[32];
+  std::snprintf(pixel, sizeof(pixel), ",%.4f", r.pixelSeenFraction);
+  return std::string(buf) + pixel;
 }
 
 namespace {
@@ -203,7 +208,8 @@ std::string jsonString(const std::string& v) {
 }
 
 std::string summaryJson(const Summary& s,
-                        const std::vector<std::pair<std::string, std::string>>& fields) {
+                        const std::vector<std::pair<std::string, std::string>>& fields,
+                        const std::vector<std::string>& members) {
   std::ostringstream o;
   char b[64];
   auto num = [&](const char* key, double v, const char* fmt) {
@@ -236,6 +242,7 @@ std::string summaryJson(const Summary& s,
   o << "  \"cuts\": " << s.cuts << ",\n";
   num("max_judged_acceleration_m_s2", s.maxJudgedAcceleration, "%.3f");
   o << "  \"non_finite_values\": " << s.nonFiniteValues << ",\n";
+  for (const std::string& m : members) o << "  " << m << ",\n";
   std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(s.stateHash));
   o << "  \"state_hash\": \"" << b << "\"\n}\n";
   return o.str();

@@ -34,12 +34,16 @@ struct TelemetryRow {
   float screenHeight = 0.0f;         ///< picture heights the player's feet-to-crown covers
   bool badShot = false;              ///< a judged frame (not first person) failing the rules
   unsigned shotFaults = 0;           ///< ShotFault bits of a bad shot
+  float pixelSeenFraction = -1.0f;   ///< of the player's pixels seen (--pixel-check), < 0: not
+                                     ///< measured
 };
 
-/// The CSV header: the contract columns first (interfaces.md §2), then extras.
-std::string telemetryHeader();
-/// One CSV line (no newline), fixed precision so runs compare byte for byte.
-std::string telemetryLine(const TelemetryRow& row);
+/// The CSV header: the contract columns first (interfaces.md §2), then extras; with
+/// `pixelCheck` a last column pixel_seen_fraction (`gamecam play --pixel-check`).
+std::string telemetryHeader(bool pixelCheck = false);
+/// One CSV line (no newline), fixed precision so runs compare byte for byte; with `pixelCheck`
+/// the row's pixelSeenFraction last.
+std::string telemetryLine(const TelemetryRow& row, bool pixelCheck = false);
 
 /// Thresholds of the summary metrics, documented with their reasons.
 struct MetricThresholds {
@@ -90,8 +94,10 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt,
 std::string jsonString(const std::string& v);
 
 /// The summary as JSON (keys in snake_case, fixed precision), with extra
-/// string fields (script, level, avoidance, backend...) first.
+/// string fields (script, level, avoidance, backend...) first and `members` (JSON members,
+/// `"key": value` each, e.g. pixelCheckJson()) before the state hash.
 std::string summaryJson(const Summary& s,
-                        const std::vector<std::pair<std::string, std::string>>& fields);
+                        const std::vector<std::pair<std::string, std::string>>& fields,
+                        const std::vector<std::string>& members = {});
 
 }  // namespace gamecam::game

@@ -5,6 +5,8 @@ add_executable(demo_tests
   camera_glue_test.cpp
   compare_test.cpp
   frame_composer_test.cpp
+  pixel_agreement_test.cpp
+  pixel_check_test.cpp
   shot_quality_test.cpp
   shots_at_test.cpp
   telemetry_test.cpp

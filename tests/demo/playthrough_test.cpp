@@ -126,7 +126,7 @@ TEST(GamecamCli, HelpDocumentsEveryPlayOption) {
   std::string out;
   EXPECT_EQ(runGamecam("play --help", &out), 0);
   for (const char* opt : {"--out", "--backend", "--size", "--no-render", "--video", "--frames",
-                          "--overlay", "--avoidance", "--quiet", "--shots-at"}) {
+                          "--overlay", "--avoidance", "--quiet", "--shots-at", "--pixel-check"}) {
     EXPECT_NE(out.find(opt), std::string::npos) << opt;
   }
 }
