@@ -4,10 +4,11 @@ headless and writes the measured table, the goal check, one plot per script and 
 thesis's chapter-4 claims checked against the numbers.
 
     scripts/report [--gamecam PATH] [--strategies a,b,...] [--scripts FILE...]
-                   [--out out/report] [--jobs 2] [--quiet]
+                   [--out out/report] [--jobs 2] [--no-sheets] [--quiet]
 
 Writes OUT/report.md, OUT/report.html, OUT/<script>.png (one per script, linked
-relatively from the page) and OUT/runs/<script>/<strategy>/{telemetry.csv,summary.json}.
+relatively from the page), OUT/runs/<script>/<strategy>/{telemetry.csv,summary.json} and the
+contact sheets' pictures OUT/sheets/<script>/<strategy>/at_<time>.png (--no-sheets: none).
 Exit codes: 0 written, 2 gamecam missing, a run failed or bad arguments.
 
 Uses Debian's /usr/bin/python3 (python3-matplotlib, listed in scripts/install-deps).
@@ -24,6 +25,9 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
+
+import contact_sheets
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -32,6 +36,11 @@ GOAL_LONGEST_OCCLUDED_S = 0.25  # longest occluded stretch at most this
 GOAL_PENETRATING_FRAMES = 0     # no frame deeper than 1 cm (gamecam's threshold)
 GOAL_STUCK_S = 0.0              # never stuck
 GOAL_REVERSALS_PER_S = 1.0      # at most one camera-player distance reversal per second
+
+# The shot goal, applied to every script x strategy (gamecam's shot judgement, summary.json).
+GOAL_BAD_SHOT_FRACTION = 0.01   # bad shots at most 1 % of the judged frames
+GOAL_LONGEST_BAD_SHOT_S = 0.25  # longest stretch of consecutive bad shots at most this
+GOAL_CUTS = 0                   # no frame accelerating > 5,000 m/s^2 outside first person
 
 # Rules of the claim verdicts (stated in the report next to each verdict).
 STAYS_OCCLUDED_S = 1.0   # an occluded stretch longer than this "stays" occluded
@@ -88,6 +97,16 @@ METRIC_COLUMNS = [
     ("stuck (s)", "stuck_time_s", "{:.2f}"),
     ("reversals/s", "distance_reversals_per_s", "{:.2f}"),
     ("max jerk (m/s³)", "max_jerk_m_s3", "{:.0f}"),
+]
+
+
+SHOT_COLUMNS = [
+    # (header, summary key, format, shot-goal criterion it belongs to)
+    ("bad-shot fraction", "bad_shot_fraction", "{:.3f}", "bad shots"),
+    ("longest bad shot (s)", "longest_bad_shot_s", "{:.2f}", "bad stretch"),
+    ("cuts", "cuts", "{:d}", "cuts"),
+    ("max acceleration outside FP (m/s²)", "max_judged_acceleration_m_s2", "{:.0f}", None),
+    ("mean seen fraction", "mean_seen_fraction", "{:.3f}", None),
 ]
 
 
@@ -290,6 +309,28 @@ class Run:
             failed.append(f"stuck {s['stuck_time_s']:.2f} s")
         if s["distance_reversals_per_s"] > GOAL_REVERSALS_PER_S + 1e-9:
             failed.append(f"{s['distance_reversals_per_s']:.2f} reversals/s")
+        return not failed, failed
+
+    def shot_criteria(self):
+        """Each criterion of the shot goal: passed?"""
+        s = self.summary
+        return {
+            "bad shots": s["bad_shot_fraction"] <= GOAL_BAD_SHOT_FRACTION + 1e-9,
+            "bad stretch": s["longest_bad_shot_s"] <= GOAL_LONGEST_BAD_SHOT_S + 1e-9,
+            "cuts": s["cuts"] <= GOAL_CUTS,
+            "penetration": s["penetrating_frames"] <= GOAL_PENETRATING_FRAMES,
+            "stuck": s["stuck_time_s"] <= GOAL_STUCK_S + 1e-9,
+        }
+
+    def shot_goal(self):
+        """(passed?, list of the failed shot-goal criteria as text)."""
+        s, crit = self.summary, self.shot_criteria()
+        texts = {"bad shots": f"{100 * s['bad_shot_fraction']:.1f} % bad shots",
+                 "bad stretch": f"bad {s['longest_bad_shot_s']:.2f} s",
+                 "cuts": f"{s['cuts']} cuts",
+                 "penetration": f"{s['penetrating_frames']} frames > 1 cm",
+                 "stuck": f"stuck {s['stuck_time_s']:.2f} s"}
+        failed = [texts[k] for k, ok in crit.items() if not ok]
         return not failed, failed
 
     def goal_criteria(self):
@@ -651,9 +692,10 @@ def plot(name, strategies, runs, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (ax_d, ax_o, ax_p) = plt.subplots(
-        3, 1, sharex=True, figsize=(11, 8.5),
-        gridspec_kw={"height_ratios": [3, 0.5 + 0.45 * len(strategies), 2.2]})
+    fig, (ax_d, ax_o, ax_p, ax_s) = plt.subplots(
+        4, 1, sharex=True, figsize=(11, 11),
+        gridspec_kw={"height_ratios": [3, 0.5 + 0.45 * len(strategies), 2.2,
+                                       2.2 + 0.15 * len(strategies)]})
     first = runs[(name, strategies[0])]
     for i, strat in enumerate(strategies):
         run = runs[(name, strat)]
@@ -667,6 +709,7 @@ def plot(name, strategies, runs, path):
         stuck = intervals(run.times, run.stuck, run.dt)
         ax_o.broken_barh(occ, (i - 0.4, 0.55), facecolors=col)
         ax_o.broken_barh(stuck, (i + 0.22, 0.18), facecolors="black")
+        plot_seen(ax_s, run, i, col, ls, lw)
     if not any(r["occluded"] or f for s in strategies
                for r, f in zip(runs[(name, s)].rows, runs[(name, s)].stuck)):
         ax_o.text(0.5, 0.5, "never occluded, never stuck", transform=ax_o.transAxes,
@@ -675,7 +718,7 @@ def plot(name, strategies, runs, path):
     prev = first.rows[0]["mode"]
     for r in first.rows[1:]:
         if r["mode"] != prev:
-            for ax in (ax_d, ax_o, ax_p):
+            for ax in (ax_d, ax_o, ax_p, ax_s):
                 ax.axvline(r["time"], color="0.55", linewidth=0.8, linestyle="--")
             ax_d.annotate(r["mode"].replace("_", " "), (r["time"], 0.97),
                           xycoords=("data", "axes fraction"), xytext=(2, 0),
@@ -714,15 +757,34 @@ def plot(name, strategies, runs, path):
     deepest = max(r["penetration"] for s in strategies for r in runs[(name, s)].rows)
     ax_p.set_ylim(0, max(0.2, deepest * 1.6))  # always show the 1 cm and 10 cm ticks
     ax_p.set_ylabel("penetration (m)\nlog above 1 cm", fontsize=9)
-    ax_p.set_xlabel("time (s)")
     ax_p.grid(True, alpha=0.3)
-    ax_p.set_xlim(0, first.times[-1] + first.dt)
+    ax_s.axhline(0.5, color="red", linewidth=0.8, linestyle="--")
+    ax_s.set_ylim(-BAD_LANE * len(strategies) - 0.02, 1.05)
+    ax_s.set_yticks([0, 0.25, 0.5, 0.75, 1])
+    ax_s.set_ylabel("seen fraction\n(bars: bad shots)", fontsize=9)
+    ax_s.set_xlabel("time (s)")
+    ax_s.grid(True, alpha=0.3)
+    ax_s.set_xlim(0, first.times[-1] + first.dt)
     fig.suptitle(f"{name} — {SITUATIONS.get(name, '')}", fontsize=12, y=0.985)
     fig.tight_layout(rect=(0, 0, 1, 0.94))
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=100)
     plt.close(fig)
     os.replace(tmp, path)
+
+
+BAD_LANE = 0.07  # height of each strategy's bad-shot lane below the seen-fraction plot
+
+
+def plot_seen(ax, run, lane, col, ls, lw):
+    """The run's seen fraction (first person, not judged, left blank) and its bad-shot frames as
+    bars in its own lane below 0."""
+    seen = [r["seen_fraction"] if r["mode"] != "first_person" else float("nan")
+            for r in run.rows]
+    ax.plot(run.times, seen, color=col, linestyle=ls, linewidth=lw)
+    bad = intervals(run.times, [r["mode"] != "first_person" and r["bad_shot"] == 1
+                                for r in run.rows], run.dt)
+    ax.broken_barh(bad, (-BAD_LANE * (lane + 1), 0.8 * BAD_LANE), facecolors=col)
 
 
 _PLOT_RUNS = {}
@@ -737,7 +799,8 @@ def plot_worker(name, strategies, path):
 
 
 def table_rows(names, strategies, runs):
-    """[(name, strategy, [cell texts], [cell failed goal?], goal text, passed)]."""
+    """[(name, strategy, [cell texts], [cell failed a goal?], goal text, passed, shot-goal
+    text, shot goal passed)]: METRIC_COLUMNS then SHOT_COLUMNS."""
     out = []
     for name in names:
         for strat in strategies:
@@ -751,8 +814,15 @@ def table_rows(names, strategies, runs):
                             "stuck_time_s": not crit["stuck"],
                             "distance_reversals_per_s": not crit["reversals"]}.get(key, False))
             passed, failed = run.goal()
+            shot_crit = run.shot_criteria()
+            for _, key, fmt, criterion in SHOT_COLUMNS:
+                cells.append(fmt.format(run.metric(key)))
+                bad.append(criterion is not None and not shot_crit[criterion])
+            shot_passed, shot_failed = run.shot_goal()
             out.append((name, strat, cells, bad, "pass" if passed else
-                        "fail: " + ", ".join(failed), passed))
+                        "fail: " + ", ".join(failed), passed,
+                        "pass" if shot_passed else "fail: " + ", ".join(shot_failed),
+                        shot_passed))
     return out
 
 
@@ -788,29 +858,47 @@ def goal_text():
             "cm), and the tour's metrics no worse than ray.")
 
 
+def shot_goal_text():
+    return (f"Shot goal (gamecam's shot judgement, README): bad shots at most "
+            f"{100 * GOAL_BAD_SHOT_FRACTION:g} % of the judged frames (third person and "
+            f"isometric), longest bad-shot stretch <= {GOAL_LONGEST_BAD_SHOT_S:g} s, no cut "
+            "(camera acceleration above 5,000 m/s² outside first person), no frame penetrating "
+            "more than 1 cm, never stuck.")
+
+
+def table_header():
+    return (["situation", "strategy"] + [h for h, _, _ in METRIC_COLUMNS]
+            + [h for h, _, _, _ in SHOT_COLUMNS] + ["goal", "shot goal"])
+
+
 def write_markdown(path, ctx):
     names, strategies, runs, claims = ctx["names"], ctx["strategies"], ctx["runs"], ctx["claims"]
     L = ["# The thesis's hard situations, measured", "",
          f"Generated by `{ctx['command']}` with `{ctx['gamecam']}`{ctx['commit']}: every "
          f"script headless (`gamecam play SCRIPT --no-render --avoidance S`) under "
          f"{', '.join(f'`{s}`' for s in strategies)}. Plots: [report.html](report.html).", "",
-         "## Metrics and goal check", "", goal_text(), ""]
-    header = ["situation", "strategy"] + [h for h, _, _ in METRIC_COLUMNS] + ["goal"]
+         "## Metrics and goal check", "", goal_text(), "", shot_goal_text(), ""]
+    header = table_header()
     L.append("| " + " | ".join(header) + " |")
-    L.append("|" + "|".join(["---", "---"] + ["---:"] * len(METRIC_COLUMNS) + ["---"]) + "|")
-    for name, strat, cells, bad, goal, passed in table_rows(names, strategies, runs):
+    L.append("|" + "|".join(["---", "---"] + ["---:"] * (len(METRIC_COLUMNS) + len(SHOT_COLUMNS))
+                            + ["---", "---"]) + "|")
+    for name, strat, cells, bad, goal, passed, shot, shot_passed in table_rows(
+            names, strategies, runs):
         cells = [f"**{c}**" if b else c for c, b in zip(cells, bad)]
-        L.append("| " + " | ".join([name, strat] + cells + ["pass" if passed else goal])
-                 + " |")
-    L += ["", "Bold: the figure misses the goal.", "", "### Goal passed, per script", ""]
-    L.append("| situation | " + " | ".join(strategies) + " |")
-    L.append("|---|" + "|".join([":---:"] * len(strategies)) + "|")
-    for name in names:
-        L.append(f"| {name} | " + " | ".join(
-            "pass" if runs[(name, s)].goal()[0] else "fail" for s in strategies) + " |")
-    L.append("| **passed** | " + " | ".join(
-        f"{sum(runs[(n, s)].goal()[0] for n in names)} / {len(names)}" for s in strategies)
-        + " |")
+        L.append("| " + " | ".join([name, strat] + cells + [goal, shot]) + " |")
+    L += ["", "Bold: the figure misses the goal or the shot goal.", ""]
+    for title, passes in (("Goal passed, per script", lambda r: r.goal()[0]),
+                          ("Shot goal passed, per script", lambda r: r.shot_goal()[0])):
+        L += [f"### {title}", ""]
+        L.append("| situation | " + " | ".join(strategies) + " |")
+        L.append("|---|" + "|".join([":---:"] * len(strategies)) + "|")
+        for name in names:
+            L.append(f"| {name} | " + " | ".join(
+                "pass" if passes(runs[(name, s)]) else "fail" for s in strategies) + " |")
+        L.append("| **passed** | " + " | ".join(
+            f"{sum(passes(runs[(n, s)]) for n in names)} / {len(names)}" for s in strategies)
+            + " |")
+        L.append("")
     tvr = tour_vs_ray(strategies, runs)
     if tvr:
         L += ["", "### The tour against ray", ""]
@@ -831,6 +919,11 @@ def write_markdown(path, ctx):
     L += ["", "## Plots", ""]
     for name in names:
         L.append(f"- [{name}]({name}.png): {SITUATIONS.get(name, '')}")
+    if ctx.get("sheets") is not None:
+        L += ["", "## Contact sheets", "",
+              "The worst shot of each of the longest bad-shot stretches per script and strategy, "
+              f"beside the same moment under `{contact_sheets.DEFAULT_STRATEGY}`: "
+              "[report.html](report.html)."]
     L.append("")
     atomic_write(path, "\n".join(L))
 
@@ -850,6 +943,12 @@ tr.first td { border-top: 2px solid #888; }
 .partly { color: #a60; font-weight: bold; }
 .notmeasured { color: #777; font-weight: bold; }
 img { max-width: 100%; border: 1px solid #ddd; }
+.sheet { display: flex; flex-wrap: wrap; gap: 10px; }
+figure.shot { margin: 0; padding: 4px; border: 1px solid #ccc; background: #fafafa; }
+figure.shot .pair { display: flex; gap: 3px; }
+figure.shot img { max-width: none; }
+figure.shot figcaption { font-size: 0.8em; margin-top: 3px; max-width: 646px; }
+p.nobad { color: #060; }
 li { margin-bottom: 0.4em; }
 """
 
@@ -865,26 +964,30 @@ def write_html(path, ctx):
          f"</code>{e(ctx['commit'])}: every script headless under "
          f"{', '.join('<code>' + e(s) + '</code>' for s in strategies)}. Markdown: "
          "<a href='report.md'>report.md</a>.</p>",
-         "<h2>Metrics and goal check</h2>", f"<p>{e(goal_text())}</p>", "<table>",
-         "<tr>" + "".join(f"<th>{e(h)}</th>" for h in ["situation", "strategy"]
-                          + [h for h, _, _ in METRIC_COLUMNS] + ["goal"]) + "</tr>"]
-    for name, strat, cells, bad, goal, passed in table_rows(names, strategies, runs):
+         "<h2>Metrics and goal check</h2>", f"<p>{e(goal_text())}</p>",
+         f"<p>{e(shot_goal_text())}</p>", "<table>",
+         "<tr>" + "".join(f"<th>{e(h)}</th>" for h in table_header()) + "</tr>"]
+    for name, strat, cells, bad, goal, passed, shot, shot_passed in table_rows(
+            names, strategies, runs):
         first = strat == strategies[0]
         H.append(f"<tr{' class=first' if first else ''}><td><a href='#{e(name)}'>{e(name)}"
                  f"</a></td><td>{e(strat)}</td>"
                  + "".join(f"<td class='num{' bad' if b else ''}'>{e(c)}</td>"
                            for c, b in zip(cells, bad))
-                 + f"<td class='{'pass' if passed else 'fail'}'>{e(goal)}</td></tr>")
+                 + f"<td class='{'pass' if passed else 'fail'}'>{e(goal)}</td>"
+                 + f"<td class='{'pass' if shot_passed else 'fail'}'>{e(shot)}</td></tr>")
     H.append("</table>")
-    H += ["<h3>Goal passed, per script</h3>", "<table><tr><th>situation</th>"
-          + "".join(f"<th>{e(s)}</th>" for s in strategies) + "</tr>"]
-    for name in names:
-        H.append(f"<tr><td>{e(name)}</td>" + "".join(
-            "<td class='pass'>pass</td>" if runs[(name, s)].goal()[0] else
-            "<td class='fail'>fail</td>" for s in strategies) + "</tr>")
-    H.append("<tr><th>passed</th>" + "".join(
-        f"<th>{sum(runs[(n, s)].goal()[0] for n in names)} / {len(names)}</th>"
-        for s in strategies) + "</tr></table>")
+    for title, passes in (("Goal passed, per script", lambda r: r.goal()[0]),
+                          ("Shot goal passed, per script", lambda r: r.shot_goal()[0])):
+        H += [f"<h3>{e(title)}</h3>", "<table><tr><th>situation</th>"
+              + "".join(f"<th>{e(s)}</th>" for s in strategies) + "</tr>"]
+        for name in names:
+            H.append(f"<tr><td>{e(name)}</td>" + "".join(
+                "<td class='pass'>pass</td>" if passes(runs[(name, s)]) else
+                "<td class='fail'>fail</td>" for s in strategies) + "</tr>")
+        H.append("<tr><th>passed</th>" + "".join(
+            f"<th>{sum(passes(runs[(n, s)]) for n in names)} / {len(names)}</th>"
+            for s in strategies) + "</tr></table>")
     tvr = tour_vs_ray(strategies, runs)
     if tvr:
         H.append("<h3>The tour against ray</h3><ul>")
@@ -905,14 +1008,24 @@ def write_html(path, ctx):
                  + ("<li>Figures: " + ", ".join(f"<a href='#{e(f)}'>{e(f)}</a>"
                                                 for f in c.figures) + ".</li>"
                     if c.figures else "") + "</ul></li>")
-    H += ["</ol>", "<h2>Plots</h2>",
+    sheets = ctx.get("sheets")
+    H += ["</ol>", "<h2>Plots" + (" and contact sheets" if sheets is not None else "") + "</h2>",
           "<p>Per script: camera–focus distance, occluded (bars) and stuck (black) frames, "
-          "and the penetration depth (log scale above 1 cm), one line per strategy. Dashed "
+          "the penetration depth (log scale above 1 cm) and the seen fraction of the player "
+          "(17 samples; bars below it: bad-shot frames), one line per strategy. Dashed "
           "verticals: camera mode changes.</p>"]
+    if sheets is not None:
+        H.append("<p>Contact sheets: per strategy the worst frame of each of its "
+                 f"{contact_sheets.SHOTS_PER_SHEET} longest bad-shot stretches (then by lowest "
+                 "seen fraction), rendered with <code>gamecam play --shots-at ... --overlay "
+                 "</code> (the HUD's last line gives the judgement), beside the same moment "
+                 f"under <code>{contact_sheets.DEFAULT_STRATEGY}</code>.</p>")
     for name in names:
         H.append(f"<h3 id='{e(name)}'>{e(name)}: {e(SITUATIONS.get(name, ''))}</h3>"
                  f"<p><a href='{e(name)}.png'><img src='{e(name)}.png' "
                  f"alt='{e(name)} plot'></a></p>")
+        if sheets is not None:
+            H += [sheets[(name, s)] for s in strategies]
     H.append("</body></html>")
     atomic_write(path, "\n".join(H) + "\n")
 
@@ -954,6 +1067,55 @@ def default_scripts():
     return out
 
 
+def make_sheets(gamecam, scripts, names, strategies, runs, out, jobs):
+    """Renders every contact sheet's moments (contact_sheets.plan) and returns
+    {(script, strategy): the sheet's HTML}. Each rendering run must be the measured run: its
+    state hash is checked against the run's summary.json."""
+    todo = contact_sheets.plan(names, strategies, runs)
+    rendered = {}
+    failures = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = {}
+        for (name, strat), frames in todo.items():
+            fps = contact_sheets.frame_rate(runs[(name, strategies[0])].dt)
+            size = contact_sheets.sheet_size(scripts[name])
+            d = contact_sheets.sheet_dir(out, name, strat)
+            futures[pool.submit(contact_sheets.render, gamecam, scripts[name], strat, frames,
+                                fps, size, d)] = (name, strat, d)
+        for fut in concurrent.futures.as_completed(futures):
+            name, strat, d = futures[fut]
+            try:
+                cmd, proc = fut.result()
+            except OSError as err:
+                failures.append(f"{name} / {strat}: cannot run {gamecam}: {err}")
+                continue
+            if proc.returncode != 0:
+                msg = proc.stderr.strip() or proc.stdout.strip() or "(no output)"
+                failures.append(f"{name} / {strat}: exit {proc.returncode}: {' '.join(cmd)}"
+                                f"\n    {msg}")
+                continue
+            rendered[(name, strat)] = d
+    if failures:
+        raise ReportError(f"{len(failures)} contact-sheet renderings failed (--no-sheets skips "
+                          "them):\n  " + "\n  ".join(sorted(failures)))
+    default_rows = {}
+    for (name, strat), d in rendered.items():
+        with open(os.path.join(d, "summary.json")) as f:
+            got = json.load(f)["state_hash"]
+        if (name, strat) in runs and got != runs[(name, strat)].summary["state_hash"]:
+            raise ReportError(f"{name} / {strat}: the contact sheet's run ({d}) has state hash "
+                              f"{got}, the measured run {runs[(name, strat)].summary['state_hash']}"
+                              ": the pictures would not show the measured moments")
+        telemetry = os.path.join(d, "telemetry.csv")
+        if strat == contact_sheets.DEFAULT_STRATEGY:
+            default_rows[name] = read_telemetry(telemetry)
+        os.remove(telemetry)  # the same as the measured run's (or, for smart alone, read)
+    sizes = {n: contact_sheets.sheet_size(scripts[n]) for n in names}
+    return {(n, s): contact_sheets.sheet_html(out, n, s, runs[(n, s)], default_rows.get(n),
+                                              sizes[n])
+            for n in names for s in strategies}
+
+
 def main(argv):
     ap = argparse.ArgumentParser(
         prog="scripts/report", description=__doc__.split("\n\n")[0],
@@ -969,6 +1131,9 @@ def main(argv):
     ap.add_argument("--out", default=os.path.join("out", "report"),
                     help="output folder (default out/report)")
     ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    ap.add_argument("--no-sheets", action="store_true",
+                    help="no contact sheets (they render the worst shots with gamecam, which "
+                    "needs a GL context; the rest of the report does not)")
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
     args = ap.parse_args(argv)
     if args.jobs < 1:
@@ -1041,6 +1206,14 @@ def main(argv):
         except (OSError, ValueError, KeyError) as e:
             raise ReportError(f"{n} / {strat}: cannot read the results in {d}: {e}")
 
+    sheets = None
+    if not args.no_sheets:
+        started = time.monotonic()
+        sheets = make_sheets(gamecam, dict(zip(names, scripts)), names, strategies, runs, out,
+                             args.jobs)
+        if not args.quiet:
+            print(f"report: contact sheets rendered in {time.monotonic() - started:.1f} s",
+                  flush=True)
     claims = evaluate_claims(runs, names, strategies)
     # Plots in worker processes too (matplotlib is the slow part); forked, they share `runs`.
     global _PLOT_RUNS
@@ -1055,7 +1228,8 @@ def main(argv):
     command = " ".join(["scripts/report"] + shown)
     ctx = {"names": names, "strategies": strategies, "runs": runs, "claims": claims,
            "command": command, "gamecam": os.path.relpath(gamecam, REPO)
-           if gamecam.startswith(REPO + os.sep) else gamecam, "commit": git_commit()}
+           if gamecam.startswith(REPO + os.sep) else gamecam, "commit": git_commit(),
+           "sheets": sheets}
     write_markdown(os.path.join(out, "report.md"), ctx)
     write_html(os.path.join(out, "report.html"), ctx)
     if not args.quiet:

@@ -5,11 +5,16 @@
 """
 
 import argparse
+import csv
+import html as htmllib
 import json
 import os
+import re
 import shutil
+import struct
 import subprocess
 import sys
+import urllib.parse
 
 SITUATIONS = ["a_ledge", "h_same_height"]
 STRATEGIES = ["none", "ray"]
@@ -29,8 +34,9 @@ def run_report(args, *extra):
     return proc
 
 
-def table(md_path):
-    """The metrics table of report.md: header cells and the rows, as lists of cells."""
+def table(md_path, raw=False):
+    """The metrics table of report.md: header cells and the rows, as lists of cells (bold
+    markers stripped unless `raw`)."""
     lines = open(md_path).read().splitlines()
     start = next((i for i, l in enumerate(lines) if l.startswith("| situation | strategy |")),
                  None)
@@ -41,8 +47,113 @@ def table(md_path):
     for line in lines[start + 2:]:
         if not line.startswith("|"):
             break
-        rows.append([c.strip().strip("*") for c in line.strip().strip("|").split("|")])
+        rows.append([c.strip() if raw else c.strip().strip("*")
+                     for c in line.strip().strip("|").split("|")])
     return header, rows
+
+
+def png_size(path):
+    """(width, height) of a PNG file, or fail when it is not one."""
+    with open(path, "rb") as f:
+        head = f.read(33)
+    if len(head) < 33 or head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        fail(f"{path} is not a PNG")
+    return struct.unpack(">II", head[16:24])
+
+
+def bad_stretches(telemetry_path):
+    """Runs of consecutive judged frames with bad_shot 1, as [(first row, last row)], and the
+    rows: computed here independently of scripts/contact_sheets.py."""
+    with open(telemetry_path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    out, start = [], None
+    for i, r in enumerate(rows + [None]):
+        bad = r is not None and r["mode"] != "first_person" and r["bad_shot"] == "1"
+        if bad and start is None:
+            start = i
+        elif not bad and start is not None:
+            out.append((start, i - 1))
+            start = None
+    return out, rows
+
+
+def check_shot_columns(out, header, rows, raw_rows):
+    col = {h: i for i, h in enumerate(header)}
+    for needed in ("bad-shot fraction", "longest bad shot (s)", "cuts",
+                   "max acceleration outside FP (m/s²)", "mean seen fraction", "shot goal"):
+        if needed not in col:
+            fail(f"table has no column '{needed}' (columns: {header})")
+    for row, raw in zip(rows, raw_rows):
+        name, strat = row[0], row[1]
+        with open(os.path.join(out, "runs", name, strat, "summary.json")) as f:
+            s = json.load(f)
+        checks = [("bad-shot fraction", f"{s['bad_shot_fraction']:.3f}"),
+                  ("longest bad shot (s)", f"{s['longest_bad_shot_s']:.2f}"),
+                  ("cuts", str(s["cuts"])),
+                  ("max acceleration outside FP (m/s²)",
+                   f"{s['max_judged_acceleration_m_s2']:.0f}"),
+                  ("mean seen fraction", f"{s['mean_seen_fraction']:.3f}")]
+        for column, expected in checks:
+            if row[col[column]] != expected:
+                fail(f"{name}/{strat}: '{column}' is {row[col[column]]}, summary.json gives "
+                     f"{expected}")
+        misses = {"bad-shot fraction": s["bad_shot_fraction"] > 0.01 + 1e-9,
+                  "longest bad shot (s)": s["longest_bad_shot_s"] > 0.25 + 1e-9,
+                  "cuts": s["cuts"] > 0}
+        for column, missed in misses.items():
+            bold = raw[col[column]].startswith("**")
+            if bold != missed:
+                fail(f"{name}/{strat}: '{column}' {raw[col[column]]} is "
+                     f"{'' if bold else 'not '}bold but {'misses' if missed else 'meets'} "
+                     "the shot goal")
+        meets = (not any(misses.values()) and s["penetrating_frames"] == 0
+                 and s["stuck_time_s"] <= 1e-9)
+        shot = row[col["shot goal"]]
+        if (shot == "pass") != meets:
+            fail(f"{name}/{strat}: shot goal cell '{shot}' but the summary "
+                 f"{'meets' if meets else 'misses'} the shot goal")
+
+
+def check_contact_sheets(out, pairs):
+    """Every sheet of report.html: one picture per distinct bad stretch (at most 6), each a
+    bad frame of the run, a valid PNG of the size the page states, beside the same moment
+    under smart; "no bad shots" where there are none."""
+    page = open(os.path.join(out, "report.html")).read()
+    for name, strat in pairs:
+        m = re.search(rf"<h4 id='sheet-{re.escape(name)}-{re.escape(htmllib.escape(strat))}'>"
+                      r"(.*?)(?=<h4|<h3|</body>)", page, re.S)
+        if not m:
+            fail(f"report.html has no contact sheet for {name} / {strat}")
+        sheet = m.group(1)
+        stretches, rows = bad_stretches(os.path.join(out, "runs", name, strat,
+                                                     "telemetry.csv"))
+        imgs = re.findall(r"<img src='([^']+)' width='(\d+)' height='(\d+)' alt='([^']*)'>",
+                          sheet)
+        if not stretches:
+            if "No bad shots" not in sheet or imgs:
+                fail(f"{name} / {strat} has no bad shot; its sheet should say so and show none")
+            continue
+        per_shot = 1 if strat == "smart" else 2
+        if len(imgs) != per_shot * min(6, len(stretches)):
+            fail(f"{name} / {strat}: {len(imgs)} pictures for {len(stretches)} bad stretches")
+        bad_times = {f"{float(r['time']):.3f}" for a, b in stretches for r in rows[a:b + 1]}
+        for src, w, h, alt in imgs:
+            path = os.path.join(out, urllib.parse.unquote(src))
+            if not os.path.isfile(path):
+                fail(f"{name} / {strat}: contact-sheet picture {src} is missing")
+            if png_size(path) != (int(w), int(h)):
+                fail(f"{src} is {png_size(path)}, the page says {w}x{h}")
+            if (int(w), int(h)) != (320, 180):
+                fail(f"{src}: {w}x{h}, expected 320x180 for a 16:9 script")
+            t = re.search(r"at (\d+\.\d{3}) s", alt).group(1)
+            if t not in bad_times:
+                fail(f"{name} / {strat}: {src} shows {t} s, not a frame of a bad stretch")
+            under = src.split("/")[2]
+            if under not in (strat, "smart"):
+                fail(f"{src}: neither {strat} nor the default strategy")
+        companions = [src for src, _, _, _ in imgs if src.split("/")[2] == "smart"]
+        if strat != "smart" and len(companions) != len(imgs) // 2:
+            fail(f"{name} / {strat}: not every picture has its moment under smart beside it")
 
 
 def writes_the_table_and_plots(args):
@@ -99,6 +210,9 @@ def writes_the_table_and_plots(args):
     ledge_none = rows[0]
     if not ledge_none[col["goal"]].startswith("fail"):
         fail("a_ledge / none passes the goal; it is occluded for seconds")
+
+    check_shot_columns(out, header, rows, table(os.path.join(out, "report.md"), raw=True)[1])
+    check_contact_sheets(out, want)
 
     html = open(os.path.join(out, "report.html")).read()
     for s in SITUATIONS:
