@@ -10,9 +10,9 @@
 // - a camera pushed into level geometry sees through what the near plane cuts away, while every
 //   sample's segment starts inside the solid: sampled 0, the picture shows the player whole
 //   (the shot is bad, but "unseen" is the wrong reason);
-// - a camera close to the player (in f_angle_floor's low angle it looks up from below the
-//   player's feet): pixels weigh the near parts of the body by their picture area, the samples
-//   weigh every part alike; the shot is then "close", a bad shot either way.
+// - a camera close to the player (in f_angle_floor's low angle it looks up at the player from
+//   0.2 m above the floor): pixels weigh the near parts of the body by their picture area, the
+//   samples weigh every part alike; the shot is then "close", a bad shot either way.
 //
 // GAMECAM_PIXEL_AGREEMENT_DUMP=FILE writes every compared sample as CSV, and
 // GAMECAM_PIXEL_AGREEMENT_MASKS=DIR the pixel count's picture of every sample where the two
@@ -61,10 +61,10 @@ class SteppedGame : public DemoGame {
 struct Sample {
   std::string script, strategy, mode;
   double time = 0.0;
-  float sampled = 0.0f;       ///< seen_fraction, 17 samples
-  float pixel = 0.0f;         ///< pixel fraction at 320 x 180
-  float pixelHigh = -1.0f;    ///< at 1280 x 720 (the tour under ray and smart), else < 0
-  unsigned faults = 0;        ///< ShotFault bits
+  float sampled = 0.0f;     ///< seen_fraction, 17 samples
+  float pixel = 0.0f;       ///< pixel fraction at 320 x 180
+  float pixelHigh = -1.0f;  ///< at 1280 x 720 (partly seen, the tour under ray and smart), else < 0
+  unsigned faults = 0;      ///< ShotFault bits
   float penetration = 0.0f;   ///< m, the near-plane sphere's depth into the level
   float screenHeight = 0.0f;  ///< picture heights
   float distance = 0.0f;      ///< m, camera to the focus point
@@ -132,7 +132,9 @@ std::vector<Sample> samplesOf(const std::string& path, const std::string& strate
     s.time = row.time;
     s.sampled = row.seenFraction;
     s.pixel = float(game.output()->playerCoverage(state).fraction());
-    if (big) s.pixelHigh = float(big->playerCoverage(state).fraction());
+    if (big && s.pixel > 0.0f && s.pixel < 1.0f) {  // the partly seen, which the test compares
+      s.pixelHigh = float(big->playerCoverage(state).fraction());
+    }
     s.faults = row.shotFaults;
     s.penetration = row.penetration;
     s.screenHeight = row.screenHeight;
@@ -217,40 +219,41 @@ void dump(const std::vector<Sample>& all) {
   }
 }
 
-class PixelAgreement : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    for (const std::string& path : scripts()) {
-      for (const char* strategy : {"none", "ray", "smart"}) {
-        const bool high = fs::path(path).stem() == "tour" && std::string(strategy) != "none";
-        const std::vector<Sample> s = samplesOf(path, strategy, high);
-        all_.insert(all_.end(), s.begin(), s.end());
-      }
+/// Every situation and the tour under none, ray and smart, counted at 320 x 180 (and, with
+/// `high`, the tour under ray and smart at 1280 x 720 too: only those).
+std::vector<Sample> allSamples(bool high) {
+  std::vector<Sample> all;
+  for (const std::string& path : scripts()) {
+    const bool tour = fs::path(path).stem() == "tour";
+    if (high && !tour) continue;
+    for (const char* strategy : {"none", "ray", "smart"}) {
+      if (high && std::string(strategy) == "none") continue;
+      const std::vector<Sample> s = samplesOf(path, strategy, high);
+      all.insert(all.end(), s.begin(), s.end());
     }
-    dump(all_);
-    printDistribution("all compared", diffs(all_, [](const Sample&) { return true; }));
-    printDistribution("ordinary", diffs(all_, [](const Sample& s) { return s.ordinary(); }));
-    printDistribution("ordinary, partly seen", diffs(all_, [](const Sample& s) {
-                        return s.ordinary() && s.pixel > 0.0f && s.pixel < 1.0f;
-                      }));
-    printDistribution("camera in the level",
-                      diffs(all_, [](const Sample& s) { return s.penetration > 0.0f; }));
-    printDistribution("player over half the picture high", diffs(all_, [](const Sample& s) {
-                        return s.penetration <= 0.0f && s.screenHeight > 0.5f;
-                      }));
-    printWorst(all_, 12);
   }
-  static void TearDownTestSuite() { all_.clear(); }
-  static std::vector<Sample> all_;
-};
+  return all;
+}
 
-std::vector<Sample> PixelAgreement::all_;
+// One test, so the 27 playthroughs run once (ctest starts each test in its own process).
+TEST(PixelAgreement, TheSampledSeenFractionFollowsTheRenderedPixels) {
+  const std::vector<Sample> all = allSamples(false);
+  dump(all);
+  printDistribution("all compared", diffs(all, [](const Sample&) { return true; }));
+  printDistribution("camera in the level",
+                    diffs(all, [](const Sample& s) { return s.penetration > 0.0f; }));
+  printDistribution("player over half the picture high", diffs(all, [](const Sample& s) {
+                      return s.penetration <= 0.0f && s.screenHeight > 0.5f;
+                    }));
+  printWorst(all, 12);
 
-TEST_F(PixelAgreement, FollowsThePixelsInOrdinaryShots) {
+  // Ordinary shots: the camera outside the level, the player at most half the picture high.
   const auto ordinary = [](const Sample& s) { return s.ordinary(); };
-  const std::vector<float> d = diffs(all_, ordinary);
+  const std::vector<float> d = diffs(all, ordinary);
   const std::vector<float> partly =
-      diffs(all_, [](const Sample& s) { return s.ordinary() && s.pixel > 0.0f && s.pixel < 1.0f; });
+      diffs(all, [](const Sample& s) { return s.ordinary() && s.pixel > 0.0f && s.pixel < 1.0f; });
+  printDistribution("ordinary", d);
+  printDistribution("ordinary, partly seen", partly);
   ASSERT_GT(d.size(), 2500u);
   ASSERT_GT(partly.size(), 80u) << "too few partly hidden players to judge the samples by";
   EXPECT_LE(mean(d), 0.004);
@@ -258,29 +261,26 @@ TEST_F(PixelAgreement, FollowsThePixelsInOrdinaryShots) {
   // the three columns of samples move in steps of 5/17 across a vertical edge
   EXPECT_LE(percentile(d, 1.0), 0.25);
   EXPECT_LE(mean(partly), 0.07) << "the partly hidden player, where the samples are put to work";
-  const auto [agree, decided] = agreement(all_, ordinary);
+  const auto [agreeOrdinary, decidedOrdinary] = agreement(all, ordinary);
   std::printf(
       "ordinary shots: verdict seen >= 0.5 agrees on %.2f %% of %d samples with the "
       "pixel fraction outside 0.4 .. 0.6\n",
-      100.0 * agree, decided);
-  EXPECT_GE(agree, 0.995);
-}
+      100.0 * agreeOrdinary, decidedOrdinary);
+  EXPECT_GE(agreeOrdinary, 0.995);
 
-TEST_F(PixelAgreement, FollowsThePixelsOverEveryComparedFrame) {
-  const auto every = [](const Sample&) { return true; };
-  const std::vector<float> d = diffs(all_, every);
-  EXPECT_LE(mean(d), 0.025);
-  EXPECT_LE(percentile(d, 0.95), 0.13);
-  const auto [agree, decided] = agreement(all_, every);
+  // Every compared frame, the camera in the level and close to the player included.
+  const std::vector<float> every = diffs(all, [](const Sample&) { return true; });
+  EXPECT_LE(mean(every), 0.025);
+  EXPECT_LE(percentile(every, 0.95), 0.13);
+  const auto [agree, decided] = agreement(all, [](const Sample&) { return true; });
   std::printf(
-      "verdict seen >= 0.5 agrees on %.2f %% of %d samples with the pixel fraction "
-      "outside 0.4 .. 0.6\n",
+      "all compared: verdict seen >= 0.5 agrees on %.2f %% of %d samples with the "
+      "pixel fraction outside 0.4 .. 0.6\n",
       100.0 * agree, decided);
   EXPECT_GE(agree, 0.97);
-}
 
-TEST_F(PixelAgreement, NeverPassesAShotWhosePicturesShowLessThanTwoFifthsOfThePlayer) {
-  for (const Sample& s : all_) {
+  // Where they part, the shot is bad anyway: no good shot shows less than 2/5 of the player.
+  for (const Sample& s : all) {
     if (s.pixel < 0.5f - kBand) {
       EXPECT_NE(s.faults, unsigned(kShotGood))
           << s.script << " under " << s.strategy << " at " << s.time << " s: pixels " << s.pixel
@@ -291,9 +291,9 @@ TEST_F(PixelAgreement, NeverPassesAShotWhosePicturesShowLessThanTwoFifthsOfThePl
 
 // Counted at 320 x 180 and at 1280 x 720 (the tour under ray and smart, partly seen players):
 // the fraction is the same up to the pixels along the player's outline.
-TEST_F(PixelAgreement, ThePixelFractionHardlyDependsOnTheResolution) {
+TEST(PixelAgreement, ThePixelFractionHardlyDependsOnTheResolution) {
   std::vector<float> d, small;
-  for (const Sample& s : all_) {
+  for (const Sample& s : allSamples(true)) {
     if (s.pixelHigh >= 0.0f && s.pixel > 0.0f && s.pixel < 1.0f) {
       (s.screenHeight >= 0.1f ? d : small).push_back(std::abs(s.pixel - s.pixelHigh));
     }

@@ -157,7 +157,7 @@ TEST(PlayerCoverage, WhatTheNearPlaneCutsOffCountsInNeither) {
   Frame f = capsuleFrom({-0.42f, 0.9f, 0});
   f.main.view = lookAt({-0.42f, 0.9f, 0}, {-0.3f, 0.9f, 0.18f});
   const PlayerCoverage cut = c.count(f, "near_cut");
-  f.main.projection = perspective(50.0f, float(kW) / float(kH), 0.001f, 500.0f);
+  f.main.projection = perspective(50.0f, float(kW) / float(kH), 0.02f, 500.0f);
   const PlayerCoverage whole = c.count(f, "near_whole");
   EXPECT_GT(cut.visible, 0);
   EXPECT_LE(cut.visible, cut.alone);
