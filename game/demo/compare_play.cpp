@@ -22,6 +22,7 @@
 
 #include "demo_game.h"
 #include "frame_composer.h"
+#include "shot_times.h"
 #include "split_screen.h"
 
 namespace gamecam::game {
@@ -115,7 +116,13 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
   const auto wallStart = std::chrono::steady_clock::now();
   checkStrategies(strategies, joinNames(strategies));
   PlayOptions options = given;
+  if (options.pixelCheck) {
+    throw std::invalid_argument(
+        "--pixel-check does not combine with --compare; run --avoidance NAME --pixel-check "
+        "once per strategy");
+  }
   const Script script = LoadScript(options.script);
+  const std::vector<TimedShot> timedShots = scheduleShots(options.shotsAt, script);
   if (options.outDir.empty()) options.outDir = defaultCompareOutDir(options.script);
   const Eigen::Vector2i size = options.size.value_or(script.resolution);
   std::vector<Eigen::Vector3f> colors;
@@ -212,6 +219,11 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
     for (const ScriptEvent& e : events.dueAt(frame)) {
       if (e.kind == ScriptEvent::Kind::Screenshot) {
         shots.push_back((fs::path(options.outDir) / (e.name + ".png")).string());
+      }
+    }
+    for (const TimedShot& t : timedShots) {
+      if (t.frame == frame) {
+        shots.push_back((fs::path(options.outDir) / (t.name + ".png")).string());
       }
     }
     if (video || frames || !shots.empty()) {

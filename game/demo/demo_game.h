@@ -26,6 +26,7 @@
 #include "frame_output.h"
 #include "play_options.h"
 #include "shot_quality.h"
+#include "shot_times.h"
 #include "telemetry.h"
 
 namespace gamecam::game {
@@ -52,6 +53,8 @@ class DemoGame : public Game {
   const std::vector<std::string>& screenshots() const { return screenshots_; }
   const FrameTimings& timings() const { return timings_; }
   double loadSeconds() const { return loadSeconds_; }
+  /// Whether each frame's player pixels are counted (--pixel-check).
+  bool pixelCheck() const { return options_.pixelCheck; }
   /// Ends the progress line (if one was shown).
   void finishProgress() {
     if (progress_) progress_->finish();
@@ -83,6 +86,7 @@ class DemoGame : public Game {
   GamePadState previousPad_;
   float nearRadius_ = 0.0f;
   std::vector<TelemetryRow> rows_;
+  std::vector<TimedShot> timedShots_;  // --shots-at
   std::vector<std::string> screenshotsDue_;
   std::vector<std::string> screenshots_;
   FrameTimings timings_;
