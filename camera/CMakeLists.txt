@@ -10,10 +10,12 @@ add_library(gamecam_camera
   src/collision_response.cpp
   src/control_routines.cpp
   src/game_camera.cpp
+  src/guard.cpp
   src/integrator.cpp
   src/line_of_sight.cpp
   src/line_of_sight_stage.cpp
   src/pad_controls.cpp
+  src/probe_memory.cpp
   src/ray_correction.cpp
   src/ray_stage.cpp
   src/shot_model.cpp

@@ -21,6 +21,9 @@ namespace {
 
 bool finite(float v) { return std::isfinite(v); }
 
+// The user's own third-person shot is framed up to this times its open-space height.
+constexpr double kOwnShotSlack = 1.02;
+
 // Stores a clamped copy of a finite value; counts what it refuses or clamps.
 void setClamped(double& target, float value, double lo, double hi, CameraDiagnostics& diag) {
   if (!std::isfinite(value)) {
@@ -111,12 +114,14 @@ void CameraCore::setIcLookDir(const Eigen::Vector3f& dir) {
 void CameraCore::setAvoidance(Avoidance strategies) {
   const unsigned known =
       static_cast<unsigned>(Avoidance::Ray | Avoidance::Sphere | Avoidance::Smart);
+  static_assert(includes(Avoidance::Smart, Avoidance::Guard), "the known strategies");
   if ((static_cast<unsigned>(strategies) & ~known) != 0u) {
     ++diagnostics_.rejectedInputs;
     return;
   }
   avoidance_ = strategies;
   if (!uses(Avoidance::ViewpointSearch)) search_.reset();
+  if (!uses(Avoidance::Guard)) guard_.reset();
 }
 
 const ViewProbe& CameraCore::viewProbe(int index) const {
@@ -157,16 +162,22 @@ void CameraCore::reportCollision(const Eigen::Vector3f& avgCollisionPoint,
 SphereSweep CameraCore::sweep(SweepKind which) const {
   const int i = static_cast<int>(which);
   if (i < 0 || i >= kNumSweeps) return SphereSweep{};
-  return lineOfSight_.sweep(which);
+  return which == SweepKind::Motion ? guard_.sweep() : lineOfSight_.sweep(which);
 }
 
-void CameraCore::reportSweep(SweepKind which, float contactDistance) {
+void CameraCore::reportSweep(SweepKind which, float contactDistance,
+                             const Eigen::Vector3f& normal) {
   const int i = static_cast<int>(which);
-  if (i < 0 || i >= kNumSweeps || !finite(contactDistance) || contactDistance < 0.0f) {
+  if (i < 0 || i >= kNumSweeps || !finite(contactDistance) || contactDistance < 0.0f ||
+      !normal.allFinite()) {
     ++diagnostics_.rejectedInputs;
     return;
   }
-  lineOfSight_.report(which, contactDistance);
+  if (which == SweepKind::Motion) {
+    guard_.report(contactDistance, normal.cast<double>());
+  } else {
+    lineOfSight_.report(which, contactDistance);
+  }
 }
 
 void CameraCore::snapToDesired() {
@@ -197,7 +208,7 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
                            settings_.lineOfSight.lookAheadTime);
   const Target target = correctedTarget(f, desired);            // 4
   integrate(f, target, sphere_.takePenalty(settings_.sphere));  // 5
-  lineOfSight_.clamp(body_, diagnostics_);                      // 6
+  constrain(f.dt);                                              // 6
   previousDesired_ = desired;
   desired_ = target.to;
   modeChanged_ = false;
@@ -319,10 +330,13 @@ SearchContext CameraCore::searchContext(const Frame& f, const Pose& routine) con
   const ViewpointSearchSettings& s = settings_.search;
   c.subject = subjectAt(f.player, settings_.subject);
   c.lens = Lens{std::tan(0.5 * fovYDeg_ * kDegToRad), double(settings_.nearPlane)};
+  const double open = openShotHeight(c.subject, tpcDistance_, tpcAngle_, c.lens);
   c.allowedHeight = mode_ == CamMode::ThirdPerson
-                        ? allowedScreenHeight(c.subject, tpcDistance_, tpcAngle_, c.lens,
-                                              s.maxScreenHeight, s.closeShotSlack)
+                        ? std::max(double(s.maxScreenHeight), s.closeShotSlack * open)
                         : double(s.maxScreenHeight);
+  // the user's own distance counts as framed even where the margin would not allow it
+  c.framingLimit = std::max(s.framingMargin * c.allowedHeight,
+                            mode_ == CamMode::ThirdPerson ? kOwnShotSlack * open : 0.0);
   c.nearRadius = nearSphereRadius_;
   c.camera = body_.position;
   c.routineYawDeg = routine.yawDeg;
@@ -392,6 +406,17 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
   }
 }
 
+void CameraCore::constrain(double dt) {
+  if (!uses(Avoidance::Guard)) {  // the line of sight's clamp
+    lineOfSight_.clamp(body_, diagnostics_);
+    return;
+  }
+  // the guard keeps the camera out of geometry; should it be in anyway, the clamp takes it out
+  // at a bounded speed instead of in one jump
+  if (guard_.constrain(body_)) ++diagnostics_.guardContacts;
+  lineOfSight_.clamp(body_, diagnostics_, double(settings_.guard.rescueSpeed) * dt);
+}
+
 Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const {
   const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;
   return predictedPosition(body_, step_, target, n, settings_.lineOfSight.sweepLookAhead);
@@ -401,8 +426,12 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
   ray_.publish(uses(Avoidance::Ray), mode_, f.player, uncorrected, icLookDir_, settings_.ray);
   search_.publish(uses(Avoidance::ViewpointSearch), f, context, settings_.search);
   const Eigen::Vector3d aim = lineOfSight_.limitedDesired(f.player, uncorrected.position);
-  lineOfSight_.publish(uses(Avoidance::LineOfSight), f, uncorrected.position, predictedCamera(aim),
+  lineOfSight_.publish(uses(Avoidance::LineOfSight), !uses(Avoidance::ViewpointSearch), f,
+                       uncorrected.position, predictedCamera(aim),
                        settings_.lineOfSight);
+  const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;
+  guard_.publish(uses(Avoidance::Guard), body_.position,
+                 predictedPosition(body_, step_, aim, n, 0.0), settings_.guard);
   rebuildView();
 }
 

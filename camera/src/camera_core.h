@@ -8,6 +8,7 @@
 #include "camera_state.h"
 #include "gamecam/camera_settings.h"
 #include "gamecam/camera_types.h"
+#include "guard.h"
 #include "integrator.h"
 #include "line_of_sight_stage.h"
 #include "ray_stage.h"
@@ -48,7 +49,7 @@ class CameraCore {
   void reportCollision(const Eigen::Vector3f& avgCollisionPoint,
                        const Eigen::Vector3f& substepPosition);
   SphereSweep sweep(SweepKind which) const;
-  void reportSweep(SweepKind which, float contactDistance);
+  void reportSweep(SweepKind which, float contactDistance, const Eigen::Vector3f& normal);
   double lineOfSightLimit() const { return lineOfSight_.limit(); }
   int viewProbeCount() const { return search_.probeCount(); }
   const ViewProbe& viewProbe(int index) const;
@@ -78,6 +79,7 @@ class CameraCore {
   void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty);
   void publish(const Frame& frame, const Pose& uncorrected, const SearchContext& context);
   Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
+  void constrain(double dt);
   bool uses(Avoidance strategy) const { return includes(avoidance_, strategy); }
   void rebuildView();
   void rebuildProjection();
@@ -125,6 +127,7 @@ class CameraCore {
   SphereStage sphere_;
   LineOfSightStage lineOfSight_;
   ViewpointSearch search_;
+  Guard guard_;
 
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection_ = Eigen::Matrix4f::Identity();

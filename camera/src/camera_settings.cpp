@@ -33,6 +33,11 @@ bool LineOfSightSettings::valid() const {
          pullInMaxAcceleration > 0;
 }
 
+bool GuardSettings::valid() const {
+  return allFinite({radius, extrapolate, rescueSpeed}) && radius > 0 && extrapolate >= 0 &&
+         rescueSpeed > 0;
+}
+
 bool SubjectSettings::valid() const {
   return allFinite({radius, height, focusHeight}) && radius >= 0 && height >= 2 * radius &&
          focusHeight >= 0 && focusHeight <= height;

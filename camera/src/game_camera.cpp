@@ -62,7 +62,11 @@ void GameCamera::setCollisionParameter(const Eigen::Vector3f& avgCollisionPoint,
 
 SphereSweep GameCamera::sphereSweep(SweepKind which) const { return core_->sweep(which); }
 void GameCamera::setSweepResult(SweepKind which, float contactDistance) {
-  core_->reportSweep(which, contactDistance);
+  core_->reportSweep(which, contactDistance, Eigen::Vector3f::Zero());
+}
+void GameCamera::setSweepResult(SweepKind which, float contactDistance,
+                                const Eigen::Vector3f& normal) {
+  core_->reportSweep(which, contactDistance, normal);
 }
 float GameCamera::lineOfSightLimit() const { return static_cast<float>(core_->lineOfSightLimit()); }
 

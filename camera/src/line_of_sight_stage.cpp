@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "angles.h"
 #include "control_routines.h"
@@ -247,11 +249,16 @@ void LineOfSightStage::afterSubstep(const Frame& f, Body& body,
   }
 }
 
-void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics) const {
+void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics, double maxStep) const {
   if (capsuleCount_ == 0) return;
-  const Eigen::Vector3d clamped = clampIntoCapsules(body.position, capsules_, capsuleCount_);
+  Eigen::Vector3d clamped = clampIntoCapsules(body.position, capsules_, capsuleCount_);
   if (clamped == body.position) return;
-  if ((clamped - body.position).norm() > kCutDistance) ++diagnostics.lineOfSightCuts;
+  const double distance = (clamped - body.position).norm();
+  if (distance > maxStep) {  // a bounded step towards the free space, no jump
+    clamped = body.position + (clamped - body.position) * (maxStep / distance);
+  } else if (distance > kCutDistance) {
+    ++diagnostics.lineOfSightCuts;
+  }
   body.velocity = velocityAfterClamp(body.velocity, body.position, clamped);
   body.position = clamped;
   ++diagnostics.lineOfSightClamps;
@@ -262,7 +269,8 @@ Eigen::Vector3d LineOfSightStage::limitedDesired(const Eigen::Vector3d& player,
   return limitAlongLine(player, uncorrected, limit_.limit);
 }
 
-void LineOfSightStage::publish(bool enabled, const Frame& f, const Eigen::Vector3d& uncorrected,
+void LineOfSightStage::publish(bool enabled, bool lookAheadEnabled, const Frame& f,
+                               const Eigen::Vector3d& uncorrected,
                                const Eigen::Vector3d& predictedCamera,
                                const LineOfSightSettings& s) {
   sweeps_.mode = f.mode;
@@ -276,7 +284,8 @@ void LineOfSightStage::publish(bool enabled, const Frame& f, const Eigen::Vector
   const double lookAhead = s.lookAheadTime;
   const Eigen::Vector3d predicted =
       limitedDisplacement(f.playerVelocity * lookAhead, kMaxPrediction);
-  p[kAhead].radius = p[kPath].radius = enabled && lookAhead > 0.0 ? double(s.sweepRadius) : 0.0;
+  p[kAhead].radius = p[kPath].radius =
+      enabled && lookAheadEnabled && lookAhead > 0.0 ? double(s.sweepRadius) : 0.0;
   p[kPath].from = f.player;
   p[kPath].to = f.player + predicted;
   // as far along it as the last path report proved free (a player walking into a wall stops)

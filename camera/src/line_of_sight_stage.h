@@ -14,6 +14,9 @@
 
 namespace gamecam::detail {
 
+/// The sweeps of this stage: SweepKind Desired, Current, Ahead and Path.
+constexpr int kLineOfSightSweeps = 4;
+
 class LineOfSightStage {
  public:
   /// The published sweep `kind` (radius 0: nothing to test).
@@ -57,23 +60,26 @@ class LineOfSightStage {
   /// After that sub-step, ending at fraction `sEnd`: the camera held on or within the pull-in.
   void afterSubstep(const Frame& frame, Body& body, const Eigen::Vector3d& targetPosition,
                     double sEnd);
-  /// After the integration: the camera moved into the free capsules, counted in diagnostics.
-  void clamp(Body& body, CameraDiagnostics& diagnostics) const;
+  /// After the integration: the camera moved into the free capsules, counted in diagnostics;
+  /// no further than `maxStep` (m) in one update (kNoLimit: all the way).
+  void clamp(Body& body, CameraDiagnostics& diagnostics, double maxStep = kNoLimit) const;
 
   /// The point the current sweep's prediction aims at: the uncorrected desired position
   /// limited along its line.
   Eigen::Vector3d limitedDesired(const Eigen::Vector3d& player,
                                  const Eigen::Vector3d& uncorrected) const;
-  /// Publishes the sweeps for the next update (radius 0 when `enabled` is false).
-  /// `predictedCamera`: where the camera will be after one more update like this one, m.
-  void publish(bool enabled, const Frame& frame, const Eigen::Vector3d& uncorrected,
+  /// Publishes the sweeps for the next update (radius 0 when `enabled` is false; the path and
+  /// look-ahead sweeps radius 0 too when `lookAheadEnabled` is false: another stage looks
+  /// ahead). `predictedCamera`: where the camera will be after one more update like this one, m.
+  void publish(bool enabled, bool lookAheadEnabled, const Frame& frame,
+               const Eigen::Vector3d& uncorrected,
                const Eigen::Vector3d& predictedCamera, const LineOfSightSettings& settings);
 
  private:
   struct Sweeps {
-    SweepD published[kNumSweeps];
-    bool pending[kNumSweeps] = {false, false, false, false};
-    double contact[kNumSweeps] = {0.0, 0.0, 0.0, 0.0};
+    SweepD published[kLineOfSightSweeps];
+    bool pending[kLineOfSightSweeps] = {false, false, false, false};
+    double contact[kLineOfSightSweeps] = {0.0, 0.0, 0.0, 0.0};
     CamMode mode = CamMode::ThirdPerson;  // of the published desired sweep
   };
   struct Pivot {
@@ -98,7 +104,7 @@ class LineOfSightStage {
   PullIn pullIn_;
   bool pulling_ = false;
   bool pinned_ = false;  // held at the pull-in distance (a spring arm) while the limit holds it
-  FreeCapsule capsules_[kNumSweeps];
+  FreeCapsule capsules_[kLineOfSightSweeps];
   int capsuleCount_ = 0;
   Eigen::Vector3d predictedOffset_{0, 0, 0};  // m, focus -> desired in lookAheadTime
   double aheadPathFraction_ = 1.0;  // of the predicted path the last Path report proved free

@@ -48,11 +48,10 @@ double screenHeightFrom(const Subject& s, const Eigen::Vector3d& eye, const Lens
   return std::min(extent, behind);
 }
 
-double allowedScreenHeight(const Subject& s, double distance, double angleDeg, const Lens& lens,
-                           double maxScreenHeight, double slack) {
+double openShotHeight(const Subject& s, double distance, double angleDeg, const Lens& lens) {
   const double a = angleDeg * kDegToRad;
   const Eigen::Vector3d eye = s.focus + distance * Eigen::Vector3d(-std::cos(a), std::sin(a), 0);
-  return std::max(maxScreenHeight, slack * screenHeightFrom(s, eye, lens));
+  return screenHeightFrom(s, eye, lens);
 }
 
 bool insideSubject(const Subject& s, const Eigen::Vector3d& eye, double nearRadius) {

@@ -40,10 +40,9 @@ struct Lens {
 double screenHeightFrom(const Subject& subject, const Eigen::Vector3d& eye, const Lens& lens,
                         double behind = 9.99);
 
-/// The largest screen height a third-person shot may have: maxScreenHeight, or slack times the
-/// open-space shot of the user's `distance` at `angleDeg` when that is closer.
-double allowedScreenHeight(const Subject& subject, double distance, double angleDeg,
-                           const Lens& lens, double maxScreenHeight, double slack);
+/// The screen height of the third-person shot at `distance` (m) and `angleDeg` above the focus's
+/// horizontal plane in open space (aiming at the focus).
+double openShotHeight(const Subject& subject, double distance, double angleDeg, const Lens& lens);
 
 /// Whether `eye` lies inside the subject's capsule grown by `nearRadius` (m).
 bool insideSubject(const Subject& subject, const Eigen::Vector3d& eye, double nearRadius);

@@ -4,7 +4,8 @@
 // from there, then sight rays to the subject), each scored by the shot it will give (seen,
 // framed, not inside, not pulled in, close to the user's choice and to where the camera is
 // heading); the planned viewpoint swings to the best one at a bounded angular speed and
-// acceleration. The camera knows no geometry: it only reads the probes' answers.
+// acceleration, testing the way just ahead and going over the top where the direct way is
+// blocked. The camera knows no geometry: it only reads the probes' answers.
 // camera/MODEL.md states the model.
 #pragma once
 
@@ -13,6 +14,7 @@
 #include "camera_state.h"
 #include "gamecam/camera_settings.h"
 #include "gamecam/camera_types.h"
+#include "probe_memory.h"
 #include "shot_model.h"
 
 namespace gamecam::detail {
@@ -33,28 +35,19 @@ struct SearchContext {
   double baseElevationDeg = 0.0;  ///< its elevation above the focus
   double userDistance = 8.0;      ///< m, the mode's distance
   double allowedHeight = 0.8;     ///< picture heights the subject may cover
+  double framingLimit = 0.68;     ///< picture heights the search keeps it within: framingMargin
+                                  ///< of that, but never below the user's own distance's shot
   Subject subject;                ///< at this update's focus
   Lens lens;
-  double nearRadius = 0.138;            ///< m, the camera's near-plane sphere
-  Eigen::Vector3d camera{0, 0, 0};      ///< m, the camera's position before this update
-  double routineYawDeg = 0.0;           ///< the routine's desired yaw (the yaw is kept near it)
-};
-
-/// One candidate's last answer.
-struct CandidateState {
-  bool known = false;
-  double unreachableUntil = -1.0;  ///< s on the search's clock: no free way there till then
-  double free = 0.0;      ///< m, the probe's free distance from the (predicted) focus
-  double probedAt = 0.0;  ///< s on the search's clock
-  int seen = 0;           ///< sight targets unblocked
-  int targets = 0;        ///< sight targets tested
+  double nearRadius = 0.138;        ///< m, the camera's near-plane sphere
+  Eigen::Vector3d camera{0, 0, 0};  ///< m, the camera's position before this update
+  double routineYawDeg = 0.0;       ///< the routine's desired yaw (the yaw is kept near it)
 };
 
 class ViewpointSearch {
  public:
   /// Takes the answer to probe `index` of the last publish: the sweep's contact distance (m, >=
-  /// the length: clear) and the bit mask of blocked sight targets. Probe 0 is the path probe
-  /// (from the focus to where it will be) when the player moves, else a candidate.
+  /// the length: clear) and the bit mask of blocked sight targets.
   void report(int index, double contactDistance, std::uint32_t blockedTargets);
   int probeCount() const { return probeCount_; }
   const ViewProbe& probe(int index) const { return probes_[index]; }
@@ -63,7 +56,10 @@ class ViewpointSearch {
   /// else the planned viewpoint moved towards the best candidate.
   Pose steer(const Frame& frame, const SearchContext& context, const Pose& routine,
              const ViewpointSearchSettings& settings);
-  /// Publishes this update's probes (none when `enabled` is false or in first person).
+  /// Publishes this update's probes (none when `enabled` is false or in first person): the
+  /// path probe (from the focus along its velocity) while the player moves, the lead probe
+  /// (the way just ahead) while the planned viewpoint swings, then candidates: the target and
+  /// the user's own every update, the others stalest first.
   void publish(bool enabled, const Frame& frame, const SearchContext& context,
                const ViewpointSearchSettings& settings);
   /// Whether the planned viewpoint is moving (the line of sight then turns).
@@ -73,75 +69,94 @@ class ViewpointSearch {
   void reset();
 
  private:
-  struct Planned {
-    double yaw = 0.0;        // deg, offset from the user's heading
-    double elevation = 0.0;  // deg, offset from the user's elevation
-    double rate = 0.0;       // deg/s along the way to the target
-    double distance = 0.0;   // m
+  /// A direction around the focus: world heading and elevation, degrees.
+  struct Bearing {
+    double heading = 0.0;
+    double elevation = 0.0;
   };
+  struct Planned {
+    Bearing bearing;        // where the planned viewpoint is, seen from the focus
+    double rate = 0.0;      // deg/s along the way to the target
+    double distance = 0.0;  // m
+  };
+  enum class Way { Direct, OverTop };
+  static constexpr int kPathProbe = -1;  // probeCandidate_ of the path probe
+  static constexpr int kLeadProbe = -2;  // of the lead probe
 
+  // answers
   void takeReports(const Frame& frame);
-  /// Forgets the candidates and the target (a new start, a new mode).
-  void restartChoice();
-  void start(const SearchContext& context);
-  void rebase(const SearchContext& context);
-  double cost(int candidate, const SearchContext& context, const ViewpointSearchSettings& s,
-              bool& good) const;
-  void choose(const SearchContext& context, const ViewpointSearchSettings& settings, double dt);
-  /// Whether a viewpoint in direction u with `free` metres free and `seen` of `targets` sight
-  /// targets unblocked gives a good shot.
-  bool goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
-                const SearchContext& context, const ViewpointSearchSettings& s) const;
-  /// The offsets the planned viewpoint heads for now: the target, or on the way over the top
-  /// (up at the highest elevation, across, down) when the direct way is blocked.
-  CandidateOffset waypoint(const ViewpointSearchSettings& s) const;
-  /// The offsets `angle` degrees from the planned viewpoint towards `to` (no further than it).
-  CandidateOffset towards(const CandidateOffset& to, double angle,
-                          const ViewpointSearchSettings& s) const;
   void takeLeadReport(const SearchContext& context, const ViewpointSearchSettings& s);
-  void swing(const ViewpointSearchSettings& settings, double dt);
-  void blendDistance(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
-  Eigen::Vector3d direction(const SearchContext& context, double yawOffset,
-                            double elevationOffset, const ViewpointSearchSettings& s) const;
-  /// The candidate probed longest ago (never probed first) that is not among `taken`.
-  int stalest(const int* taken, int count) const;
-
-  /// Where candidates are probed from this update: the focus moved on by its velocity for
-  /// predictionTime, as far as the last path probe found free.
   Eigen::Vector3d predictedFocus(const Frame& frame, const ViewpointSearchSettings& s) const;
 
-  static constexpr int kPathProbe = -1;  // probeCandidate_ of the path probe
-  static constexpr int kLeadProbe = -2;  // of the lead probe (the way ahead of a swing)
-  enum class Way { Direct, OverTop };
+  // the candidates of this update
+  void placeCandidates(const SearchContext& context, const ViewpointSearchSettings& s);
+  /// The bearing of candidate offsets from the user's viewpoint (the elevation clamped).
+  Bearing bearingOf(const SearchContext& context, const CandidateOffset& offset,
+                    const ViewpointSearchSettings& s) const;
+  static Eigen::Vector3d unit(const Bearing& b);
+  bool goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
+                const SearchContext& context, const ViewpointSearchSettings& s) const;
+  /// The cost of a viewpoint at bearing `b` (unit `u`) whose answer is `known`, reached from
+  /// the planned viewpoint; `good` tells whether it gives a good shot.
+  double cost(const Bearing& b, const Eigen::Vector3d& u, const ProbeSample& known,
+              bool reachable, const SearchContext& context, const ViewpointSearchSettings& s,
+              bool& good) const;
+  void choose(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
+  void setTarget(int candidate, const Bearing& bearing);
+  int stalest(const int* taken, int count) const;
 
-  CandidateState candidates_[kCandidates];
+  // the planned viewpoint
+  void start(const SearchContext& context);
+  void rebase(const SearchContext& context);
+  void restartChoice();
+  /// Where the planned viewpoint heads now: the target, or on the way over the top (up at the
+  /// highest elevation, across, down) when the direct way is blocked.
+  Bearing waypoint(const ViewpointSearchSettings& s) const;
+  /// The bearing `angle` degrees from the planned viewpoint towards `to` (no further than it).
+  Bearing towards(const Bearing& to, double angle) const;
+  /// The target's bearing this update: the user's own follows the player.
+  void aimTarget(const SearchContext& context, const ViewpointSearchSettings& s);
+  void swing(const ViewpointSearchSettings& s, double dt);
+  void blendDistance(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
+  void addProbe(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Subject* subject,
+                int candidate, const ViewpointSearchSettings& s);
+
+  // probe answers, remembered by direction
+  ProbeMemory memory_;
   ViewProbe probes_[kMaxViewProbes];
   int probeCandidate_[kMaxViewProbes] = {};
   bool pending_[kMaxViewProbes] = {};
   double contact_[kMaxViewProbes] = {};
   std::uint32_t blocked_[kMaxViewProbes] = {};
-  Eigen::Vector3d pathStop_{0, 0, 0};  // m, where the last path probe's sphere stopped
+  int probeCount_ = 0;
+  CamMode probeMode_ = CamMode::FirstPerson;  // of the published probes
+  double probedAt_ = 0.0;                      // s, the clock when they were published
+  Eigen::Vector3d pathStop_{0, 0, 0};          // m, where the last path probe's sphere stopped
   bool pathKnown_ = false;
-  CandidateOffset lead_{0, 0};  // the offsets the lead probe tested
+
+  // this update's candidates: world directions and what the memory knows of them
+  Eigen::Vector3d directions_[kCandidates];
+  const ProbeSample* known_[kCandidates] = {};
+  double unreachableUntil_[kCandidates] = {};  // s: no free way there until then
+
+  // the target and the way there: an alternative keeps the world bearing it was chosen at
+  int target_ = 0;
+  Bearing targetBearing_;
+  bool locked_ = false;  // the planned viewpoint follows the user's own exactly
+  bool targetGood_ = true;
+  double userGoodFor_ = 0.0;    // s the user's viewpoint has been good
+  Bearing lead_;                // the bearing the lead probe tested
   bool leadPending_ = false;    // a lead probe answer arrived this update
   bool leadClear_ = true;       // the last lead probe found a good view
   double leadFree_ = 0.0;       // m, its free distance
   int leadSeen_ = 0;            // its sight targets unblocked
   Way way_ = Way::Direct;
   double blockedFor_ = 0.0;  // s the swing has waited at a blocked lead
-  int probeCount_ = 0;
-  CamMode probeMode_ = CamMode::FirstPerson;  // of the published probes
-  double probedAt_ = 0.0;                      // s, the clock when they were published
 
+  // the planned viewpoint
   bool running_ = false;  // planned state valid (third person or isometric)
-  CamMode mode_ = CamMode::ThirdPerson;
-  double baseHeading_ = 0.0;    // deg, of the last update
-  double baseElevation_ = 0.0;  // deg
   Planned planned_;
-  int target_ = 0;
-  bool targetGood_ = true;
-  double userGoodFor_ = 0.0;  // s the user's viewpoint has been good
-  double clock_ = 0.0;        // s
+  double clock_ = 0.0;  // s
   double blendElapsed_ = 0.0;
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;

@@ -41,6 +41,35 @@ std::optional<float> sweepFromClearStart(const CollisionWorld& world, const Eige
 
 }  // namespace
 
+std::optional<SweepHit> sphereSweepHit(const CollisionWorld& world, const Eigen::Vector3f& from,
+                                       const Eigen::Vector3f& to, float radius) {
+  if (!validSweep(from, to, radius)) return std::nullopt;
+  SphereContacts contacts;
+  world.sphereContacts(from, radius, contacts);
+  if (contacts.count > 0) {  // touching at the start: away from the contacts' mean point
+    const Eigen::Vector3f away = from - contacts.avgPoint;
+    return SweepHit{0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized())
+                                              : Eigen::Vector3f::Zero()};
+  }
+  const btVector3 a(from.x(), from.y(), from.z());
+  const btVector3 b(to.x(), to.y(), to.z());
+  btTransform start = btTransform::getIdentity();
+  btTransform end = btTransform::getIdentity();
+  start.setOrigin(a);
+  end.setOrigin(b);
+  const btSphereShape shape(radius);
+  btCollisionWorld::ClosestConvexResultCallback callback(a, b);
+  world.bulletWorld().convexSweepTest(&shape, start, end, callback);
+  if (!callback.hasHit()) return std::nullopt;
+  const btVector3& n = callback.m_hitNormalWorld;
+  Eigen::Vector3f normal(n.x(), n.y(), n.z());
+  if ((to - from).dot(normal) > 0.0f) normal = -normal;  // facing the sphere
+  return SweepHit{std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) *
+                      (to - from).norm(),
+                  normal.norm() > 1e-6f ? Eigen::Vector3f(normal.normalized())
+                                        : Eigen::Vector3f::Zero()};
+}
+
 std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vector3f& from,
                                  const Eigen::Vector3f& to, float radius) {
   if (!validSweep(from, to, radius)) return std::nullopt;
@@ -83,8 +112,23 @@ void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {
         case SweepKind::Path:
           out.pathSweepContact = *contact;
           break;
+        case SweepKind::Motion:  // reportMotion()'s
+          break;
       }
     }
+  }
+}
+
+void CameraGlue::reportMotion(GameCamera& camera, GlueReport& out) {
+  const SphereSweep sweep = camera.sphereSweep(SweepKind::Motion);
+  if (!validSweep(sweep.from, sweep.to, sweep.radius)) return;
+  ++out.sweepsTested;
+  const std::optional<SweepHit> hit = sphereSweepHit(world_, sweep.from, sweep.to, sweep.radius);
+  if (hit) {
+    out.motionSweepContact = hit->distance;
+    camera.setSweepResult(SweepKind::Motion, hit->distance, hit->normal);
+  } else {
+    camera.setSweepResult(SweepKind::Motion, (sweep.to - sweep.from).norm());
   }
 }
 

@@ -27,9 +27,22 @@ struct GlueReport {
   float currentSweepContact = -1.0f;  ///< m, first contact of the current sweep; -1: clear
   float aheadSweepContact = -1.0f;    ///< m, first contact of the look-ahead sweep; -1: clear
   float pathSweepContact = -1.0f;     ///< m, first contact of the focus-path sweep; -1: clear
+  float motionSweepContact = -1.0f;   ///< m, first contact of the camera's motion sweep; -1: clear
   int probesTested = 0;               ///< view probes answered (viewpoint search)
   int probeRays = 0;                  ///< sight segments tested for them
 };
+
+/// The first contact of a sphere swept from `from` to `to`: the distance its centre travelled
+/// (m) and the unit surface normal there, facing the sphere (zero when it cannot be told).
+struct SweepHit {
+  float distance = 0.0f;
+  Eigen::Vector3f normal{0, 0, 0};
+};
+
+/// sphereSweep() with the contact's normal; a sphere touching at `from` gives distance 0 and
+/// the direction from the touching triangles' mean nearest point to `from`.
+std::optional<SweepHit> sphereSweepHit(const CollisionWorld& world, const Eigen::Vector3f& from,
+                                       const Eigen::Vector3f& to, float radius);
 
 /// The distance from `from` to the centre of a sphere of `radius` moving to `to` when it first
 /// touches the world's geometry (Bullet convexSweepTest with a btSphereShape, closest hit), m,
@@ -55,6 +68,7 @@ class CameraGlue {
     GlueReport out;
     reportRay(camera, out);
     reportSweeps(camera, out);
+    reportMotion(camera, out);
     reportProbes(camera, out);
     reportSphere(camera, out);
     return out;
@@ -63,6 +77,8 @@ class CameraGlue {
   void reportRay(GameCamera& camera, GlueReport& out);
   /// The sweep part of report(): every sweep with something to test is reported, hit or not.
   void reportSweeps(GameCamera& camera, GlueReport& out);
+  /// The guard's motion sweep of report(): its first contact and the normal there.
+  void reportMotion(GameCamera& camera, GlueReport& out);
   /// The view probes of report(): each probe's sweep, then the sight segments from where its
   /// sphere stopped to each target.
   void reportProbes(GameCamera& camera, GlueReport& out);

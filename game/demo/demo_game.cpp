@@ -193,12 +193,14 @@ void DemoGame::Update(const GameTime& gameTime) {
   camPad.dpadLeft = pad.DPad.Left == ButtonState::Pressed;
   camPad.dpadRight = pad.DPad.Right == ButtonState::Pressed;
   const Eigen::Vector3f focus = player_->focusPoint();
+  if (!camera_.initialized()) settleCamera(focus, player_->orientation(), dt);
   camera_.update(dt, focus, player_->orientation(), camPad);
   clock.lap(timings_.camera);
   GlueReport report;
   glue_->reportRay(camera_, report);
   clock.lap(timings_.ray);
   glue_->reportSweeps(camera_, report);
+  glue_->reportMotion(camera_, report);
   glue_->reportProbes(camera_, report);
   clock.lap(timings_.sweeps);
   glue_->reportSphere(camera_, report);
@@ -241,6 +243,20 @@ void DemoGame::Update(const GameTime& gameTime) {
   progress_->update(static_cast<int>(gameTime.Frame + 1));
 
   if (gameTime.Frame + 1 >= script_.frameCount()) Exit();
+}
+
+void DemoGame::settleCamera(const Eigen::Vector3f& focus, const Eigen::Vector3f& orientation,
+                            float dt) {
+  // Before the first frame the camera runs kSettleSeconds against the spawn, its queries
+  // answered, and is then cut to where that took it: the first picture already avoids what the
+  // player spawns next to, instead of starting inside it.
+  const int updates = static_cast<int>(std::ceil(kSettleSeconds / dt));
+  for (int i = 0; i < updates; ++i) {
+    camera_.update(dt, focus, orientation, PadInput{});
+    glue_->report(camera_);
+  }
+  camera_.snapToDesired();
+  glue_->reset();
 }
 
 ShotView DemoGame::shotView() const {

@@ -68,6 +68,9 @@ class DemoGame : public Game {
 
  private:
   void setAvoidance(const std::string& name);
+  /// Runs the camera kSettleSeconds at the spawn before the first frame (queries answered),
+  /// then cuts it to its desired pose.
+  void settleCamera(const Eigen::Vector3f& focus, const Eigen::Vector3f& orientation, float dt);
   /// The picture of this frame, for the shot's ground truth.
   ShotView shotView() const;
   /// The player as the shot's ground truth judges it, framed at `focus`.
@@ -94,6 +97,9 @@ class DemoGame : public Game {
   double loadSeconds_ = 0.0;
   std::unique_ptr<FrameOutput> output_;
 };
+
+/// Seconds the camera runs against the spawn before the first frame (DemoGame::settleCamera).
+constexpr float kSettleSeconds = 1.0f;
 
 /// The script's camera mode name for a camera mode.
 const char* modeName(CamMode mode);

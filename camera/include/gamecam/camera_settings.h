@@ -62,6 +62,21 @@ struct LineOfSightSettings {
   bool valid() const;
 };
 
+/// The guard (beyond the thesis): the camera's own motion over the next update is swept, and a
+/// reported contact becomes a plane the camera does not cross (it slides along it), so it never
+/// enters geometry and never jumps out of it.
+struct GuardSettings {
+  float radius = 0.2f;       ///< m, radius of the motion sweep: it must exceed the near-plane
+                             ///< sphere (~0.14 m here); typical 0.16 .. 0.4
+  float extrapolate = 1.0f;  ///< the sweep goes this many predicted updates' motions further than
+                             ///< the next update (the update's motion is not known exactly);
+                             ///< typical 0.5 .. 3
+  float rescueSpeed = 12.0f;  ///< m/s: a camera found outside the space its line-of-sight sweeps
+                              ///< proved free is moved back at most this fast (no jump);
+                              ///< typical 5 .. 30
+  bool valid() const;
+};
+
 /// The subject the camera frames: the player's capsule around the focus point the game passes
 /// to update(). The viewpoint search aims at it, probes its visibility and keeps it framed.
 struct SubjectSettings {
@@ -141,6 +156,7 @@ struct CameraSettings {
   SphereSettings sphere;
   LineOfSightSettings lineOfSight;
   ViewpointSearchSettings search;
+  GuardSettings guard;
   SubjectSettings subject;
 
   // --- pad controls (appendix A.2.5), per second, never per frame ---

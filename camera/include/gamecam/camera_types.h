@@ -23,8 +23,11 @@ enum class Avoidance : unsigned {
   LineOfSight = 1u << 2,  ///< swept spheres: distance limit, pull-in, clamp (LineOfSightSettings)
   ViewpointSearch = 1u << 3,  ///< candidate viewpoints around the player, probed by the game;
                               ///< the camera moves to a good shot (ViewpointSearchSettings)
-  Thesis = Ray | Sphere,      ///< the thesis's "ray and sphere" (the default)
-  Smart = LineOfSight | ViewpointSearch,  ///< the search, with the line of sight as safety net
+  Guard = 1u << 4,  ///< the camera's own motion is swept and stopped at contact, sliding along
+                    ///< it (GuardSettings); replaces the line of sight's clamp
+  Thesis = Ray | Sphere,  ///< the thesis's "ray and sphere" (the default)
+  Smart = LineOfSight | ViewpointSearch | Guard,  ///< the search, the line of sight's pull-in
+                                                  ///< and the guard
 };
 
 constexpr Avoidance operator|(Avoidance a, Avoidance b) {
@@ -69,8 +72,10 @@ enum class SweepKind {
   Path,     ///< the focus's predicted path: from the player's focus to where it will be in
             ///< lookAheadTime; where it is blocked the player will stop, so the look-ahead
             ///< starts no further
+  Motion,   ///< the camera's own motion (Avoidance::Guard): from where it is past where it
+            ///< will be after the next update; report the contact normal too
 };
-constexpr int kNumSweeps = 4;
+constexpr int kNumSweeps = 5;
 
 /// A sphere the game should sweep against its geometry after update(): from `from` to `to`
 /// with radius `radius`, reporting the distance from `from` at which the moving sphere's
@@ -144,6 +149,8 @@ struct CameraDiagnostics {
   std::uint64_t lineOfSightCuts = 0;    ///< of those, the clamps that moved it farther than
                                         ///< kCutDistance (5 cm): a visible cut, the line of
                                         ///< sight blocked too suddenly for the pull-in
+  std::uint64_t guardContacts = 0;      ///< updates in which the guard kept the camera on the
+                                        ///< free side of a reported contact
 };
 
 /// A line-of-sight clamp moving the camera farther than this in one update counts as a cut, m.

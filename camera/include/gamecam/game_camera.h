@@ -137,6 +137,9 @@ class GameCamera {
   /// update that received none runs the thesis's model unchanged. Negative or non-finite
   /// distances are rejected and counted.
   void setSweepResult(SweepKind which, float contactDistance);
+  /// The same with the surface normal at the contact (SweepKind::Motion uses it: the guard keeps
+  /// the camera on the free side of the contact's plane; zero: unknown).
+  void setSweepResult(SweepKind which, float contactDistance, const Eigen::Vector3f& normal);
   /// The limit the desired sweeps currently put on the distance from the player to the
   /// desired position, metres; +infinity when there is none.
   float lineOfSightLimit() const;

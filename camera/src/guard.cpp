@@ -1,0 +1,46 @@
+// The guard: the camera's motion swept, a contact's plane kept.
+#include "guard.h"
+
+#include <algorithm>
+
+#include "line_of_sight.h"
+
+namespace gamecam::detail {
+
+SphereSweep Guard::sweep() const {
+  return SphereSweep{from_.cast<float>(), to_.cast<float>(), static_cast<float>(radius_)};
+}
+
+void Guard::report(double contactDistance, const Eigen::Vector3d& normal) {
+  pending_ = true;
+  contact_ = contactDistance;
+  normal_ = normal;
+}
+
+bool Guard::constrain(Body& body) {
+  if (!pending_) return false;
+  pending_ = false;
+  const SweepD sweep{from_, to_, radius_};
+  const double length = sweepLength(sweep);
+  if (!(length > 0.0) || !sweepHit(contact_, length)) return false;
+  const Eigen::Vector3d along = (to_ - from_) / length;
+  const Eigen::Vector3d n = normal_.norm() > 1e-9 ? Eigen::Vector3d(normal_.normalized())
+                                                  : Eigen::Vector3d(-along);
+  const Eigen::Vector3d contact = from_ + along * std::max(0.0, contact_);
+  const double depth = n.dot(body.position - contact);
+  if (depth >= 0.0) return false;
+  body.position -= n * depth;
+  const double into = n.dot(body.velocity);
+  if (into < 0.0) body.velocity -= n * into;
+  return true;
+}
+
+void Guard::publish(bool enabled, const Eigen::Vector3d& position,
+                    const Eigen::Vector3d& predicted, const GuardSettings& s) {
+  pending_ = false;
+  from_ = position;
+  to_ = predicted + (predicted - position) * double(s.extrapolate);
+  radius_ = enabled ? double(s.radius) : 0.0;
+}
+
+}  // namespace gamecam::detail

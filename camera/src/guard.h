@@ -1,0 +1,42 @@
+// The guard as a stage of the camera (beyond the thesis): the camera's own motion over the next
+// update is published as a sphere sweep; the reported first contact and its normal become a
+// plane the camera does not cross after its next integration (it slides along it, the velocity
+// into the plane removed), so it neither enters geometry nor is teleported out of it.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "camera_state.h"
+#include "gamecam/camera_settings.h"
+#include "gamecam/camera_types.h"
+
+namespace gamecam::detail {
+
+class Guard {
+ public:
+  /// The published motion sweep (radius 0: nothing to test).
+  SphereSweep sweep() const;
+  /// Takes the sweep's first-contact distance (m) and the surface normal there (any length;
+  /// zero: unknown, the sweep's direction reversed is taken).
+  void report(double contactDistance, const Eigen::Vector3d& normal);
+  /// After the integration: keeps the body on the free side of the reported contact's plane.
+  /// Returns whether it moved the body.
+  bool constrain(Body& body);
+  /// Publishes the sweep from `position` towards `predicted` (where the camera will be after
+  /// the next update), extended by settings.extrapolate times that motion.
+  void publish(bool enabled, const Eigen::Vector3d& position, const Eigen::Vector3d& predicted,
+               const GuardSettings& settings);
+  void reset() { pending_ = false; }
+
+ private:
+  Eigen::Vector3d from_{0, 0, 0};
+  Eigen::Vector3d to_{0, 0, 0};
+  double radius_ = 0.0;
+  bool pending_ = false;
+  double contact_ = 0.0;
+  Eigen::Vector3d normal_{0, 0, 0};
+};
+
+}  // namespace gamecam::detail

@@ -1,0 +1,27 @@
+// The search's memory of probe answers, by direction.
+#include "probe_memory.h"
+
+namespace gamecam::detail {
+
+void ProbeMemory::clear() {
+  for (ProbeSample& s : samples_) s = ProbeSample{};
+}
+
+void ProbeMemory::add(int slot, const ProbeSample& sample) {
+  if (slot >= 0 && slot < kProbeSlots) samples_[slot] = sample;
+}
+
+const ProbeSample* ProbeMemory::find(int slot, const Eigen::Vector3d& direction,
+                                     double cosTolerance, double since) const {
+  auto usable = [&](const ProbeSample& s) {
+    return s.at >= 0.0 && s.at >= since && s.direction.dot(direction) >= cosTolerance;
+  };
+  if (slot >= 0 && slot < kProbeSlots && usable(samples_[slot])) return &samples_[slot];
+  const ProbeSample* best = nullptr;
+  for (const ProbeSample& s : samples_) {
+    if (usable(s) && (!best || s.at > best->at)) best = &s;
+  }
+  return best;
+}
+
+}  // namespace gamecam::detail
