@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include <Eigen/Geometry>
 
@@ -23,6 +25,8 @@ bool finite(float v) { return std::isfinite(v); }
 
 // The user's own third-person shot is framed up to this times its open-space height.
 constexpr double kOwnShotSlack = 1.02;
+// m beyond the subject's capsule grown by the near-plane sphere the line of sight's limit stops.
+constexpr double kOutsideMargin = 0.1;
 
 // Stores a clamped copy of a finite value; counts what it refuses or clamps.
 void setClamped(double& target, float value, double lo, double hi, CameraDiagnostics& diag) {
@@ -207,8 +211,20 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   lineOfSight_.trackOffset(f, previousDesired_.position, desired.position,
                            settings_.lineOfSight.lookAheadTime);
   const Target target = correctedTarget(f, desired);            // 4
+  const Eigen::Vector3d dbg0 = body_.position;  // TEMP
   integrate(f, target, sphere_.takePenalty(settings_.sphere));  // 5
+  const Eigen::Vector3d dbg1 = body_.position;
+  if (aiming(f)) search_.keepOut(body_, f, context, (target.to.position - f.player).norm());
+  const Eigen::Vector3d dbg2 = body_.position;
   constrain(f.dt);                                              // 6
+  static long dbgCount = 0;
+  ++dbgCount;
+  if (std::getenv("GC_MOVE") && ((dbg1 - dbg0).norm() > 0.4 || (dbg2 - dbg1).norm() > 0.2 ||
+                                 (body_.position - dbg2).norm() > 0.2)) {
+    std::fprintf(stderr, "%ld move: integrate %.2f keepout %.2f constrain %.2f (d %.2f -> %.2f)\n",
+                 dbgCount, (dbg1 - dbg0).norm(), (dbg2 - dbg1).norm(), (body_.position - dbg2).norm(),
+                 (dbg0 - f.previousPlayer).norm(), (body_.position - f.player).norm());
+  }
   previousDesired_ = desired;
   desired_ = target.to;
   modeChanged_ = false;
@@ -340,6 +356,7 @@ SearchContext CameraCore::searchContext(const Frame& f, const Pose& routine) con
   c.nearRadius = nearSphereRadius_;
   c.camera = body_.position;
   c.routineYawDeg = routine.yawDeg;
+  c.plannedFree = lineOfSight_.pendingDesiredFree();
   return c;
 }
 
@@ -367,8 +384,14 @@ Target CameraCore::correctedTarget(const Frame& f, const Pose& desired) {
   // the reported ray hit corrects the previous and the new desired pose alike
   ray_.correct(f, desired.position, settings_.ray, icLookDir_, t, diagnostics_.ignoredReports);
   // the swept line of sight limits the distance at both ends of the interpolation
-  lineOfSight_.limitTarget(f, desired_.position, settings_.lineOfSight, nearSphereRadius_,
-                           search_.swinging(), t, diagnostics_.ignoredReports);
+  LineOfSightUpdate los;
+  if (uses(Avoidance::ViewpointSearch)) {  // the search steers: turns, switches, never inside
+    los.lineTurns = search_.swinging();
+    los.holdOnSwitch = false;
+    los.floor = settings_.subject.radius + nearSphereRadius_ + kOutsideMargin;
+  }
+  lineOfSight_.limitTarget(f, desired_.position, settings_.lineOfSight, nearSphereRadius_, los, t,
+                           diagnostics_.ignoredReports);
   return t;
 }
 
@@ -396,12 +419,18 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
     aimStep_ = stepCoefficients(settings_, h, settings_.search.aimStiffness);
   }
   const bool aim = aiming(f);
+  const bool follow = aim && search_.exiting();  // out of the head: the path followed exactly
   for (int i = 0; i < n; ++i) {  // the target sampled at each sub-step's start time
     const double s = static_cast<double>(i) / n;
     Pose at = target.at(s);
     if (aim) aimAt(at, body_.position, f.playerAt(s), body_.yaw);
     lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
     integrateSubstep(body_, aim ? aimStep_ : step_, at, penalty);
+    if (follow) {
+      const Eigen::Vector3d next = target.at(static_cast<double>(i + 1) / n).position;
+      body_.velocity = (next - at.position) / h;
+      body_.position = next;
+    }
     lineOfSight_.afterSubstep(f, body_, at.position, static_cast<double>(i + 1) / n);
   }
 }

@@ -30,6 +30,12 @@ void LineOfSightStage::report(SweepKind kind, double contactDistance) {
   sweeps_.contact[static_cast<int>(kind)] = contactDistance;
 }
 
+double LineOfSightStage::pendingDesiredFree() const {
+  if (!sweeps_.pending[kDesired]) return kNoLimit;
+  const double length = sweepLength(sweeps_.published[kDesired]);
+  return std::min(sweeps_.contact[kDesired], length);
+}
+
 bool LineOfSightStage::reported() const {
   return sweeps_.pending[0] || sweeps_.pending[1] || sweeps_.pending[2] || sweeps_.pending[3];
 }
@@ -146,7 +152,8 @@ void LineOfSightStage::updateLimit(double allowed, double fullDistance, double d
 bool LineOfSightStage::limitDesired(const Frame& f, double allowed,
                                     const Eigen::Vector3d& heldDesired,
                                     const LineOfSightSettings& s, double nearRadius,
-                                    bool lineTurns, Target& target, std::uint64_t& ignored) {
+                                    const LineOfSightUpdate& update, Target& target,
+                                    std::uint64_t& ignored) {
   sweeps_.pending[kDesired] = false;
   const SweepD& sweep = sweeps_.published[kDesired];
   const double length = sweepLength(sweep);
@@ -154,19 +161,23 @@ bool LineOfSightStage::limitDesired(const Frame& f, double allowed,
   if (testable(sweep)) capsules_[capsuleCount_++] = freeCapsule(sweep, contact, nearRadius);
   allowed = std::min(sweepHit(contact, length) ? contact : kNoLimit, allowed);
   if (sweeps_.mode != f.mode) {  // the previous mode's line: hold still until this one answers
-    ++ignored;
+    ++ignored;                    // (unless another stage steers the switch)
     limit_ = DistanceLimit{};
-    target.from.position = target.to.position = heldDesired;
+    if (update.holdOnSwitch) target.from.position = target.to.position = heldDesired;
     return false;
   }
   if (testable(sweep)) {
-    updateLimit(allowed, (target.to.position - f.player).norm(), f.dt, lineTurns, s);
+    updateLimit(allowed, (target.to.position - f.player).norm(), f.dt, update.lineTurns, s);
   } else {
     ++ignored;
   }
-  target.from.position = limitAlongLine(f.previousPlayer, target.from.position, limit_.limit);
-  target.to.position = limitAlongLine(f.player, target.to.position, limit_.limit);
+  target.from.position = limitAlongLine(f.previousPlayer, target.from.position, effectiveLimit());
+  target.to.position = limitAlongLine(f.player, target.to.position, effectiveLimit());
   return true;
+}
+
+double LineOfSightStage::effectiveLimit() const {
+  return limit_.limit == kNoLimit ? kNoLimit : std::max(limit_.limit, floor_);
 }
 
 void LineOfSightStage::addCapsule(SweepKind kind, double nearRadius, std::uint64_t& ignored) {
@@ -182,8 +193,10 @@ void LineOfSightStage::addCapsule(SweepKind kind, double nearRadius, std::uint64
 
 void LineOfSightStage::limitTarget(const Frame& f, const Eigen::Vector3d& heldDesired,
                                    const LineOfSightSettings& s, double nearRadius,
-                                   bool lineTurns, Target& target, std::uint64_t& ignored) {
+                                   const LineOfSightUpdate& update, Target& target,
+                                   std::uint64_t& ignored) {
   capsuleCount_ = 0;
+  floor_ = update.floor;
   // the look-ahead's contact, when it has one for this mode's line (a sphere touching already at
   // its start, e.g. a predicted focus inside a wall the player will stop at, tells nothing)
   const bool reachable = aheadReachable(ignored);
@@ -191,7 +204,7 @@ void LineOfSightStage::limitTarget(const Frame& f, const Eigen::Vector3d& heldDe
   bool lineTracked = false;  // this update limits the distance along this mode's line
   if (sweeps_.pending[kDesired]) {
     lineTracked =
-        limitDesired(f, allowed, heldDesired, s, nearRadius, lineTurns, target, ignored);
+        limitDesired(f, allowed, heldDesired, s, nearRadius, update, target, ignored);
   } else {
     limit_ = DistanceLimit{};  // no sweeps reported: the thesis's model
   }
@@ -215,7 +228,7 @@ void LineOfSightStage::beforeSubstep(const Frame& f, const Body& body,
   const double r = offset.norm();
   // the spring's target inside the limit: the camera is free to follow it inwards
   if (pinned_ &&
-      (targetPosition - focus).norm() < std::min(pullIn_.distance, limit_.limit) - kPinTolerance) {
+      (targetPosition - focus).norm() < std::min(pullIn_.distance, effectiveLimit()) - kPinTolerance) {
     pinned_ = false;
   }
   if (!pinned_ && !(pullIn_.distance <= r)) {  // inactive or ahead of the camera: shadow it
@@ -223,7 +236,8 @@ void LineOfSightStage::beforeSubstep(const Frame& f, const Body& body,
     pullIn_.rate = r > 0.0 ? (body.velocity - f.playerVelocity).dot(offset / r) : 0.0;
   }
   pullIn_ =
-      pulledIn(pullIn_, limit_.limit, settings.pullInFrequency, settings.pullInMaxAcceleration, h);
+      pulledIn(pullIn_, effectiveLimit(), settings.pullInFrequency, settings.pullInMaxAcceleration,
+               h);
 }
 
 void LineOfSightStage::afterSubstep(const Frame& f, Body& body,
@@ -245,7 +259,7 @@ void LineOfSightStage::afterSubstep(const Frame& f, Body& body,
   } else if (keepWithinDistance(body.position, body.velocity, focus, f.playerVelocity,
                                 pullIn_.distance, pullIn_.rate)) {
     pinned_ =
-        (targetPosition - focus).norm() >= std::min(pullIn_.distance, limit_.limit) - kPinTolerance;
+        (targetPosition - focus).norm() >= std::min(pullIn_.distance, effectiveLimit()) - kPinTolerance;
   }
 }
 
@@ -266,7 +280,7 @@ void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics, double 
 
 Eigen::Vector3d LineOfSightStage::limitedDesired(const Eigen::Vector3d& player,
                                                  const Eigen::Vector3d& uncorrected) const {
-  return limitAlongLine(player, uncorrected, limit_.limit);
+  return limitAlongLine(player, uncorrected, effectiveLimit());
 }
 
 void LineOfSightStage::publish(bool enabled, bool lookAheadEnabled, const Frame& f,

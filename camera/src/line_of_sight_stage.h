@@ -17,6 +17,15 @@ namespace gamecam::detail {
 /// The sweeps of this stage: SweepKind Desired, Current, Ahead and Path.
 constexpr int kLineOfSightSweeps = 4;
 
+/// How other stages shape this update's line of sight.
+struct LineOfSightUpdate {
+  bool lineTurns = false;     ///< the desired line is being turned around the player: its limit
+                              ///< follows the contact without the hold
+  bool holdOnSwitch = true;   ///< after a mode switch the target is held until the new line is
+                              ///< answered (false: another stage steers the switch)
+  double floor = 0.0;         ///< m, the limit never pulls the camera nearer the focus than this
+};
+
 class LineOfSightStage {
  public:
   /// The published sweep `kind` (radius 0: nothing to test).
@@ -25,8 +34,12 @@ class LineOfSightStage {
   void report(SweepKind kind, double contactDistance);
   /// Whether any sweep report is pending: the stage acts only in updates that received some.
   bool reported() const;
-  /// The limit on the desired distance, m; kNoLimit when there is none.
-  double limit() const { return limit_.limit; }
+  /// The limit on the desired distance (no nearer than the update's floor), m; kNoLimit when
+  /// there is none.
+  double limit() const { return effectiveLimit(); }
+  /// The pending report of the desired sweep: how far from the focus it found the line free, m
+  /// (its length when clear); kNoLimit when none is pending.
+  double pendingDesiredFree() const;
   /// Whether a third-person <-> isometric pivot is under way.
   bool pivoting() const { return blending_; }
 
@@ -46,12 +59,10 @@ class LineOfSightStage {
 
   /// Consumes the reports: limits both ends of `target` along the desired line, proves free
   /// capsules for the clamp and starts or stops the pull-in. `heldDesired` is the last
-  /// update's desired position, held while a report is for the previous mode's line;
-  /// `lineTurns`: the desired line is being turned around the player (its limit then follows
-  /// the contact without the hold).
+  /// update's desired position, held while a report is for the previous mode's line.
   void limitTarget(const Frame& frame, const Eigen::Vector3d& heldDesired,
-                   const LineOfSightSettings& settings, double nearRadius, bool lineTurns,
-                   Target& target, std::uint64_t& ignored);
+                   const LineOfSightSettings& settings, double nearRadius,
+                   const LineOfSightUpdate& update, Target& target, std::uint64_t& ignored);
   /// Whether this update keeps the camera within the pull-in distance.
   bool pulling() const { return pulling_; }
   /// Before sub-step s (fraction of the update) of length h towards `targetPosition`.
@@ -93,14 +104,16 @@ class LineOfSightStage {
   double aheadAllowed(bool usable, std::uint64_t& ignored);
   bool aheadReachable(std::uint64_t& ignored);
   bool limitDesired(const Frame& frame, double allowed, const Eigen::Vector3d& heldDesired,
-                    const LineOfSightSettings& settings, double nearRadius, bool lineTurns,
-                    Target& target, std::uint64_t& ignored);
+                    const LineOfSightSettings& settings, double nearRadius,
+                    const LineOfSightUpdate& update, Target& target, std::uint64_t& ignored);
+  double effectiveLimit() const;
   void updateLimit(double allowed, double fullDistance, double dt, bool lineTurns,
                    const LineOfSightSettings& settings);
   void addCapsule(SweepKind kind, double nearRadius, std::uint64_t& ignored);
 
   Sweeps sweeps_;
   DistanceLimit limit_;
+  double floor_ = 0.0;  // m, of this update
   PullIn pullIn_;
   bool pulling_ = false;
   bool pinned_ = false;  // held at the pull-in distance (a spring arm) while the limit holds it

@@ -38,6 +38,10 @@ constexpr double kMatchCos = 0.9848;      // cos 10 deg: an answer still describ
 constexpr double kComfortable = 10.0;     // m: pulling in from further costs little
 constexpr double kShortenedShare = 0.2;   // of the pull-in cost for any shortening of the user's
 constexpr double kArrived = 0.5;          // deg: a swing this close to its waypoint is there
+constexpr double kExitDistance = 1.0;     // m: a camera starting this close leaves the head
+constexpr double kExitReach = 4.0;        // m: how far its path out goes before the blend
+constexpr double kNotWorse = 0.05;        // m of free distance a way on may lose
+constexpr double kKeepOutMargin = 0.98;   // of the framing limit the keep-out aims at
 
 int bitCount(std::uint32_t v) {
   int n = 0;
@@ -90,7 +94,10 @@ void ViewpointSearch::takeReports(const Frame& frame) {
 void ViewpointSearch::takeLeadReport(const SearchContext& ctx, const ViewpointSearchSettings& s) {
   if (!leadPending_) return;
   leadPending_ = false;
-  leadClear_ = goodView(unit(lead_), leadFree_, leadSeen_, kSightTargets, ctx, s);
+  // a way on into a worse view is waited at; from a bad view any way not worse is taken
+  const bool hereGood = goodView(unit(planned_.bearing), ctx.plannedFree, 1, 1, ctx, s);
+  leadClear_ = goodView(unit(lead_), leadFree_, leadSeen_, kSightTargets, ctx, s) ||
+               (!hereGood && leadFree_ >= std::min(ctx.plannedFree, ctx.userDistance) - kNotWorse);
 }
 
 Eigen::Vector3d ViewpointSearch::predictedFocus(const Frame& frame,
@@ -179,7 +186,34 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
     targetCost = cost(targetBearing_, targetDir, *targetKnown,
                       unreachableUntil_[target_] < clock_, ctx, s, targetGood);
   }
+  // arrived there, the line to it is blocked too close now: a bad shot, whatever the probes
+  // from where the focus will be say
+  const bool blockedNow =
+      !swinging_ && !goodView(unit(planned_.bearing), ctx.plannedFree, 1, 1, ctx, s);
+  if (blockedNow) {
+    targetGood = false;
+    targetCost += kNotGood;
+    if (target_ == 0) goods[0] = false;
+  }
   targetGood_ = targetGood;
+  if (const char* dbg = std::getenv("GC_DEBUG")) {  // TEMP
+    if (gDebugTime > std::atof(dbg) && gDebugTime < std::atof(dbg) + 0.05) {
+      std::fprintf(stderr,
+                   "t %.2f target %d (%.0f %.0f) good %d cost %.2f lead %d way %d planned %.0f %.0f "
+                   "plannedFree %.2f swinging %d\n",
+                   gDebugTime, target_, wrap180(targetBearing_.heading - ctx.baseHeadingDeg),
+                   targetBearing_.elevation, targetGood, targetCost, leadClear_, int(way_),
+                   wrap180(planned_.bearing.heading - ctx.baseHeadingDeg),
+                   planned_.bearing.elevation, ctx.plannedFree, swinging_);
+      for (int i = 0; i < kCandidates; ++i) {
+        if (!known_[i]) continue;
+        std::fprintf(stderr, "  %2d (%4.0f %4.0f) free %6.2f age %.2f seen %d/%d good %d cost %.2f\n",
+                     i, kCandidateOffsets[i].yawDeg, kCandidateOffsets[i].elevationDeg,
+                     known_[i]->free, clock_ - known_[i]->at, known_[i]->seen, known_[i]->targets,
+                     goods[i], costs[i]);
+      }
+    }
+  }
   userGoodFor_ = goods[0] ? userGoodFor_ + dt : 0.0;
   int best = -1;
   for (int i = 0; i < kCandidates; ++i) {
@@ -231,6 +265,7 @@ int ViewpointSearch::stalest(const int* taken, int count) const {
 
 void ViewpointSearch::reset() {
   running_ = false;
+  exiting_ = false;
   restartChoice();
   for (bool& p : pending_) p = false;
   probeCount_ = 0;
@@ -250,12 +285,24 @@ void ViewpointSearch::restartChoice() {
   leadPending_ = false;
 }
 
-void ViewpointSearch::start(const SearchContext& ctx) {
+void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSettings& s) {
   // from where the camera is: its bearing and distance from the focus
   const Eigen::Vector3d offset = ctx.camera - ctx.subject.focus;
   const double distance = offset.norm();
   planned_ = Planned{};
-  planned_.bearing = Bearing{ctx.baseHeadingDeg, ctx.baseElevationDeg};
+  planned_.bearing = bearingOf(ctx, kCandidateOffsets[0], s);
+  exiting_ = distance < kExitDistance && s.exitTime > 0.0f;
+  if (exiting_) {  // out of the player's head: straight towards the user's viewpoint, smoothly,
+                   // as far as a framed shot; the distance blends on from there
+    exitFrom_ = offset;
+    exitElapsed_ = 0.0;
+    planned_.distance = std::min(ctx.userDistance, kExitReach);
+    blendFrom_ = planned_.distance;
+    blending_ = ctx.userDistance > kExitReach;
+    restartChoice();
+    running_ = true;
+    return;
+  }
   if (distance > 1e-3) {
     if (std::hypot(offset.x(), offset.z()) > 1e-3) {
       planned_.bearing.heading =
@@ -349,6 +396,7 @@ void ViewpointSearch::swing(const ViewpointSearchSettings& s, double dt) {
 
 void ViewpointSearch::blendDistance(const SearchContext& ctx, const ViewpointSearchSettings& s,
                                     double dt) {
+  if (exiting_) return;  // the exit path sets the distance
   if (!blending_ || !(s.modeBlendTime > 0.0f)) {
     blending_ = false;
     planned_.distance = ctx.userDistance;
@@ -369,7 +417,7 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   }
   takeReports(frame);
   if (!running_) {
-    start(ctx);
+    start(ctx, s);
   } else if (frame.modeChanged) {
     rebase(ctx);
   }
@@ -385,6 +433,16 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   const Eigen::Vector3d u = unit(planned_.bearing);
   Pose pose;
   pose.position = ctx.subject.focus + u * planned_.distance;
+  if (exiting_) {
+    exitElapsed_ += frame.dt;
+    const double k = smoothstep(exitElapsed_ / s.exitTime);
+    const double reach = std::min(ctx.userDistance, kExitReach);
+    pose.position = ctx.subject.focus + exitFrom_ + (u * reach - exitFrom_) * k;
+    if (k >= 1.0) {
+      exiting_ = false;
+      blendElapsed_ = 0.0;  // the distance blend starts where the exit ends
+    }
+  }
   const double yaw = std::atan2(-u.z(), -u.x()) * kRadToDeg;
   pose.yawDeg = nearestEquivalent(yaw, ctx.routineYawDeg);
   pose.pitchDeg = clamp(std::asin(clamp(-u.y(), -1.0, 1.0)) * kRadToDeg, -kPitchLimitDeg,
@@ -398,6 +456,25 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   status_.goodShot = targetGood_;
   status_.distance = static_cast<float>(planned_.distance);
   return pose;
+}
+
+bool ViewpointSearch::keepOut(Body& body, const Frame& frame, const SearchContext& ctx,
+                              double desiredDistance) const {
+  if (!running_ || exiting_) return false;
+  const Eigen::Vector3d offset = body.position - frame.player;
+  const double r = offset.norm();
+  if (!(r > 1e-3)) return false;
+  // the subject's height in the picture falls about as 1 / distance: where it fits
+  const double height = screenHeightFrom(ctx.subject, body.position, ctx.lens);
+  const double framed = height < 9.0 ? r * height / (kKeepOutMargin * ctx.framingLimit) : 0.0;
+  const double outside = ctx.subject.radius + ctx.nearRadius + kInsideMargin;
+  const double keep = std::min(desiredDistance, std::max(framed, outside));
+  if (!(r < keep)) return false;
+  const Eigen::Vector3d u = offset / r;
+  body.position = frame.player + u * keep;
+  const double inward = (body.velocity - frame.playerVelocity).dot(u);
+  if (inward < 0.0) body.velocity -= u * inward;
+  return true;
 }
 
 // ---- the probes ----

@@ -42,6 +42,8 @@ struct SearchContext {
   double nearRadius = 0.138;        ///< m, the camera's near-plane sphere
   Eigen::Vector3d camera{0, 0, 0};  ///< m, the camera's position before this update
   double routineYawDeg = 0.0;       ///< the routine's desired yaw (the yaw is kept near it)
+  double plannedFree = 1e30;        ///< m the line to the planned viewpoint was found free from
+                                    ///< the focus now (the line of sight's desired sweep)
 };
 
 class ViewpointSearch {
@@ -64,6 +66,15 @@ class ViewpointSearch {
                const ViewpointSearchSettings& settings);
   /// Whether the planned viewpoint is moving (the line of sight then turns).
   bool swinging() const { return swinging_; }
+  /// After the integration: a camera nearer the subject than a framed shot allows (and nearer
+  /// than `desiredDistance`, m, the desired position's after the line of sight's limit) is moved
+  /// out along its line to the focus, losing the velocity that brought it in (relative to the
+  /// player's): the camera never comes into the player, whatever lags. Returns whether it moved.
+  bool keepOut(Body& body, const Frame& frame, const SearchContext& context,
+               double desiredDistance) const;
+  /// Whether the camera is leaving the player's head (after first person): it then follows the
+  /// desired position exactly, on a smooth path out to the planned viewpoint.
+  bool exiting() const { return exiting_; }
   ViewpointStatus status() const { return status_; }
   /// Forgets everything (e.g. when the search is switched off).
   void reset();
@@ -106,7 +117,7 @@ class ViewpointSearch {
   int stalest(const int* taken, int count) const;
 
   // the planned viewpoint
-  void start(const SearchContext& context);
+  void start(const SearchContext& context, const ViewpointSearchSettings& s);
   void rebase(const SearchContext& context);
   void restartChoice();
   /// Where the planned viewpoint heads now: the target, or on the way over the top (up at the
@@ -157,6 +168,9 @@ class ViewpointSearch {
   bool running_ = false;  // planned state valid (third person or isometric)
   Planned planned_;
   double clock_ = 0.0;  // s
+  bool exiting_ = false;
+  Eigen::Vector3d exitFrom_{0, 0, 0};  // m, the camera's offset from the focus as it began
+  double exitElapsed_ = 0.0;           // s
   double blendElapsed_ = 0.0;
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;

@@ -121,11 +121,15 @@ struct ViewpointSearchSettings {
   float swingAcceleration = 600.0f;  ///< deg/s^2, its angular acceleration; typical 200 .. 2000
   float minElevation = -20.0f;   ///< deg, lowest candidate elevation above the focus
   float maxElevation = 85.0f;    ///< deg, highest candidate elevation (89.9 at most)
-  float aimStiffness = 144.0f;   ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
+  float aimStiffness = 400.0f;   ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
                                  ///< from where the camera is, with this stiffness (omega^2);
                                  ///< typical 36 .. 400
   float modeBlendTime = 0.8f;    ///< s: after a mode switch the planned distance blends to the
                                  ///< new mode's over this time (smoothstep); typical 0.3 .. 2
+  float exitTime = 0.35f;        ///< s: leaving first person, the camera moves out of the
+                                 ///< player's head to the planned viewpoint on a smoothstep path
+                                 ///< this long, followed exactly (not by the spring); 0: the
+                                 ///< spring takes it; typical 0.2 .. 1
   bool valid() const;
 };
 
