@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/Geometry>
 
@@ -211,20 +209,8 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   lineOfSight_.trackOffset(f, previousDesired_.position, desired.position,
                            settings_.lineOfSight.lookAheadTime);
   const Target target = correctedTarget(f, desired);            // 4
-  const Eigen::Vector3d dbg0 = body_.position;  // TEMP
   integrate(f, target, sphere_.takePenalty(settings_.sphere));  // 5
-  const Eigen::Vector3d dbg1 = body_.position;
-  if (aiming(f)) search_.keepOut(body_, f, context, (target.to.position - f.player).norm());
-  const Eigen::Vector3d dbg2 = body_.position;
-  constrain(f.dt);                                              // 6
-  static long dbgCount = 0;
-  ++dbgCount;
-  if (std::getenv("GC_MOVE") && ((dbg1 - dbg0).norm() > 0.4 || (dbg2 - dbg1).norm() > 0.2 ||
-                                 (body_.position - dbg2).norm() > 0.2)) {
-    std::fprintf(stderr, "%ld move: integrate %.2f keepout %.2f constrain %.2f (d %.2f -> %.2f)\n",
-                 dbgCount, (dbg1 - dbg0).norm(), (dbg2 - dbg1).norm(), (body_.position - dbg2).norm(),
-                 (dbg0 - f.previousPlayer).norm(), (body_.position - f.player).norm());
-  }
+  constrain(f, context, target);                                // 6
   previousDesired_ = desired;
   desired_ = target.to;
   modeChanged_ = false;
@@ -365,8 +351,7 @@ bool CameraCore::aiming(const Frame& f) const {
          search_.status().active;
 }
 
-void CameraCore::placeAtDesired(const Frame& f, const Pose& desired,
-                                const SearchContext& context) {
+void CameraCore::placeAtDesired(const Frame& f, const Pose& desired, const SearchContext& context) {
   initialized_ = true;
   modeChanged_ = false;
   ray_.reset();
@@ -406,8 +391,8 @@ void aimAt(Pose& target, const Eigen::Vector3d& eye, const Eigen::Vector3d& focu
   if (horizontal > 0.2) {
     target.yawDeg = nearestEquivalent(std::atan2(d.z(), d.x()) * kRadToDeg, currentYawDeg);
   }
-  target.pitchDeg = clamp(std::atan2(d.y(), horizontal) * kRadToDeg, -kPitchLimitDeg,
-                          kPitchLimitDeg);
+  target.pitchDeg =
+      clamp(std::atan2(d.y(), horizontal) * kRadToDeg, -kPitchLimitDeg, kPitchLimitDeg);
 }
 }  // namespace
 
@@ -419,7 +404,9 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
     aimStep_ = stepCoefficients(settings_, h, settings_.search.aimStiffness);
   }
   const bool aim = aiming(f);
-  const bool follow = aim && search_.exiting();  // out of the head: the path followed exactly
+  // out of and into the head: the path followed exactly
+  const bool follow =
+      uses(Avoidance::ViewpointSearch) && ((aim && search_.exiting()) || search_.entering());
   for (int i = 0; i < n; ++i) {  // the target sampled at each sub-step's start time
     const double s = static_cast<double>(i) / n;
     Pose at = target.at(s);
@@ -435,15 +422,23 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
   }
 }
 
-void CameraCore::constrain(double dt) {
+void CameraCore::constrain(const Frame& f, const SearchContext& context, const Target& target) {
+  if (aiming(f)) {  // the search: never nearer the subject than a framed shot
+    Eigen::Vector3d out;
+    if (search_.keepOut(body_, f, context, (target.to.position - f.player).norm(), out) &&
+        lineOfSight_.free(out)) {
+      search_.moveOut(body_, f, out);
+    }
+  }
   if (!uses(Avoidance::Guard)) {  // the line of sight's clamp
     lineOfSight_.clamp(body_, diagnostics_);
     return;
   }
-  // the guard keeps the camera out of geometry; should it be in anyway, the clamp takes it out
-  // at a bounded speed instead of in one jump
-  if (guard_.constrain(body_)) ++diagnostics_.guardContacts;
-  lineOfSight_.clamp(body_, diagnostics_, double(settings_.guard.rescueSpeed) * dt);
+  // the guard keeps the camera out of geometry and moves it out gradually should it be near;
+  // a camera off the space the sweeps proved free goes back there, as gradually
+  if (guard_.constrain(body_, f.dt, settings_.guard)) ++diagnostics_.guardContacts;
+  lineOfSight_.rescue(body_, f.player, f.dt, settings_.guard.rescueSpeed,
+                      settings_.guard.rescueAcceleration);
 }
 
 Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const {
@@ -456,11 +451,14 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
   search_.publish(uses(Avoidance::ViewpointSearch), f, context, settings_.search);
   const Eigen::Vector3d aim = lineOfSight_.limitedDesired(f.player, uncorrected.position);
   lineOfSight_.publish(uses(Avoidance::LineOfSight), !uses(Avoidance::ViewpointSearch), f,
-                       uncorrected.position, predictedCamera(aim),
-                       settings_.lineOfSight);
+                       uncorrected.position, predictedCamera(aim), settings_.lineOfSight);
+  // the guard sweeps where the spring will take the camera, kept within the line of sight's
+  // limit as the pull-in will keep it
   const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;
+  const Eigen::Vector3d spring = predictedPosition(body_, step_, aim, n, 0.0);
+  const Eigen::Vector3d nextFocus = f.player + f.playerVelocity * lastDt_;
   guard_.publish(uses(Avoidance::Guard), body_.position,
-                 predictedPosition(body_, step_, aim, n, 0.0), settings_.guard);
+                 limitAlongLine(nextFocus, spring, lineOfSight_.limit()), settings_.guard);
   rebuildView();
 }
 

@@ -79,7 +79,7 @@ class CameraCore {
   void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty);
   void publish(const Frame& frame, const Pose& uncorrected, const SearchContext& context);
   Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
-  void constrain(double dt);
+  void constrain(const Frame& frame, const SearchContext& context, const Target& target);
   bool uses(Avoidance strategy) const { return includes(avoidance_, strategy); }
   void rebuildView();
   void rebuildProjection();

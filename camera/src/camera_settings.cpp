@@ -1,10 +1,10 @@
 // Validation of the camera's settings, group by group.
 #include "gamecam/camera_settings.h"
 
-#include "gamecam/camera_types.h"
-
 #include <cmath>
 #include <initializer_list>
+
+#include "gamecam/camera_types.h"
 
 namespace gamecam {
 
@@ -34,8 +34,8 @@ bool LineOfSightSettings::valid() const {
 }
 
 bool GuardSettings::valid() const {
-  return allFinite({radius, extrapolate, rescueSpeed}) && radius > 0 && extrapolate >= 0 &&
-         rescueSpeed > 0;
+  return allFinite({radius, extrapolate, rescueSpeed, rescueAcceleration}) && radius > 0 &&
+         extrapolate >= 0 && rescueSpeed > 0 && rescueAcceleration > 0;
 }
 
 bool SubjectSettings::valid() const {
@@ -44,17 +44,19 @@ bool SubjectSettings::valid() const {
 }
 
 bool ViewpointSearchSettings::valid() const {
-  return allFinite({probeRadius, minSeenFraction, maxScreenHeight, closeShotSlack, framingMargin,
-                    probeMaxAge, predictionTime, returnDelay, switchMargin, yawCost,
-                    elevationCost, pullInCost, travelCost, swingRate, swingAcceleration,
-                    minElevation, maxElevation, aimStiffness, modeBlendTime, exitTime}) &&
+  return allFinite({probeRadius,   minSeenFraction, maxScreenHeight,   closeShotSlack,
+                    framingMargin, probeMaxAge,     predictionTime,    returnDelay,
+                    switchMargin,  yawCost,         elevationCost,     pullInCost,
+                    travelCost,    swingRate,       swingAcceleration, minElevation,
+                    maxElevation,  aimStiffness,    modeBlendTime,     exitTime,
+                    enterTime}) &&
          probesPerUpdate >= 1 && probesPerUpdate < kMaxViewProbes && probeRadius > 0 &&
          minSeenFraction >= 0 && minSeenFraction <= 1 && maxScreenHeight > 0 &&
          closeShotSlack > 0 && framingMargin > 0 && probeMaxAge > 0 && predictionTime >= 0 &&
          returnDelay >= 0 && switchMargin >= 0 && yawCost >= 0 && elevationCost >= 0 &&
          pullInCost >= 0 && travelCost >= 0 && swingRate > 0 && swingAcceleration > 0 &&
          minElevation >= -89.9f && maxElevation <= 89.9f && minElevation <= maxElevation &&
-         aimStiffness > 0 && modeBlendTime >= 0 && exitTime >= 0;
+         aimStiffness > 0 && modeBlendTime >= 0 && exitTime >= 0 && enterTime >= 0;
 }
 
 bool CameraSettings::valid() const {

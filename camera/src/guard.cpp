@@ -17,26 +17,42 @@ void Guard::report(double contactDistance, const Eigen::Vector3d& normal) {
   normal_ = normal;
 }
 
-bool Guard::constrain(Body& body) {
-  if (!pending_) return false;
+bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
+  if (!pending_) {
+    outSpeed_ = 0.0;
+    return false;
+  }
   pending_ = false;
   const SweepD sweep{from_, to_, radius_};
   const double length = sweepLength(sweep);
-  if (!(length > 0.0) || !sweepHit(contact_, length)) return false;
+  if (!(length > 0.0) || !sweepHit(contact_, length)) {
+    outSpeed_ = 0.0;
+    return false;
+  }
   const Eigen::Vector3d along = (to_ - from_) / length;
-  const Eigen::Vector3d n = normal_.norm() > 1e-9 ? Eigen::Vector3d(normal_.normalized())
-                                                  : Eigen::Vector3d(-along);
+  const Eigen::Vector3d n =
+      normal_.norm() > 1e-9 ? Eigen::Vector3d(normal_.normalized()) : Eigen::Vector3d(-along);
   const Eigen::Vector3d contact = from_ + along * std::max(0.0, contact_);
+  bool moved = false;
+  if (contact_ <= 0.0 && normal_.norm() > 1e-9) {  // too near already: out, gradually
+    outSpeed_ = std::min(double(s.rescueSpeed), outSpeed_ + double(s.rescueAcceleration) * dt);
+    body.position += n * (outSpeed_ * dt);
+    moved = true;
+  } else {
+    outSpeed_ = 0.0;
+  }
   const double depth = n.dot(body.position - contact);
-  if (depth >= 0.0) return false;
-  body.position -= n * depth;
+  if (depth < 0.0) {
+    body.position -= n * depth;
+    moved = true;
+  }
   const double into = n.dot(body.velocity);
-  if (into < 0.0) body.velocity -= n * into;
-  return true;
+  if (moved && into < 0.0) body.velocity -= n * into;
+  return moved;
 }
 
-void Guard::publish(bool enabled, const Eigen::Vector3d& position,
-                    const Eigen::Vector3d& predicted, const GuardSettings& s) {
+void Guard::publish(bool enabled, const Eigen::Vector3d& position, const Eigen::Vector3d& predicted,
+                    const GuardSettings& s) {
   pending_ = false;
   from_ = position;
   to_ = predicted + (predicted - position) * double(s.extrapolate);

@@ -21,9 +21,11 @@ class Guard {
   /// Takes the sweep's first-contact distance (m) and the surface normal there (any length;
   /// zero: unknown, the sweep's direction reversed is taken).
   void report(double contactDistance, const Eigen::Vector3d& normal);
-  /// After the integration: keeps the body on the free side of the reported contact's plane.
-  /// Returns whether it moved the body.
-  bool constrain(Body& body);
+  /// After the integration: keeps the body on the free side of the reported contact's plane;
+  /// when the sweep touched already at its start (the camera nearer geometry than the radius),
+  /// also moves it out along the normal at a speed that grows by settings.rescueAcceleration up
+  /// to settings.rescueSpeed (no jump). Returns whether it moved the body.
+  bool constrain(Body& body, double dt, const GuardSettings& settings);
   /// Publishes the sweep from `position` towards `predicted` (where the camera will be after
   /// the next update), extended by settings.extrapolate times that motion.
   void publish(bool enabled, const Eigen::Vector3d& position, const Eigen::Vector3d& predicted,
@@ -37,6 +39,7 @@ class Guard {
   bool pending_ = false;
   double contact_ = 0.0;
   Eigen::Vector3d normal_{0, 0, 0};
+  double outSpeed_ = 0.0;  // m/s of a push out of a start contact
 };
 
 }  // namespace gamecam::detail

@@ -9,8 +9,7 @@
 
 namespace gamecam::detail {
 
-StepCoefficients stepCoefficients(const CameraSettings& s, double h,
-                                  double orientationStiffness) {
+StepCoefficients stepCoefficients(const CameraSettings& s, double h, double orientationStiffness) {
   StepCoefficients c;
   const bool exact = s.exactForceImpulse;
   c.h = h;

@@ -10,6 +10,11 @@
 
 namespace gamecam::detail {
 
+namespace {
+// Of the bounded acceleration a pull-in keeps in hand for braking.
+constexpr double kBrakingShare = 0.8;
+}  // namespace
+
 double sweepLength(const SweepD& sweep) { return (sweep.to - sweep.from).norm(); }
 
 bool sweepHit(double contactDistance, double length) {
@@ -114,9 +119,20 @@ Eigen::Vector3d slerpDirection(const Eigen::Vector3d& from, const Eigen::Vector3
 PullIn pulledIn(const PullIn& current, double target, double omega, double maxAcceleration,
                 double h) {
   if (current.distance == kNoLimit) return current;
-  const double a =
-      std::clamp(omega * omega * (target - current.distance) - 2.0 * omega * current.rate,
-                 -maxAcceleration, maxAcceleration);
+  // the critically damped spring, omega^2 e - 2 omega rate = 2 omega (omega e / 2 - rate), tracks
+  // the rate omega e / 2; that rate is kept to what still stops at the target with the bounded
+  // acceleration (a saturated spring alone overshoots a long way)
+  const double e = target - current.distance;
+  const double stoppable = std::sqrt(2.0 * kBrakingShare * maxAcceleration * std::abs(e));
+  const double wanted = std::copysign(std::min(omega * std::abs(e) / 2.0, stoppable), e);
+  double a = std::clamp(2.0 * omega * (wanted - current.rate), -maxAcceleration, maxAcceleration);
+  // moving towards the target faster than braking at the share allows: brake as hard as needed
+  if (current.rate * e > 0.0 && std::abs(e) > 0.0) {
+    const double needed = current.rate * current.rate / (2.0 * std::abs(e));
+    if (needed >= kBrakingShare * maxAcceleration) {
+      a = -std::copysign(std::min(maxAcceleration, needed), current.rate);
+    }
+  }
   PullIn p;
   p.rate = current.rate + a * h;
   p.distance = current.distance + p.rate * h;
@@ -171,6 +187,11 @@ Eigen::Vector3d extrapolatedOffset(const Eigen::Vector3d& previous, const Eigen:
 double smoothstep(double x) {
   const double t = std::clamp(x, 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);
+}
+
+double smootherstep(double x) {
+  const double t = std::clamp(x, 0.0, 1.0);
+  return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
 }
 
 double nearPlaneSphereRadius(double nearPlane, double fovYDeg, double aspect) {

@@ -110,10 +110,13 @@ struct PullIn {
   double rate = 0.0;           ///< m/s
 };
 
-/// One sub-step h (s) of the pull-in towards `target` (m): acceleration
-/// clamp(omega^2 (target - distance) - 2 omega rate, -maxAcceleration, maxAcceleration),
-/// then rate += a h, distance += rate h (semi-implicit Euler). omega 1/s, maxAcceleration m/s^2.
-/// An inactive pull-in is returned unchanged.
+/// One sub-step h (s) of the pull-in towards `target` (m): with e = target - distance, the
+/// acceleration clamp(2 omega (w - rate), -maxAcceleration, maxAcceleration), where
+/// w = sign(e) min(omega |e| / 2, sqrt(2 * 0.8 * maxAcceleration |e|)): the critically damped
+/// spring (w = omega e / 2 gives omega^2 e - 2 omega rate), its rate kept to what still stops at
+/// the target braking at 0.8 of the bound, so a long pull-in does not overshoot; then
+/// rate += a h, distance += rate h (semi-implicit Euler). omega 1/s, maxAcceleration m/s^2. An
+/// inactive pull-in is returned unchanged.
 PullIn pulledIn(const PullIn& current, double target, double omega, double maxAcceleration,
                 double h);
 
@@ -150,6 +153,9 @@ Eigen::Vector3d extrapolatedOffset(const Eigen::Vector3d& previous, const Eigen:
 
 /// 3x^2 - 2x^3 for x clamped to [0, 1]: 0 and 1 with zero slope at both ends.
 double smoothstep(double x);
+/// 6x^5 - 15x^4 + 10x^3 for x clamped to [0, 1]: zero slope and curvature at both ends, so a path
+/// timed by it starts and stops without a jump in acceleration.
+double smootherstep(double x);
 
 /// Radius of the sphere around the eye enclosing the near-plane rectangle, m:
 /// sqrt(n^2 + (n tan(fovY/2))^2 (1 + aspect^2)); 0.138 m for n = 0.1 m, 50 deg, 16:9.

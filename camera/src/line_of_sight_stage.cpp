@@ -43,8 +43,9 @@ bool LineOfSightStage::reported() const {
 void LineOfSightStage::beginUpdate(const Frame& f, const Body& body, const LineOfSightSettings& s,
                                    bool pivot) {
   const bool any = reported();
-  if (pivot && f.modeChanged && any && s.modeBlendTime > 0.0f && sweeps_.mode != CamMode::FirstPerson &&
-      f.mode != CamMode::FirstPerson && (body.position - f.player).norm() > 1e-6) {
+  if (pivot && f.modeChanged && any && s.modeBlendTime > 0.0f &&
+      sweeps_.mode != CamMode::FirstPerson && f.mode != CamMode::FirstPerson &&
+      (body.position - f.player).norm() > 1e-6) {
     blending_ = true;  // pivot from where the camera is
     pivot_.elapsed = 0.0;
     pivot_.distance = (body.position - f.player).norm();
@@ -126,8 +127,8 @@ double LineOfSightStage::aheadAllowed(bool usable, std::uint64_t& ignored) {
   return kNoLimit;
 }
 
-void LineOfSightStage::updateLimit(double allowed, double fullDistance, double dt,
-                                   bool lineTurns, const LineOfSightSettings& s) {
+void LineOfSightStage::updateLimit(double allowed, double fullDistance, double dt, bool lineTurns,
+                                   const LineOfSightSettings& s) {
   if (blending_) {  // the line itself turns: follow its contact without a hold, released at the
                     // pivot's mean distance rate (a ramp: the spring's force stays smooth)
     const double pivotRate = std::max(
@@ -160,12 +161,12 @@ bool LineOfSightStage::limitDesired(const Frame& f, double allowed,
   const double contact = sweeps_.contact[kDesired];
   if (testable(sweep)) capsules_[capsuleCount_++] = freeCapsule(sweep, contact, nearRadius);
   allowed = std::min(sweepHit(contact, length) ? contact : kNoLimit, allowed);
-  if (sweeps_.mode != f.mode) {  // the previous mode's line: hold still until this one answers
-    ++ignored;                    // (unless another stage steers the switch)
+  if (sweeps_.mode != f.mode && update.holdOnSwitch) {  // the previous mode's line: hold still
+    ++ignored;                                          // until this one answers
     limit_ = DistanceLimit{};
-    if (update.holdOnSwitch) target.from.position = target.to.position = heldDesired;
+    target.from.position = target.to.position = heldDesired;
     return false;
-  }
+  }  // (when another stage steers the switch the line turns on continuously: it is tracked)
   if (testable(sweep)) {
     updateLimit(allowed, (target.to.position - f.player).norm(), f.dt, update.lineTurns, s);
   } else {
@@ -203,8 +204,7 @@ void LineOfSightStage::limitTarget(const Frame& f, const Eigen::Vector3d& heldDe
   const double allowed = aheadAllowed(reachable && sweeps_.mode == f.mode, ignored);
   bool lineTracked = false;  // this update limits the distance along this mode's line
   if (sweeps_.pending[kDesired]) {
-    lineTracked =
-        limitDesired(f, allowed, heldDesired, s, nearRadius, update, target, ignored);
+    lineTracked = limitDesired(f, allowed, heldDesired, s, nearRadius, update, target, ignored);
   } else {
     limit_ = DistanceLimit{};  // no sweeps reported: the thesis's model
   }
@@ -227,17 +227,16 @@ void LineOfSightStage::beforeSubstep(const Frame& f, const Body& body,
   const Eigen::Vector3d offset = body.position - focus;
   const double r = offset.norm();
   // the spring's target inside the limit: the camera is free to follow it inwards
-  if (pinned_ &&
-      (targetPosition - focus).norm() < std::min(pullIn_.distance, effectiveLimit()) - kPinTolerance) {
+  if (pinned_ && (targetPosition - focus).norm() <
+                     std::min(pullIn_.distance, effectiveLimit()) - kPinTolerance) {
     pinned_ = false;
   }
   if (!pinned_ && !(pullIn_.distance <= r)) {  // inactive or ahead of the camera: shadow it
     pullIn_.distance = r;
     pullIn_.rate = r > 0.0 ? (body.velocity - f.playerVelocity).dot(offset / r) : 0.0;
   }
-  pullIn_ =
-      pulledIn(pullIn_, effectiveLimit(), settings.pullInFrequency, settings.pullInMaxAcceleration,
-               h);
+  pullIn_ = pulledIn(pullIn_, effectiveLimit(), settings.pullInFrequency,
+                     settings.pullInMaxAcceleration, h);
 }
 
 void LineOfSightStage::afterSubstep(const Frame& f, Body& body,
@@ -258,24 +257,43 @@ void LineOfSightStage::afterSubstep(const Frame& f, Body& body,
                    pullIn_.rate);
   } else if (keepWithinDistance(body.position, body.velocity, focus, f.playerVelocity,
                                 pullIn_.distance, pullIn_.rate)) {
-    pinned_ =
-        (targetPosition - focus).norm() >= std::min(pullIn_.distance, effectiveLimit()) - kPinTolerance;
+    pinned_ = (targetPosition - focus).norm() >=
+              std::min(pullIn_.distance, effectiveLimit()) - kPinTolerance;
   }
 }
 
-void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics, double maxStep) const {
+bool LineOfSightStage::free(const Eigen::Vector3d& point) const {
+  return capsuleCount_ == 0 || clampIntoCapsules(point, capsules_, capsuleCount_) == point;
+}
+
+void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics) {
   if (capsuleCount_ == 0) return;
-  Eigen::Vector3d clamped = clampIntoCapsules(body.position, capsules_, capsuleCount_);
+  const Eigen::Vector3d clamped = clampIntoCapsules(body.position, capsules_, capsuleCount_);
   if (clamped == body.position) return;
-  const double distance = (clamped - body.position).norm();
-  if (distance > maxStep) {  // a bounded step towards the free space, no jump
-    clamped = body.position + (clamped - body.position) * (maxStep / distance);
-  } else if (distance > kCutDistance) {
-    ++diagnostics.lineOfSightCuts;
-  }
+  if ((clamped - body.position).norm() > kCutDistance) ++diagnostics.lineOfSightCuts;
   body.velocity = velocityAfterClamp(body.velocity, body.position, clamped);
   body.position = clamped;
   ++diagnostics.lineOfSightClamps;
+}
+
+void LineOfSightStage::rescue(Body& body, const Eigen::Vector3d& focus, double dt, double maxSpeed,
+                              double acceleration) {
+  const Eigen::Vector3d clamped = capsuleCount_ > 0
+                                      ? clampIntoCapsules(body.position, capsules_, capsuleCount_)
+                                      : body.position;
+  const double distance = (clamped - body.position).norm();
+  // never towards a place nearer the focus than the floor (into the player)
+  if (!(distance > 0.0) || (clamped - focus).norm() < floor_) {
+    rescueSpeed_ = 0.0;
+    return;
+  }
+  // the speed of the way back grows at a bounded rate: no jump, no jerk
+  rescueSpeed_ = std::min(maxSpeed, rescueSpeed_ + acceleration * dt);
+  const double step = std::min(distance, rescueSpeed_ * dt);
+  const Eigen::Vector3d to = body.position + (clamped - body.position) * (step / distance);
+  body.velocity = velocityAfterClamp(body.velocity, body.position, to);
+  body.position = to;
+  if (step >= distance) rescueSpeed_ = 0.0;
 }
 
 Eigen::Vector3d LineOfSightStage::limitedDesired(const Eigen::Vector3d& player,

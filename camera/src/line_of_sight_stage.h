@@ -19,11 +19,11 @@ constexpr int kLineOfSightSweeps = 4;
 
 /// How other stages shape this update's line of sight.
 struct LineOfSightUpdate {
-  bool lineTurns = false;     ///< the desired line is being turned around the player: its limit
-                              ///< follows the contact without the hold
-  bool holdOnSwitch = true;   ///< after a mode switch the target is held until the new line is
-                              ///< answered (false: another stage steers the switch)
-  double floor = 0.0;         ///< m, the limit never pulls the camera nearer the focus than this
+  bool lineTurns = false;    ///< the desired line is being turned around the player: its limit
+                             ///< follows the contact without the hold
+  bool holdOnSwitch = true;  ///< after a mode switch the target is held until the new line is
+                             ///< answered (false: another stage steers the switch)
+  double floor = 0.0;        ///< m, the limit never pulls the camera nearer the focus than this
 };
 
 class LineOfSightStage {
@@ -71,9 +71,15 @@ class LineOfSightStage {
   /// After that sub-step, ending at fraction `sEnd`: the camera held on or within the pull-in.
   void afterSubstep(const Frame& frame, Body& body, const Eigen::Vector3d& targetPosition,
                     double sEnd);
-  /// After the integration: the camera moved into the free capsules, counted in diagnostics;
-  /// no further than `maxStep` (m) in one update (kNoLimit: all the way).
-  void clamp(Body& body, CameraDiagnostics& diagnostics, double maxStep = kNoLimit) const;
+  /// After the integration: the camera moved into the free capsules, counted in diagnostics.
+  void clamp(Body& body, CameraDiagnostics& diagnostics);
+  /// The clamp as a way back instead of a jump: towards the free capsules at a speed that grows
+  /// by `acceleration` (m/s^2) per second up to `maxSpeed` (m/s) while the camera is outside;
+  /// not when their nearest point lies nearer `focus` than the update's floor.
+  void rescue(Body& body, const Eigen::Vector3d& focus, double dt, double maxSpeed,
+              double acceleration);
+  /// Whether `point` lies in this update's free capsules (or none were proved).
+  bool free(const Eigen::Vector3d& point) const;
 
   /// The point the current sweep's prediction aims at: the uncorrected desired position
   /// limited along its line.
@@ -83,8 +89,8 @@ class LineOfSightStage {
   /// look-ahead sweeps radius 0 too when `lookAheadEnabled` is false: another stage looks
   /// ahead). `predictedCamera`: where the camera will be after one more update like this one, m.
   void publish(bool enabled, bool lookAheadEnabled, const Frame& frame,
-               const Eigen::Vector3d& uncorrected,
-               const Eigen::Vector3d& predictedCamera, const LineOfSightSettings& settings);
+               const Eigen::Vector3d& uncorrected, const Eigen::Vector3d& predictedCamera,
+               const LineOfSightSettings& settings);
 
  private:
   struct Sweeps {
@@ -113,7 +119,8 @@ class LineOfSightStage {
 
   Sweeps sweeps_;
   DistanceLimit limit_;
-  double floor_ = 0.0;  // m, of this update
+  double floor_ = 0.0;        // m, of this update
+  double rescueSpeed_ = 0.0;  // m/s of the way back into the free capsules
   PullIn pullIn_;
   bool pulling_ = false;
   bool pinned_ = false;  // held at the pull-in distance (a spring arm) while the limit holds it

@@ -25,9 +25,13 @@ void sightTargets(const Subject& s, const Eigen::Vector3d& eye, Eigen::Vector3f*
   const Eigen::Vector3d mid = s.feet + up * (0.5 * h);
   Eigen::Vector3d side = up.cross(mid - eye);
   side = side.norm() > 1e-6 ? Eigen::Vector3d(side.normalized()) : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d points[kSightTargets] = {
-      s.feet,           s.feet + up * r, mid, s.feet + up * (h - r), s.feet + up * h,
-      mid + side * (0.9 * r), mid - side * (0.9 * r)};
+  const Eigen::Vector3d points[kSightTargets] = {s.feet,
+                                                 s.feet + up * r,
+                                                 mid,
+                                                 s.feet + up * (h - r),
+                                                 s.feet + up * h,
+                                                 mid + side * (0.9 * r),
+                                                 mid - side * (0.9 * r)};
   for (int i = 0; i < kSightTargets; ++i) out[i] = points[i].cast<float>();
 }
 

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include <Eigen/Geometry>
@@ -18,19 +16,19 @@ namespace gamecam::detail {
 // The user's viewpoint first, then raised and lowered, swung at the user's elevation, swung and
 // raised, swung and lowered. Offsets in degrees (heading: positive counter-clockwise from above).
 const CandidateOffset kCandidateOffsets[kCandidates] = {
-    {0, 0},    {0, 15},   {0, 30},    {0, 50},   {0, -15},  {0, -30},  {30, 0},
-    {-30, 0},  {60, 0},   {-60, 0},   {90, 0},   {-90, 0},  {135, 0},  {-135, 0},
-    {180, 0},  {45, 25},  {-45, 25},  {90, 30},  {-90, 30}, {135, 30}, {-135, 30},
+    {0, 0},    {0, 15},   {0, 30},    {0, 50},   {0, -15},   {0, -30},  {30, 0},
+    {-30, 0},  {60, 0},   {-60, 0},   {90, 0},   {-90, 0},   {135, 0},  {-135, 0},
+    {180, 0},  {45, 25},  {-45, 25},  {90, 30},  {-90, 30},  {135, 30}, {-135, 30},
     {180, 30}, {45, -15}, {-45, -15}, {90, -15}, {-90, -15},
 };
 
 namespace {
 
-constexpr double kNotGood = 10.0;      // added to the cost of a candidate that gives a bad shot
-constexpr double kUnseenCost = 1.0;    // times the fraction of sight targets blocked
-constexpr double kInsideMargin = 0.1;  // m beyond the grown capsule a viewpoint keeps
-constexpr double kPathBackOff = 0.05;  // m the predicted focus stays short of a path contact
-constexpr double kLeadAngle = 12.0;    // deg the lead probe looks ahead along a swing
+constexpr double kNotGood = 10.0;         // added to the cost of a candidate that gives a bad shot
+constexpr double kUnseenCost = 1.0;       // times the fraction of sight targets blocked
+constexpr double kInsideMargin = 0.1;     // m beyond the grown capsule a viewpoint keeps
+constexpr double kPathBackOff = 0.05;     // m the predicted focus stays short of a path contact
+constexpr double kLeadAngle = 12.0;       // deg the lead probe looks ahead along a swing
 constexpr double kDirectPatience = 0.15;  // s a swing waits at a blocked way before going over
 constexpr double kOverTopPatience = 0.3;  // s it waits over the top before giving up the target
 constexpr double kUnreachableFor = 1.0;   // s a target with no free way is not chosen
@@ -55,8 +53,6 @@ int seenOf(const ViewProbe& p, std::uint32_t blocked) {
 }
 
 }  // namespace
-
-static double gDebugTime = 0.0;  // TEMP
 
 // ---- answers ----
 
@@ -109,8 +105,7 @@ Eigen::Vector3d ViewpointSearch::predictedFocus(const Frame& frame,
   // no further than the last path probe found free, short of its contact, so the probes from
   // there start clear of it
   const Eigen::Vector3d along = ahead / length;
-  const double free =
-      std::clamp((pathStop_ - frame.player).dot(along) - kPathBackOff, 0.0, length);
+  const double free = std::clamp((pathStop_ - frame.player).dot(along) - kPathBackOff, 0.0, length);
   return frame.player + along * free;
 }
 
@@ -128,8 +123,7 @@ Eigen::Vector3d ViewpointSearch::unit(const Bearing& b) {
   return {std::cos(e) * std::cos(h), std::sin(e), std::cos(e) * std::sin(h)};
 }
 
-void ViewpointSearch::placeCandidates(const SearchContext& ctx,
-                                      const ViewpointSearchSettings& s) {
+void ViewpointSearch::placeCandidates(const SearchContext& ctx, const ViewpointSearchSettings& s) {
   const double since = clock_ - s.probeMaxAge;
   for (int i = 0; i < kCandidates; ++i) {
     directions_[i] = unit(bearingOf(ctx, kCandidateOffsets[i], s));
@@ -172,8 +166,8 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   bool goods[kCandidates];
   for (int i = 0; i < kCandidates; ++i) {
     goods[i] = false;
-    costs[i] = known_[i] ? cost(bearingOf(ctx, kCandidateOffsets[i], s), directions_[i],
-                                *known_[i], unreachableUntil_[i] < clock_, ctx, s, goods[i])
+    costs[i] = known_[i] ? cost(bearingOf(ctx, kCandidateOffsets[i], s), directions_[i], *known_[i],
+                                unreachableUntil_[i] < clock_, ctx, s, goods[i])
                          : 0.0;
   }
   // the current target at the bearing it keeps
@@ -183,8 +177,8 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   double targetCost = 0.0;
   bool targetGood = target_ == 0;
   if (targetKnown) {
-    targetCost = cost(targetBearing_, targetDir, *targetKnown,
-                      unreachableUntil_[target_] < clock_, ctx, s, targetGood);
+    targetCost = cost(targetBearing_, targetDir, *targetKnown, unreachableUntil_[target_] < clock_,
+                      ctx, s, targetGood);
   }
   // arrived there, the line to it is blocked too close now: a bad shot, whatever the probes
   // from where the focus will be say
@@ -196,24 +190,6 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
     if (target_ == 0) goods[0] = false;
   }
   targetGood_ = targetGood;
-  if (const char* dbg = std::getenv("GC_DEBUG")) {  // TEMP
-    if (gDebugTime > std::atof(dbg) && gDebugTime < std::atof(dbg) + 0.05) {
-      std::fprintf(stderr,
-                   "t %.2f target %d (%.0f %.0f) good %d cost %.2f lead %d way %d planned %.0f %.0f "
-                   "plannedFree %.2f swinging %d\n",
-                   gDebugTime, target_, wrap180(targetBearing_.heading - ctx.baseHeadingDeg),
-                   targetBearing_.elevation, targetGood, targetCost, leadClear_, int(way_),
-                   wrap180(planned_.bearing.heading - ctx.baseHeadingDeg),
-                   planned_.bearing.elevation, ctx.plannedFree, swinging_);
-      for (int i = 0; i < kCandidates; ++i) {
-        if (!known_[i]) continue;
-        std::fprintf(stderr, "  %2d (%4.0f %4.0f) free %6.2f age %.2f seen %d/%d good %d cost %.2f\n",
-                     i, kCandidateOffsets[i].yawDeg, kCandidateOffsets[i].elevationDeg,
-                     known_[i]->free, clock_ - known_[i]->at, known_[i]->seen, known_[i]->targets,
-                     goods[i], costs[i]);
-      }
-    }
-  }
   userGoodFor_ = goods[0] ? userGoodFor_ + dt : 0.0;
   int best = -1;
   for (int i = 0; i < kCandidates; ++i) {
@@ -223,9 +199,10 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
     if (best < 0 || costs[i] < costs[best]) best = i;
   }
   if (best < 0) return;
-  if (best == target_ && (target_ == 0 || std::abs(wrap180(targetBearing_.heading -
-                                                            bearingOf(ctx, kCandidateOffsets[best],
-                                                                      s).heading)) < 1.0)) {
+  if (best == target_ &&
+      (target_ == 0 ||
+       std::abs(wrap180(targetBearing_.heading -
+                        bearingOf(ctx, kCandidateOffsets[best], s).heading)) < 1.0)) {
     return;
   }
   const double margin = targetGood_ ? double(s.switchMargin) : 0.0;
@@ -319,8 +296,8 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
 }
 
 void ViewpointSearch::rebase(const SearchContext& ctx) {
-  (void)ctx;  // the planned bearing is a world one: it stays; the distance blends
-  blendFrom_ = planned_.distance;
+  // the planned bearing is a world one: it stays; the distance blends from the camera's own
+  blendFrom_ = std::max((ctx.camera - ctx.subject.focus).norm(), 1e-3);
   blendElapsed_ = 0.0;
   blending_ = true;
   restartChoice();
@@ -403,18 +380,15 @@ void ViewpointSearch::blendDistance(const SearchContext& ctx, const ViewpointSea
     return;
   }
   blendElapsed_ += dt;
-  const double k = smoothstep(blendElapsed_ / s.modeBlendTime);
+  const double k = smootherstep(blendElapsed_ / s.modeBlendTime);
   planned_.distance = blendFrom_ + (ctx.userDistance - blendFrom_) * k;
   if (k >= 1.0) blending_ = false;
 }
 
 Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const Pose& routine,
                             const ViewpointSearchSettings& s) {
-  gDebugTime += frame.dt;
-  if (frame.mode == CamMode::FirstPerson) {
-    if (running_) reset();
-    return routine;
-  }
+  if (frame.mode == CamMode::FirstPerson) return enter(frame, ctx, routine, s);
+  entering_ = false;
   takeReports(frame);
   if (!running_) {
     start(ctx, s);
@@ -445,8 +419,8 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   }
   const double yaw = std::atan2(-u.z(), -u.x()) * kRadToDeg;
   pose.yawDeg = nearestEquivalent(yaw, ctx.routineYawDeg);
-  pose.pitchDeg = clamp(std::asin(clamp(-u.y(), -1.0, 1.0)) * kRadToDeg, -kPitchLimitDeg,
-                        kPitchLimitDeg);
+  pose.pitchDeg =
+      clamp(std::asin(clamp(-u.y(), -1.0, 1.0)) * kRadToDeg, -kPitchLimitDeg, kPitchLimitDeg);
 
   status_.active = true;
   status_.userViewpoint = target_ == 0;
@@ -458,8 +432,8 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   return pose;
 }
 
-bool ViewpointSearch::keepOut(Body& body, const Frame& frame, const SearchContext& ctx,
-                              double desiredDistance) const {
+bool ViewpointSearch::keepOut(const Body& body, const Frame& frame, const SearchContext& ctx,
+                              double desiredDistance, Eigen::Vector3d& out) const {
   if (!running_ || exiting_) return false;
   const Eigen::Vector3d offset = body.position - frame.player;
   const double r = offset.norm();
@@ -470,11 +444,32 @@ bool ViewpointSearch::keepOut(Body& body, const Frame& frame, const SearchContex
   const double outside = ctx.subject.radius + ctx.nearRadius + kInsideMargin;
   const double keep = std::min(desiredDistance, std::max(framed, outside));
   if (!(r < keep)) return false;
-  const Eigen::Vector3d u = offset / r;
-  body.position = frame.player + u * keep;
+  out = frame.player + offset * (keep / r);
+  return true;
+}
+
+void ViewpointSearch::moveOut(Body& body, const Frame& frame, const Eigen::Vector3d& out) const {
+  const Eigen::Vector3d u = (out - frame.player).normalized();
+  body.position = out;
   const double inward = (body.velocity - frame.playerVelocity).dot(u);
   if (inward < 0.0) body.velocity -= u * inward;
-  return true;
+}
+
+Pose ViewpointSearch::enter(const Frame& frame, const SearchContext& ctx, const Pose& routine,
+                            const ViewpointSearchSettings& s) {
+  if (running_) {  // just switched: into the head from where the camera is
+    reset();
+    entering_ = s.enterTime > 0.0f;
+    enterFrom_ = ctx.camera - frame.player;
+    enterElapsed_ = 0.0;
+  }
+  if (!entering_) return routine;
+  enterElapsed_ += frame.dt;
+  const double k = smootherstep(enterElapsed_ / s.enterTime);
+  Pose pose = routine;
+  pose.position = frame.player + enterFrom_ + (routine.position - frame.player - enterFrom_) * k;
+  if (k >= 1.0) entering_ = false;
+  return pose;
 }
 
 // ---- the probes ----
@@ -507,8 +502,8 @@ void ViewpointSearch::publish(bool enabled, const Frame& frame, const SearchCont
   }
   if (swinging_) {  // the way just ahead, from the focus now
     lead_ = towards(waypoint(s), kLeadAngle);
-    addProbe(frame.player, frame.player + unit(lead_) * ctx.userDistance, &ctx.subject,
-             kLeadProbe, s);
+    addProbe(frame.player, frame.player + unit(lead_) * ctx.userDistance, &ctx.subject, kLeadProbe,
+             s);
   }
   // the candidates from where the focus will be
   const Eigen::Vector3d focus = predictedFocus(frame, s);

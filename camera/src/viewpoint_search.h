@@ -54,8 +54,9 @@ class ViewpointSearch {
   int probeCount() const { return probeCount_; }
   const ViewProbe& probe(int index) const { return probes_[index]; }
 
-  /// The desired pose of this update: the routine's in first person (the search rests there),
-  /// else the planned viewpoint moved towards the best candidate.
+  /// The desired pose of this update: the routine's in first person (the search rests there; on
+  /// the way in from another mode a smooth path from where the camera was), else the planned
+  /// viewpoint moved towards the best candidate.
   Pose steer(const Frame& frame, const SearchContext& context, const Pose& routine,
              const ViewpointSearchSettings& settings);
   /// Publishes this update's probes (none when `enabled` is false or in first person): the
@@ -66,12 +67,17 @@ class ViewpointSearch {
                const ViewpointSearchSettings& settings);
   /// Whether the planned viewpoint is moving (the line of sight then turns).
   bool swinging() const { return swinging_; }
-  /// After the integration: a camera nearer the subject than a framed shot allows (and nearer
-  /// than `desiredDistance`, m, the desired position's after the line of sight's limit) is moved
-  /// out along its line to the focus, losing the velocity that brought it in (relative to the
-  /// player's): the camera never comes into the player, whatever lags. Returns whether it moved.
-  bool keepOut(Body& body, const Frame& frame, const SearchContext& context,
-               double desiredDistance) const;
+  /// After the integration: whether a camera nearer the subject than a framed shot allows (and
+  /// nearer than `desiredDistance`, m, the desired position's after the line of sight's limit)
+  /// should move out along its line to the focus, and to where (`out`): the camera never comes
+  /// into the player, whatever lags.
+  bool keepOut(const Body& body, const Frame& frame, const SearchContext& context,
+               double desiredDistance, Eigen::Vector3d& out) const;
+  /// Moves the body to `out` (from keepOut()), removing the velocity that brought it in.
+  void moveOut(Body& body, const Frame& frame, const Eigen::Vector3d& out) const;
+  /// Whether the camera is flying into the player's head (a switch to first person): it then
+  /// follows the desired position exactly, on a smooth path in.
+  bool entering() const { return entering_; }
   /// Whether the camera is leaving the player's head (after first person): it then follows the
   /// desired position exactly, on a smooth path out to the planned viewpoint.
   bool exiting() const { return exiting_; }
@@ -109,9 +115,8 @@ class ViewpointSearch {
                 const SearchContext& context, const ViewpointSearchSettings& s) const;
   /// The cost of a viewpoint at bearing `b` (unit `u`) whose answer is `known`, reached from
   /// the planned viewpoint; `good` tells whether it gives a good shot.
-  double cost(const Bearing& b, const Eigen::Vector3d& u, const ProbeSample& known,
-              bool reachable, const SearchContext& context, const ViewpointSearchSettings& s,
-              bool& good) const;
+  double cost(const Bearing& b, const Eigen::Vector3d& u, const ProbeSample& known, bool reachable,
+              const SearchContext& context, const ViewpointSearchSettings& s, bool& good) const;
   void choose(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
   void setTarget(int candidate, const Bearing& bearing);
   int stalest(const int* taken, int count) const;
@@ -129,6 +134,9 @@ class ViewpointSearch {
   void aimTarget(const SearchContext& context, const ViewpointSearchSettings& s);
   void swing(const ViewpointSearchSettings& s, double dt);
   void blendDistance(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
+  /// First person: the routine's pose, reached on a smootherstep path after a switch.
+  Pose enter(const Frame& frame, const SearchContext& context, const Pose& routine,
+             const ViewpointSearchSettings& s);
   void addProbe(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Subject* subject,
                 int candidate, const ViewpointSearchSettings& s);
 
@@ -141,8 +149,8 @@ class ViewpointSearch {
   std::uint32_t blocked_[kMaxViewProbes] = {};
   int probeCount_ = 0;
   CamMode probeMode_ = CamMode::FirstPerson;  // of the published probes
-  double probedAt_ = 0.0;                      // s, the clock when they were published
-  Eigen::Vector3d pathStop_{0, 0, 0};          // m, where the last path probe's sphere stopped
+  double probedAt_ = 0.0;                     // s, the clock when they were published
+  Eigen::Vector3d pathStop_{0, 0, 0};         // m, where the last path probe's sphere stopped
   bool pathKnown_ = false;
 
   // this update's candidates: world directions and what the memory knows of them
@@ -155,12 +163,12 @@ class ViewpointSearch {
   Bearing targetBearing_;
   bool locked_ = false;  // the planned viewpoint follows the user's own exactly
   bool targetGood_ = true;
-  double userGoodFor_ = 0.0;    // s the user's viewpoint has been good
-  Bearing lead_;                // the bearing the lead probe tested
-  bool leadPending_ = false;    // a lead probe answer arrived this update
-  bool leadClear_ = true;       // the last lead probe found a good view
-  double leadFree_ = 0.0;       // m, its free distance
-  int leadSeen_ = 0;            // its sight targets unblocked
+  double userGoodFor_ = 0.0;  // s the user's viewpoint has been good
+  Bearing lead_;              // the bearing the lead probe tested
+  bool leadPending_ = false;  // a lead probe answer arrived this update
+  bool leadClear_ = true;     // the last lead probe found a good view
+  double leadFree_ = 0.0;     // m, its free distance
+  int leadSeen_ = 0;          // its sight targets unblocked
   Way way_ = Way::Direct;
   double blockedFor_ = 0.0;  // s the swing has waited at a blocked lead
 
@@ -169,8 +177,11 @@ class ViewpointSearch {
   Planned planned_;
   double clock_ = 0.0;  // s
   bool exiting_ = false;
-  Eigen::Vector3d exitFrom_{0, 0, 0};  // m, the camera's offset from the focus as it began
-  double exitElapsed_ = 0.0;           // s
+  bool entering_ = false;
+  Eigen::Vector3d enterFrom_{0, 0, 0};  // m, the camera's offset from the focus as it began
+  double enterElapsed_ = 0.0;           // s
+  Eigen::Vector3d exitFrom_{0, 0, 0};   // m, the camera's offset from the focus as it began
+  double exitElapsed_ = 0.0;            // s
   double blendElapsed_ = 0.0;
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;

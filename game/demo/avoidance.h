@@ -9,8 +9,8 @@
 namespace gamecam::game {
 
 /// The camera's strategies for a name of kAvoidanceNames (framework/avoidance.h): "none",
-/// "ray", "sphere", "ray+sphere" (the thesis's), "smart" (the viewpoint search with the swept line of sight); unknown
-/// names select none.
+/// "ray", "sphere", "ray+sphere" (the thesis's), "smart" (the viewpoint search with the swept line
+/// of sight); unknown names select none.
 Avoidance cameraAvoidance(std::string_view name);
 
 }  // namespace gamecam::game

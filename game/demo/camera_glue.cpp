@@ -48,8 +48,8 @@ std::optional<SweepHit> sphereSweepHit(const CollisionWorld& world, const Eigen:
   world.sphereContacts(from, radius, contacts);
   if (contacts.count > 0) {  // touching at the start: away from the contacts' mean point
     const Eigen::Vector3f away = from - contacts.avgPoint;
-    return SweepHit{0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized())
-                                              : Eigen::Vector3f::Zero()};
+    return SweepHit{
+        0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized()) : Eigen::Vector3f::Zero()};
   }
   const btVector3 a(from.x(), from.y(), from.z());
   const btVector3 b(to.x(), to.y(), to.z());
@@ -64,10 +64,10 @@ std::optional<SweepHit> sphereSweepHit(const CollisionWorld& world, const Eigen:
   const btVector3& n = callback.m_hitNormalWorld;
   Eigen::Vector3f normal(n.x(), n.y(), n.z());
   if ((to - from).dot(normal) > 0.0f) normal = -normal;  // facing the sphere
-  return SweepHit{std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) *
-                      (to - from).norm(),
-                  normal.norm() > 1e-6f ? Eigen::Vector3f(normal.normalized())
-                                        : Eigen::Vector3f::Zero()};
+  return SweepHit{
+      std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) *
+          (to - from).norm(),
+      normal.norm() > 1e-6f ? Eigen::Vector3f(normal.normalized()) : Eigen::Vector3f::Zero()};
 }
 
 std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vector3f& from,
@@ -84,8 +84,7 @@ std::optional<float> CameraGlue::sweepContact(const Eigen::Vector3f& from,
     testedRadius_ = radius;
     startTouches_ = touchesAt(world_, from, radius);
   }
-  return startTouches_ ? std::optional<float>(0.0f)
-                       : sweepFromClearStart(world_, from, to, radius);
+  return startTouches_ ? std::optional<float>(0.0f) : sweepFromClearStart(world_, from, to, radius);
 }
 
 void CameraGlue::reportSweeps(GameCamera& camera, GlueReport& out) {

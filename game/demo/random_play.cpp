@@ -91,32 +91,6 @@ void LeftStick(SeededRandom& r, std::int64_t last, int rate, std::vector<Entry>&
   }
 }
 
-/// Right-stick turns (x up to +-1 either way, 0.2-2 s) and short tilts (y +-0.3-1, 0.1-0.6 s:
-/// the third-person angle at 78 deg/s per full stick, the look pitch in first person), 0.2-4 s
-/// apart. The generator follows the angle the tilts give (from 30 deg, clamped to +-85) and
-/// tilts like a player who comes back to where they like it: inside 5-60 deg either way at even
-/// odds, outside it back towards it at 85 % (a fair coin would leave the camera at a limit).
-void RightStick(SeededRandom& r, std::int64_t last, int rate, std::vector<Entry>& out) {
-  double angle = 30.0;  // deg, as the tilts would leave the third-person angle
-  for (std::int64_t f = Frames(r, 0.0, 2.0, rate); f < last;) {
-    const bool turn = r.percent(65);
-    std::int64_t span = turn ? Frames(r, 0.2, 2.0, rate) : Frames(r, 0.1, 0.6, rate);
-    span = std::min(span, last - f);
-    const long long x = turn ? Signed(r, 30, 100) : 0;
-    const bool tilt = !turn || r.percent(20);
-    long long y = 0;
-    if (tilt) {
-      const long long magnitude = turn ? r.range(30, 60) : r.range(30, 100);
-      const long long raisePercent = angle < 5.0 ? 85 : angle > 60.0 ? 15 : 50;
-      const bool raise = static_cast<long long>(r.range(0, 99)) < raisePercent;
-      y = raise ? -magnitude : magnitude;  // stick up (+y) lowers the camera
-      angle = std::clamp(angle - double(y) / 100.0 * 78.0 * double(span) / rate, -85.0, 85.0);
-    }
-    out.push_back({f, kRightStick, "right_stick: " + Stick(x, y) + For(f, span, rate)});
-    f += span + Frames(r, 0.2, 4.0, rate);
-  }
-}
-
 /// The camera mode on frame `frame`, from the starting mode and the Y presses' frames (each
 /// cycles first -> third -> isometric -> first person).
 CameraMode ModeAt(CameraMode start, const std::vector<std::int64_t>& yPresses, std::int64_t frame) {
@@ -127,13 +101,47 @@ CameraMode ModeAt(CameraMode start, const std::vector<std::int64_t>& yPresses, s
   return static_cast<CameraMode>(mode);
 }
 
+/// Right-stick turns (x up to +-1 either way, 0.2-2 s) and short tilts (y +-0.3-1, 0.1-0.6 s:
+/// the third-person angle at 78 deg/s per full stick, the look pitch in first person), 0.2-4 s
+/// apart. The generator follows the angle the tilts give (from 30 deg, clamped to +-85) and
+/// tilts like a player who comes back to where they like it: inside 5-60 deg either way at even
+/// odds, outside it back towards it at 85 % (a fair coin would leave the camera at a limit).
+/// Only third-person tilts change the angle (first person's look the player's pitch). Outside
+/// the band the next move is a tilt, 0.2-1 s later.
+void RightStick(SeededRandom& r, CameraMode start, const std::vector<std::int64_t>& yPresses,
+                std::int64_t last, int rate, std::vector<Entry>& out) {
+  double angle = 30.0;  // deg, as the tilts would leave the third-person angle
+  for (std::int64_t f = Frames(r, 0.0, 2.0, rate); f < last;) {
+    const bool away = angle < 5.0 || angle > 60.0;  // then the next move tilts back, soon
+    const bool turn = !away && r.percent(65);
+    std::int64_t span = turn ? Frames(r, 0.2, 2.0, rate) : Frames(r, 0.1, 0.6, rate);
+    span = std::min(span, last - f);
+    const long long x = turn ? Signed(r, 30, 100) : 0;
+    const bool tilt = !turn || r.percent(20);
+    if (turn && tilt) span = std::min(span, Frames(r, 0.1, 0.6, rate));  // a tilt is short
+    long long y = 0;
+    if (tilt) {
+      const long long magnitude = turn ? r.range(30, 60) : r.range(30, 100);
+      const long long raisePercent = angle < 5.0 ? 85 : angle > 60.0 ? 15 : 50;
+      const bool raise = static_cast<long long>(r.range(0, 99)) < raisePercent;
+      y = raise ? -magnitude : magnitude;  // stick up (+y) lowers the camera
+      if (ModeAt(start, yPresses, f) == CameraMode::ThirdPerson) {
+        angle = std::clamp(angle - double(y) / 100.0 * 78.0 * double(span) / rate, -85.0, 85.0);
+      }
+    }
+    out.push_back({f, kRightStick, "right_stick: " + Stick(x, y) + For(f, span, rate)});
+    f += span + (away ? Frames(r, 0.2, 1.0, rate) : Frames(r, 0.2, 4.0, rate));
+  }
+}
+
 /// The distance a zoom mode keeps: its default, limits and the band a player returns to, m.
 struct ZoomRange {
   double distance, min, max, low, high;
 };
 
-/// D-pad zoom holds of 0.05-0.4 s (25 m/s, the camera's zoom rate: 1.25-10 m), 2-12 s apart,
-/// each ending before the next Y press (so it zooms one mode). The generator
+/// D-pad zoom holds of 0.05-0.4 s (25 m/s, the camera's zoom rate: 1.25-10 m), 2-12 s apart
+/// (0.3-2 s while the distance is outside its band), each ending before the next Y press (so it
+/// zooms one mode). The generator
 /// follows the third-person and isometric distances the holds give (their defaults and clamps)
 /// and zooms like a player who comes back to where they like it: inside a comfortable band
 /// (3-20 m third person, 20-120 m isometric) either way at even odds, outside it back towards it
@@ -149,20 +157,21 @@ void Zoom(SeededRandom& r, CameraMode start, const std::vector<std::int64_t>& yP
     const CameraMode mode = ModeAt(start, yPresses, f);
     ZoomRange* range = mode == CameraMode::ThirdPerson ? &third
                        : mode == CameraMode::Isometric ? &iso
-                                                        : nullptr;
-    const long long outPercent = !range                        ? 50
+                                                       : nullptr;
+    const long long outPercent = !range                          ? 50
                                  : range->distance < range->low  ? 85
                                  : range->distance > range->high ? 15
                                                                  : 50;
     const bool zoomOut = static_cast<long long>(r.range(0, 99)) < outPercent;
     if (range) {
       const double change = 25.0 * double(span) / rate;
-      range->distance = std::clamp(range->distance + (zoomOut ? change : -change), range->min,
-                                   range->max);
+      range->distance =
+          std::clamp(range->distance + (zoomOut ? change : -change), range->min, range->max);
     }
     const char* button = zoomOut ? "dpad_down" : "dpad_up";
     out.push_back({f, kDpad, std::string("hold: ") + button + For(f, span, rate)});
-    f += span + Frames(r, 2.0, 12.0, rate);
+    const bool away = range && (range->distance < range->low || range->distance > range->high);
+    f += span + (away ? Frames(r, 0.3, 2.0, rate) : Frames(r, 2.0, 12.0, rate));
   }
 }
 
@@ -275,13 +284,13 @@ std::string RandomPlayScript(const RandomPlayOptions& o) {
   auto stream = [&o](std::uint64_t track) { return SeededRandom(MixSeeds(o.seed, track + 1)); };
   SeededRandom walk = stream(kLeftStick), look = stream(kRightStick), zoom = stream(kDpad),
                jump = stream(kJump), mode = stream(kModeButton), avoid = stream(kAvoidanceButton);
-  LeftStick(walk, last, rate, entries);
-  RightStick(look, last, rate, entries);
-  Presses(jump, "a", kJump, 6.0, 1.0, 8.0, last, rate, entries);
   std::vector<Entry> modePresses;
   Presses(mode, "y", kModeButton, 10.0, 4.0, 20.0, last, rate, modePresses);
   std::vector<std::int64_t> yFrames;
   for (const Entry& e : modePresses) yFrames.push_back(e.frame);
+  LeftStick(walk, last, rate, entries);
+  RightStick(look, o.mode, yFrames, last, rate, entries);
+  Presses(jump, "a", kJump, 6.0, 1.0, 8.0, last, rate, entries);
   Zoom(zoom, o.mode, yFrames, last, rate, entries);
   entries.insert(entries.end(), modePresses.begin(), modePresses.end());
   if (o.xPresses) AvoidanceRounds(avoid, last, rate, entries);

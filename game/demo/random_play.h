@@ -35,9 +35,9 @@ struct RandomPlayOptions {
 /// The script's YAML text. Timeline, all on whole frames of options.frameRate:
 ///  - left stick: a new walk every 0.3-3 s, held until the next: standing still, forward,
 ///    backward, strafing, diagonal or slow, magnitudes 0.25-1;
-///  - right stick: turns (x up to +-1 either way, 0.2-2 s) and short TPC-angle / look changes
-///    (y +-0.3-1, 0.1-0.6 s), 0.2-4 s apart, like a player who comes back to a comfortable
-///    angle (5-60 deg: outside it, back towards it at 85 % odds);
+///  - right stick: turns (x up to +-1 either way, 0.2-2 s; 0.1-0.6 s when they also tilt) and
+///    short TPC-angle / look changes (y +-0.3-1, 0.1-0.6 s), 0.2-4 s apart, like a player who comes
+///    back to a comfortable angle (5-60 deg: outside it, back towards it at 85 % odds);
 ///  - D-pad up/down zoom holds of 0.05-0.4 s, 2-12 s apart, like a player who comes back to a
 ///    comfortable distance (3-20 m third person, 20-120 m isometric: outside it, back towards it
 ///    at 85 % odds); A presses (jumps) 1-8 s apart;

@@ -17,6 +17,12 @@ Eigen::Vector4f clip(const ShotView& view, const Eigen::Vector3f& p) {
 // In front of the eye by more than a hair: a point on the eye plane has no picture position.
 bool inFront(const Eigen::Vector4f& c) { return c.w() > 1e-6f; }
 
+// The near plane's distance of an OpenGL perspective projection, m (0 for any other matrix).
+float nearPlaneOf(const Eigen::Matrix4f& p) {
+  const float d = p(2, 2) - 1.0f;
+  return p(3, 2) == -1.0f && d != 0.0f ? std::max(0.0f, p(2, 3) / d) : 0.0f;
+}
+
 }  // namespace
 
 std::array<Eigen::Vector3f, kShotSamples> shotSamples(const PlayerCapsule& capsule,
@@ -38,6 +44,12 @@ std::array<Eigen::Vector3f, kShotSamples> shotSamples(const PlayerCapsule& capsu
   s[15] = capsule.feet + up * h;
   s[16] = capsule.feet;
   return s;
+}
+
+Eigen::Vector3f sightStart(const ShotView& view, const Eigen::Vector3f& p, float nearPlane) {
+  const float depth = -(view.view * p.homogeneous()).z();  // along the view axis
+  if (!(depth > nearPlane) || !(nearPlane > 0.0f)) return view.eye;
+  return view.eye + (p - view.eye) * (nearPlane / depth);
 }
 
 bool inFrustum(const ShotView& view, const Eigen::Vector3f& p) {
@@ -92,8 +104,9 @@ ShotQuality judgeShot(const CollisionWorld& world, const ShotView& view, const S
   ShotQuality q;
   const Eigen::Vector3f right = view.view.block<1, 3>(0, 0).transpose();
   int seen = 0;
+  const float nearPlane = nearPlaneOf(view.projection);
   for (const Eigen::Vector3f& p : shotSamples(subject.capsule, view.eye, right)) {
-    if (inFrustum(view, p) && !world.segmentBlocked(view.eye, p)) ++seen;
+    if (inFrustum(view, p) && !world.segmentBlocked(sightStart(view, p, nearPlane), p)) ++seen;
   }
   q.seenFraction = float(seen) / float(kShotSamples);
   q.screenHeight = screenHeight(view, subject.capsule, rules);

@@ -1,6 +1,6 @@
 // ShotQuality: the game's judgement of one picture by its content, measured against the level
-// itself: is the player seen (17 capsule samples inside the frustum with a clear segment from
-// the eye), is the camera outside the player, and is the player framed (not too big).
+// itself: is the player seen (17 capsule samples inside the frustum with a clear sight line from
+// the near plane), is the camera outside the player, and is the player framed (not too big).
 // Metres; screen heights in picture heights (1 = the whole picture).
 #pragma once
 
@@ -48,6 +48,11 @@ constexpr int kShotSamples = 17;
 std::array<Eigen::Vector3f, kShotSamples> shotSamples(const PlayerCapsule& capsule,
                                                       const Eigen::Vector3f& eye,
                                                       const Eigen::Vector3f& right);
+
+/// Where the sight line from the eye to `p` enters the picture: its point on the near plane at
+/// `nearPlane` m (what lies nearer the eye is clipped away and hides nothing); the eye itself
+/// when `p` is not beyond the near plane or nearPlane is 0.
+Eigen::Vector3f sightStart(const ShotView& view, const Eigen::Vector3f& p, float nearPlane);
 
 /// Whether world point `p` lies inside the view frustum of `view`: in front of the near plane
 /// and within the picture's edges (the far plane is not tested).

@@ -178,6 +178,27 @@ TEST(PullIn, ReachesItsTargetFastWithBoundedAccelerationAndNoOvershoot) {
   EXPECT_EQ(inactive.distance, kNoLimit);
 }
 
+// 60 m in at 300 m/s^2: a saturated spring (the rate omega e / 2 = 450 m/s at the start) would
+// fly past. It speeds up at 300 m/s^2 until the braking curve sqrt(2 240 x) meets it,
+// 600 (60 - x) = 480 x at x = 33.3 m, 126.5 m/s, and brakes at 240 m/s^2: there in about
+// 126.5 / 300 + 126.5 / 240 = 0.95 s, a centimetre or so past at most.
+TEST(PullIn, BrakesInTimeOnALongPullIn) {
+  PullIn p{63.0, 0.0};
+  const double h = 1.0 / 240.0;
+  double previousRate = 0.0, fastest = 0.0, reached = -1.0;
+  for (int i = 0; i < 240 * 3; ++i) {
+    p = pulledIn(p, 3.0, 15.0, 300.0, h);
+    ASSERT_LE(std::abs(p.rate - previousRate) / h, 300.0 + 1e-9) << "step " << i;
+    ASSERT_GE(p.distance, 3.0 - 0.02) << "step " << i;
+    previousRate = p.rate;
+    fastest = std::max(fastest, -p.rate);
+    if (reached < 0.0 && p.distance < 3.01) reached = i * h;
+  }
+  EXPECT_NEAR(fastest, 126.5, 3.0);
+  EXPECT_GT(reached, 0.0);
+  EXPECT_LT(reached, 1.2);
+}
+
 TEST(KeepWithinDistance, MovesTheCameraTowardsTheFocusAndCutsItsOutwardVelocity) {
   Eigen::Vector3d p(-5, 0, 0), v(-3, 1, 0);
   EXPECT_TRUE(keepWithinDistance(p, v, {0, 0, 0}, {0, 0, 0}, 4.0, -2.0));

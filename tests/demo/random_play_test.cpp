@@ -17,6 +17,7 @@
 #include <gamecam/game/game_time.h>
 #include <gamecam/game/script.h>
 #include <gamecam/game/simulated_pad.h>
+#include <gamecam/game_camera.h>
 
 namespace gamecam::game {
 namespace {
@@ -189,7 +190,11 @@ TEST(RandomPlayScript, PlaysLikeARestlessPlayer) {
       if (e.rightStick) {
         ASSERT_TRUE(e.forSeconds);
         const Eigen::Vector2f v = *e.rightStick;
-        if (v.x() != 0) {  // a turn
+        if (e.at + *e.forSeconds >= s.duration - 1e-6) {  // cut short by the script's end
+        } else if (v.x() != 0 && v.y() != 0) {            // a turn that tilts too: short
+          EXPECT_GE(*e.forSeconds, 0.1 - 1e-6);
+          EXPECT_LE(*e.forSeconds, 0.6 + 1e-6);
+        } else if (v.x() != 0) {  // a turn
           EXPECT_GE(*e.forSeconds, 0.2 - 1e-6);
           EXPECT_LE(*e.forSeconds, 2.0 + 1e-6);
         } else {  // a short tilt
@@ -200,10 +205,10 @@ TEST(RandomPlayScript, PlaysLikeARestlessPlayer) {
         tiltUp += v.y() > 0;
         tiltDown += v.y() < 0;
       }
-      for (Buttons b : e.hold) {
+      for (Buttons b : e.hold) {  // 0.05-0.4 s, cut short at a Y press
         ASSERT_TRUE(e.forSeconds);
-        EXPECT_GE(*e.forSeconds, 0.1 - 1e-6);
-        EXPECT_LE(*e.forSeconds, 1.0 + 1e-6);
+        EXPECT_GE(*e.forSeconds, 1.0 / 60 - 1e-6);
+        EXPECT_LE(*e.forSeconds, 0.4 + 1e-6);
         zoomIn += b == Buttons::DPadUp;
         zoomOut += b == Buttons::DPadDown;
       }
@@ -224,6 +229,69 @@ TEST(RandomPlayScript, PlaysLikeARestlessPlayer) {
        {still, forward, backward, strafe, turnLeft, turnRight, tiltUp, tiltDown, zoomIn, zoomOut}) {
     EXPECT_GE(n, 20);
   }
+}
+
+// The script's pad played into a camera as the demo game does (Y cycles the mode): the third-
+// person distance and angle the player's zooms and tilts give, frame by frame.
+struct CameraDrift {
+  double comfortable = 0.0;            ///< of third-person frames within 3-20 m and 5-60 deg
+  double lowest = 1e9, highest = 0.0;  ///< m, the distances reached
+  int frames = 0;
+  int distanceIn = 0;
+};
+
+CameraDrift DriftOf(const Script& s) {
+  SimulatedPad pad(s);
+  GameCamera camera;
+  camera.setAvoidance(Avoidance::None);
+  CameraDrift d;
+  int inside = 0;
+  bool yWasDown = false;
+  for (std::int64_t f = 0; f < s.frameCount(); ++f) {
+    const GamePadState p = pad.StateAt(f);
+    const bool yDown = p.IsButtonDown(Buttons::Y);
+    if (yDown && !yWasDown) {
+      camera.setMode(camera.mode() == CamMode::FirstPerson   ? CamMode::ThirdPerson
+                     : camera.mode() == CamMode::ThirdPerson ? CamMode::Isometric
+                                                             : CamMode::FirstPerson);
+    }
+    yWasDown = yDown;
+    PadInput in;
+    in.rightStick = p.ThumbSticks.Right;
+    in.dpadUp = p.DPad.Up == ButtonState::Pressed;
+    in.dpadDown = p.DPad.Down == ButtonState::Pressed;
+    camera.update(1.0f / float(s.frameRate), {0, 1.2f, 0}, {1, 0, 0}, in);
+    if (camera.mode() != CamMode::ThirdPerson) continue;
+    ++d.frames;
+    const double r = camera.tpcDistance(), a = camera.tpcAngle();
+    inside += r >= 3.0 && r <= 20.0 && a >= 5.0 && a <= 60.0;
+    d.distanceIn += r >= 3.0 && r <= 20.0;
+    d.lowest = std::min(d.lowest, r);
+    d.highest = std::max(d.highest, r);
+  }
+  d.comfortable = d.frames > 0 ? double(inside) / d.frames : 1.0;
+  return d;
+}
+
+TEST(RandomPlayScript, ZoomsAndTiltsBackToAComfortableShotButNotAlways) {
+  int comfortable = 0, frames = 0, distanceIn = 0;
+  double lowest = 1e9, highest = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RandomPlayOptions o = Options(seed, false);
+    o.mode = CameraMode::ThirdPerson;
+    const CameraDrift d = DriftOf(Parse(RandomPlayScript(o)));
+    comfortable += static_cast<int>(std::lround(d.comfortable * d.frames));
+    distanceIn += d.distanceIn;
+    frames += d.frames;
+    lowest = std::min(lowest, d.lowest);
+    highest = std::max(highest, d.highest);
+  }
+  ASSERT_GT(frames, 0);
+  // mostly where a player likes it (a fair coin left it at a limit most of a long run) ...
+  EXPECT_GE(double(comfortable) / frames, 0.7) << distanceIn << " of " << frames << " in 3-20 m";
+  // ... but the extremes are played too
+  EXPECT_LT(lowest, 2.0);
+  EXPECT_GT(highest, 25.0);
 }
 
 TEST(RandomPlayScript, NamesTheOptionThatIsOutOfRange) {

@@ -123,6 +123,27 @@ TEST(JudgeShot, CountsSamplesBehindALowWallAsUnseen) {
   EXPECT_FALSE(g.bad());
 }
 
+TEST(JudgeShot, SeesPastAWallNearerThanTheNearPlane) {
+  // the eye 5 cm inside a thin wall (x -8.1 .. -7.95): the near plane (0.1 m ahead) lies beyond
+  // it, so the picture shows the player whole, and so does the judgement
+  render::SceneData scene;
+  test::addBox(scene, {-8.1f, -1, -5}, {-7.95f, 5, 5});
+  const CollisionWorld world(scene);
+  EXPECT_FLOAT_EQ(
+      judgeShot(world, lookingAlongX({-8, 0.9f, 0}), subject(CamMode::ThirdPerson)).seenFraction,
+      1.0f);
+  // 0.2 m inside a thicker one (x -8.3 .. -7.8) the wall reaches past the near plane
+  render::SceneData thick;
+  test::addBox(thick, {-8.3f, -1, -5}, {-7.8f, 5, 5});
+  const CollisionWorld thickWorld(thick);
+  EXPECT_FLOAT_EQ(judgeShot(thickWorld, lookingAlongX({-8, 0.9f, 0}), subject(CamMode::ThirdPerson))
+                      .seenFraction,
+                  0.0f);
+  // the sight line starts on the near plane: 0.1 m along the view axis towards the sample
+  const Eigen::Vector3f start = sightStart(lookingAlongX({-8, 0.9f, 0}), {0, 0.9f, 0}, 0.1f);
+  EXPECT_NEAR((start - Eigen::Vector3f(-7.9f, 0.9f, 0)).norm(), 0.0f, 1e-5f);
+}
+
 TEST(JudgeShot, FaultsACameraTooCloseOrInsideAndJudgesNoFirstPerson) {
   render::SceneData scene;
   test::addBox(scene, {50, -1, -1}, {51, 1, 1});  // far away

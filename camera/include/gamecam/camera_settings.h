@@ -49,7 +49,7 @@ struct LineOfSightSettings {
   float pullInFrequency = 15.0f;         ///< 1/s: omega of the critically damped spring the
                                          ///< camera's distance limit follows the hysteresis limit
                                          ///< with (the camera is kept within it); typical 10 .. 40
-  float pullInMaxAcceleration = 800.0f;  ///< m/s^2: bound on that spring's acceleration (the
+  float pullInMaxAcceleration = 300.0f;  ///< m/s^2: bound on that spring's acceleration (the
                                          ///< largest change of the camera's acceleration a
                                          ///< pull-in causes); typical 200 .. 1500
   float modeBlendTime = 1.0f;  ///< s: with sweeps reported, a switch between third person and
@@ -66,14 +66,16 @@ struct LineOfSightSettings {
 /// reported contact becomes a plane the camera does not cross (it slides along it), so it never
 /// enters geometry and never jumps out of it.
 struct GuardSettings {
-  float radius = 0.2f;       ///< m, radius of the motion sweep: it must exceed the near-plane
-                             ///< sphere (~0.14 m here); typical 0.16 .. 0.4
-  float extrapolate = 1.0f;  ///< the sweep goes this many predicted updates' motions further than
-                             ///< the next update (the update's motion is not known exactly);
-                             ///< typical 0.5 .. 3
-  float rescueSpeed = 12.0f;  ///< m/s: a camera found outside the space its line-of-sight sweeps
-                              ///< proved free is moved back at most this fast (no jump);
+  float radius = 0.16f;       ///< m, radius of the motion sweep: it must exceed the near-plane
+                              ///< sphere (~0.14 m here); typical 0.15 .. 0.4
+  float extrapolate = 1.0f;   ///< the sweep goes this many predicted updates' motions further than
+                              ///< the next update (the update's motion is not known exactly);
+                              ///< typical 0.5 .. 3
+  float rescueSpeed = 12.0f;  ///< m/s: a camera found nearer geometry than the radius is moved
+                              ///< out along the contact's normal at most this fast (no jump);
                               ///< typical 5 .. 30
+  float rescueAcceleration = 200.0f;  ///< m/s^2: the speed of that way out grows at this rate;
+                                      ///< typical 50 .. 1000
   bool valid() const;
 };
 
@@ -119,17 +121,20 @@ struct ViewpointSearchSettings {
   float swingRate = 150.0f;      ///< deg/s, the planned viewpoint's top angular speed around the
                                  ///< player; typical 60 .. 300
   float swingAcceleration = 600.0f;  ///< deg/s^2, its angular acceleration; typical 200 .. 2000
-  float minElevation = -20.0f;   ///< deg, lowest candidate elevation above the focus
-  float maxElevation = 85.0f;    ///< deg, highest candidate elevation (89.9 at most)
-  float aimStiffness = 400.0f;   ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
-                                 ///< from where the camera is, with this stiffness (omega^2);
-                                 ///< typical 36 .. 400
-  float modeBlendTime = 0.8f;    ///< s: after a mode switch the planned distance blends to the
-                                 ///< new mode's over this time (smoothstep); typical 0.3 .. 2
-  float exitTime = 0.35f;        ///< s: leaving first person, the camera moves out of the
-                                 ///< player's head to the planned viewpoint on a smoothstep path
-                                 ///< this long, followed exactly (not by the spring); 0: the
-                                 ///< spring takes it; typical 0.2 .. 1
+  float minElevation = -20.0f;       ///< deg, lowest candidate elevation above the focus
+  float maxElevation = 85.0f;        ///< deg, highest candidate elevation (89.9 at most)
+  float aimStiffness = 400.0f;       ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
+                                     ///< from where the camera is, with this stiffness (omega^2);
+                                     ///< typical 36 .. 400
+  float modeBlendTime = 0.8f;        ///< s: after a mode switch the planned distance blends to the
+                                     ///< new mode's over this time (smoothstep); typical 0.3 .. 2
+  float exitTime = 0.35f;            ///< s: leaving first person, the camera moves out of the
+                           ///< player's head to the planned viewpoint on a smoothstep path
+                           ///< this long, followed exactly (not by the spring); 0: the
+                           ///< spring takes it; typical 0.2 .. 1
+  float enterTime = 0.8f;  ///< s: switching to first person, the camera flies from where it
+                           ///< is into the player's head on a smootherstep path this long,
+                           ///< followed exactly; 0: the spring takes it; typical 0.3 .. 2
   bool valid() const;
 };
 

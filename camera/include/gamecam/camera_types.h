@@ -25,7 +25,7 @@ enum class Avoidance : unsigned {
                               ///< the camera moves to a good shot (ViewpointSearchSettings)
   Guard = 1u << 4,  ///< the camera's own motion is swept and stopped at contact, sliding along
                     ///< it (GuardSettings); replaces the line of sight's clamp
-  Thesis = Ray | Sphere,  ///< the thesis's "ray and sphere" (the default)
+  Thesis = Ray | Sphere,                          ///< the thesis's "ray and sphere" (the default)
   Smart = LineOfSight | ViewpointSearch | Guard,  ///< the search, the line of sight's pull-in
                                                   ///< and the guard
 };
@@ -98,24 +98,24 @@ constexpr int kMaxProbeTargets = 8;
 /// the player) against the geometry. Report the sweep's contact distance and which segments
 /// are blocked.
 struct ViewProbe {
-  Eigen::Vector3f from{0, 0, 0};  ///< metres
-  Eigen::Vector3f to{0, 0, 0};    ///< metres
-  float radius = 0.0f;            ///< metres; 0: nothing to test
-  int targetCount = 0;            ///< 0 .. kMaxProbeTargets
+  Eigen::Vector3f from{0, 0, 0};              ///< metres
+  Eigen::Vector3f to{0, 0, 0};                ///< metres
+  float radius = 0.0f;                        ///< metres; 0: nothing to test
+  int targetCount = 0;                        ///< 0 .. kMaxProbeTargets
   Eigen::Vector3f targets[kMaxProbeTargets];  ///< metres, on the player
 };
 
 /// What the viewpoint search is doing, for HUDs and tests.
 struct ViewpointStatus {
-  bool active = false;       ///< the search runs (third person or isometric, selected)
+  bool active = false;        ///< the search runs (third person or isometric, selected)
   bool userViewpoint = true;  ///< the camera is driven to the user's own viewpoint
   float yawOffsetDeg = 0.0f;  ///< the chosen viewpoint's heading around the player, relative to
                               ///< the user's, degrees (positive: counter-clockwise seen from
                               ///< above)
   float elevationDeg = 0.0f;  ///< the chosen viewpoint's elevation above the focus, degrees
   float elevationOffsetDeg = 0.0f;  ///< relative to the user's, degrees
-  bool goodShot = true;       ///< the chosen viewpoint is expected to give a good shot
-  float distance = 0.0f;      ///< m, the planned distance from the focus
+  bool goodShot = true;             ///< the chosen viewpoint is expected to give a good shot
+  float distance = 0.0f;            ///< m, the planned distance from the focus
 };
 
 /// The 5 degrees of freedom: position, yaw (heading around +Y, 0 looks along +X,
