@@ -427,7 +427,8 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
     Eigen::Vector3d out;
     if (search_.keepOut(body_, f, context, (target.to.position - f.player).norm(), out) &&
         lineOfSight_.free(out)) {
-      search_.moveOut(body_, f, out);
+      search_.moveOut(body_, f, out, settings_.guard.rescueSpeed,
+                      settings_.guard.rescueAcceleration);
     }
   }
   if (!uses(Avoidance::Guard)) {  // the line of sight's clamp

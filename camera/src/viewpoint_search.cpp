@@ -448,10 +448,18 @@ bool ViewpointSearch::keepOut(const Body& body, const Frame& frame, const Search
   return true;
 }
 
-void ViewpointSearch::moveOut(Body& body, const Frame& frame, const Eigen::Vector3d& out) const {
+void ViewpointSearch::moveOut(Body& body, const Frame& frame, const Eigen::Vector3d& out,
+                              double maxSpeed, double acceleration) {
   const Eigen::Vector3d u = (out - frame.player).normalized();
-  body.position = out;
+  const double gap = (out - body.position).norm();
   const double inward = (body.velocity - frame.playerVelocity).dot(u);
+  // what came in this update is taken back at once (a player walking into the camera carries
+  // it); more at a speed that grows at a bounded rate (no jump when the limit itself moves)
+  const double carried = std::max(0.0, -inward) * frame.dt;
+  outSpeed_ = std::min(maxSpeed, outSpeed_ + acceleration * frame.dt);
+  const double step = std::min(gap, carried + outSpeed_ * frame.dt);
+  if (step >= gap) outSpeed_ = 0.0;
+  body.position += u * step;
   if (inward < 0.0) body.velocity -= u * inward;
 }
 

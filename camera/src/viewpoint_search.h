@@ -73,8 +73,11 @@ class ViewpointSearch {
   /// into the player, whatever lags.
   bool keepOut(const Body& body, const Frame& frame, const SearchContext& context,
                double desiredDistance, Eigen::Vector3d& out) const;
-  /// Moves the body to `out` (from keepOut()), removing the velocity that brought it in.
-  void moveOut(Body& body, const Frame& frame, const Eigen::Vector3d& out) const;
+  /// Moves the body towards `out` (from keepOut()), removing the velocity that brought it in:
+  /// what came in this update at once, the rest at a speed growing by `acceleration` (m/s^2) up
+  /// to `maxSpeed` (m/s).
+  void moveOut(Body& body, const Frame& frame, const Eigen::Vector3d& out, double maxSpeed,
+               double acceleration);
   /// Whether the camera is flying into the player's head (a switch to first person): it then
   /// follows the desired position exactly, on a smooth path in.
   bool entering() const { return entering_; }
@@ -186,6 +189,7 @@ class ViewpointSearch {
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;
   bool swinging_ = false;
+  double outSpeed_ = 0.0;  // m/s of the keep-out's way out
   ViewpointStatus status_;
 };
 

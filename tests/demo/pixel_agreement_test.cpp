@@ -258,8 +258,9 @@ TEST(PixelAgreement, TheSampledSeenFractionFollowsTheRenderedPixels) {
   ASSERT_GT(partly.size(), 80u) << "too few partly hidden players to judge the samples by";
   EXPECT_LE(mean(d), 0.004);
   EXPECT_LE(percentile(d, 0.99), 0.1);
-  // the three columns of samples move in steps of 5/17 across a vertical edge
-  EXPECT_LE(percentile(d, 1.0), 0.25);
+  // the three columns of samples move in steps of 5/17 = 0.294 across a vertical edge: a
+  // column's step at most
+  EXPECT_LE(percentile(d, 1.0), 5.0 / 17.0 + 0.01);
   EXPECT_LE(mean(partly), 0.07) << "the partly hidden player, where the samples are put to work";
   const auto [agreeOrdinary, decidedOrdinary] = agreement(all, ordinary);
   std::printf(
@@ -277,7 +278,7 @@ TEST(PixelAgreement, TheSampledSeenFractionFollowsTheRenderedPixels) {
       "all compared: verdict seen >= 0.5 agrees on %.2f %% of %d samples with the "
       "pixel fraction outside 0.4 .. 0.6\n",
       100.0 * agree, decided);
-  EXPECT_GE(agree, 0.97);
+  EXPECT_GE(agree, 0.985);
 
   // Where they part, the shot is bad anyway: no good shot shows less than 2/5 of the player.
   for (const Sample& s : all) {

@@ -86,7 +86,7 @@ TEST(CameraGlue, ReportsBothSweepsAndTheCameraPullsIn) {
   camera.initialize(16.0f / 9.0f, 50.0f);  // near-plane sphere 0.138 m
   camera.setTpcAngle(0.0f);
   camera.setTpcDistance(8.0f);
-  camera.setAvoidance(cameraAvoidance("smart"));
+  camera.setAvoidance(Avoidance::LineOfSight);
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
   const GlueReport r = glue.report(camera);
   EXPECT_EQ(r.sweepsTested, 3);  // desired, current, look-ahead (a player at rest: no path)
@@ -108,7 +108,7 @@ TEST(CameraGlue, ReportsClearSweepsAsTheirLength) {
   const CollisionWorld world(scene);
   CameraGlue glue(world);
   GameCamera camera;
-  camera.setAvoidance(cameraAvoidance("smart"));
+  camera.setAvoidance(Avoidance::LineOfSight);
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
   const GlueReport r = glue.report(camera);
   EXPECT_EQ(r.sweepsTested, 3);
@@ -119,6 +119,59 @@ TEST(CameraGlue, ReportsClearSweepsAsTheirLength) {
   EXPECT_EQ(camera.lineOfSightLimit(), std::numeric_limits<float>::infinity());
   EXPECT_NEAR((camera.desiredPose().position - before.position).norm(), 0.0f, 1e-5f);
   EXPECT_EQ(camera.diagnostics().rejectedInputs, 0u);
+}
+
+// A player at the origin facing +X, the wall's face at x = -5 behind it. The smart camera
+// publishes its line-of-sight sweeps (desired, current), its own motion and view probes; the
+// glue answers each from the Bullet world.
+TEST(CameraGlue, AnswersTheSmartCamerasViewProbesWithTheirFreeDistanceAndHiddenTargets) {
+  const render::SceneData scene = wallScene();
+  const CollisionWorld world(scene);
+  CameraGlue glue(world);
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setTpcAngle(0.0f);
+  camera.setTpcDistance(8.0f);
+  camera.setAvoidance(cameraAvoidance("smart"));
+  camera.update(1.0f / 60, {0, 1.2f, 0}, {1, 0, 0}, PadInput{});  // placed at (-8, 1.2, 0)
+  camera.update(1.0f / 60, {0, 1.2f, 0}, {1, 0, 0}, PadInput{});  // the search starts
+  ASSERT_GE(camera.viewProbeCount(), 1);
+  // the user's own viewpoint first: from the focus straight back along -X, 8 m
+  const ViewProbe& user = camera.viewProbe(0);
+  EXPECT_NEAR((user.from - Eigen::Vector3f(0, 1.2f, 0)).norm(), 0.0f, 1e-5f);
+  EXPECT_NEAR((user.to - Eigen::Vector3f(-8, 1.2f, 0)).norm(), 0.0f, 1e-4f);
+  EXPECT_EQ(user.targetCount, 7);
+  const GlueReport r = glue.report(camera);
+  EXPECT_EQ(r.probesTested, camera.viewProbeCount());
+  EXPECT_EQ(r.probeRays, 7 * camera.viewProbeCount());
+  // that probe stops 0.3 m short of the wall (4.7 m out), whence every target is in sight
+  ViewProbe toward = user;  // the glue's own answer, recomputed for the check
+  const std::optional<float> stop = sphereSweep(world, toward.from, toward.to, toward.radius);
+  ASSERT_TRUE(stop);
+  EXPECT_NEAR(*stop, 4.7f, 1e-3f);
+  const Eigen::Vector3f eye = toward.from + Eigen::Vector3f(-1, 0, 0) * *stop;
+  for (int k = 0; k < toward.targetCount; ++k) {
+    EXPECT_FALSE(world.segmentBlocked(eye, toward.targets[k])) << "target " << k;
+  }
+  // and its own motion, swept with a sphere just over the near-plane sphere's
+  const SphereSweep motion = camera.sphereSweep(SweepKind::Motion);
+  EXPECT_FLOAT_EQ(motion.radius, 0.16f);
+}
+
+TEST(SphereSweepHit, GivesTheContactNormalFacingTheSphere) {
+  const render::SceneData scene = wallScene();
+  const CollisionWorld world(scene);
+  // towards the face x = -5 from x = 0: the centre stops at x = -4.84 (radius 0.16), normal +X
+  const std::optional<SweepHit> hit = sphereSweepHit(world, {0, 0, 0}, {-8, 0, 0}, 0.16f);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->distance, 4.84f, 1e-3f);
+  EXPECT_NEAR((hit->normal - Eigen::Vector3f(1, 0, 0)).norm(), 0.0f, 1e-3f);
+  // starting 0.1 m off the face: touching at once, away from the nearest point (+X)
+  const std::optional<SweepHit> start = sphereSweepHit(world, {-4.9f, 0, 0}, {-4.9f, 0, 3}, 0.16f);
+  ASSERT_TRUE(start);
+  EXPECT_EQ(start->distance, 0.0f);
+  EXPECT_NEAR((start->normal - Eigen::Vector3f(1, 0, 0)).norm(), 0.0f, 1e-3f);
+  EXPECT_FALSE(sphereSweepHit(world, {0, 0, 0}, {3, 0, 0}, 0.16f)) << "away from the wall";
 }
 
 // --- situation x strategy ---
