@@ -435,11 +435,12 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
     lineOfSight_.clamp(body_, diagnostics_);
     return;
   }
-  // the guard keeps the camera out of geometry and moves it out gradually should it be near;
-  // a camera off the space the sweeps proved free goes back there, as gradually
-  if (guard_.constrain(body_, f.dt, settings_.guard)) ++diagnostics_.guardContacts;
+  // a camera off the space the sweeps proved free goes back there gradually; the guard, last,
+  // keeps the camera out of geometry (whatever moved it) and moves it out, as gradually, should
+  // it be near
   lineOfSight_.rescue(body_, f.player, f.dt, settings_.guard.rescueSpeed,
                       settings_.guard.rescueAcceleration);
+  if (guard_.constrain(body_, f.dt, settings_.guard)) ++diagnostics_.guardContacts;
 }
 
 Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const {

@@ -343,20 +343,23 @@ const Case kCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Situations, SituationOutcome, testing::ValuesIn(kCases), caseName);
 
-TEST(TourOutcome, SmartIsNoWorseThanRayInEveryGoalMetric) {
+// Issue 13's goals for a scripted playthrough, under the default strategy, along the whole tour.
+TEST(TourOutcome, SmartMeetsTheShotGoalsAndBeatsRayOnBadShots) {
   const std::string tour = std::string(GAMECAM_SOURCE_DIR) + "/scripts/tour.yaml";
   const Summary ray = playHeadless(tour, "ray");
   const Summary smart = playHeadless(tour, "smart");
-  EXPECT_LE(smart.longestOccluded, ray.longestOccluded);
-  EXPECT_LE(smart.penetratingFrames, ray.penetratingFrames);
-  EXPECT_LE(smart.maxPenetration, ray.maxPenetration);
-  EXPECT_LE(smart.stuckTime, ray.stuckTime);
-  EXPECT_LE(smart.distanceReversalsPerSecond, ray.distanceReversalsPerSecond);
-  EXPECT_LE(smart.maxJerk, ray.maxJerk);  // no cut: ray's own maximum is a mode switch's
-  // and the goals themselves, along the whole tour
-  EXPECT_LE(smart.longestOccluded, 0.25);
+  EXPECT_LE(smart.badShotFraction, 0.01);
+  EXPECT_LE(smart.longestBadShot, 0.25);
+  EXPECT_LT(smart.badShotFraction, ray.badShotFraction);
+  EXPECT_EQ(smart.insideFrames, 0);
+  EXPECT_EQ(smart.cuts, 0);
+  EXPECT_LE(smart.maxJerk, ray.maxJerk);  // ray's own maximum is a mode switch's
   EXPECT_EQ(smart.penetratingFrames, 0);
+  // never stuck: one frame counts where the camera turns round far from its desired point (its
+  // speed crosses zero), as under ray; a hold would count for many
+  EXPECT_LE(smart.stuckTime, 1.5 / 60.0);
   EXPECT_LE(smart.distanceReversalsPerSecond, 1.0);
+  EXPECT_EQ(smart.nonFiniteValues, 0);
 }
 
 }  // namespace
