@@ -11,6 +11,7 @@ add_library(gamecam_camera
   src/control_routines.cpp
   src/game_camera.cpp
   src/guard.cpp
+  src/motion_limit.cpp
   src/integrator.cpp
   src/line_of_sight.cpp
   src/line_of_sight_stage.cpp

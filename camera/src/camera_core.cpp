@@ -184,6 +184,9 @@ void CameraCore::reportSweep(SweepKind which, float contactDistance,
 
 void CameraCore::snapToDesired() {
   if (!initialized_) return;  // the first update places the camera anyway
+  motionLimit_.reset();
+  guard_.reset();  // its contact was found from where the camera was
+  lineOfSight_.placed();
   body_ = Body{
       desired_.position, Eigen::Vector3d::Zero(), desired_.yawDeg, 0.0, desired_.pitchDeg, 0.0};
   rebuildView();
@@ -208,7 +211,8 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   }
   lineOfSight_.trackOffset(f, previousDesired_.position, desired.position,
                            settings_.lineOfSight.lookAheadTime);
-  const Target target = correctedTarget(f, desired);            // 4
+  const Target target = correctedTarget(f, desired);  // 4
+  motionLimit_.begin(body_);
   integrate(f, target, sphere_.takePenalty(settings_.sphere));  // 5
   constrain(f, context, target);                                // 6
   previousDesired_ = desired;
@@ -356,6 +360,8 @@ void CameraCore::placeAtDesired(const Frame& f, const Pose& desired, const Searc
   modeChanged_ = false;
   ray_.reset();
   sphere_.reset();
+  guard_.reset();
+  motionLimit_.reset();
   lineOfSight_.start(desired.position - f.player);
   previousDesired_ = desired_ = desired;
   body_ =
@@ -435,12 +441,20 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
     lineOfSight_.clamp(body_, diagnostics_);
     return;
   }
-  // a camera off the space the sweeps proved free goes back there gradually; the guard, last,
-  // keeps the camera out of geometry (whatever moved it) and moves it out, as gradually, should
-  // it be near
+  // the guard keeps the camera out of geometry and moves it out gradually should it be near; a
+  // camera off the space the sweeps proved free goes back there, as gradually, but not across
+  // the guard's plane
+  bool guarded = guard_.constrain(body_, f.dt, settings_.guard);
   lineOfSight_.rescue(body_, f.player, f.dt, settings_.guard.rescueSpeed,
                       settings_.guard.rescueAcceleration);
-  if (guard_.constrain(body_, f.dt, settings_.guard)) ++diagnostics_.guardContacts;
+  guarded = guard_.keepPlane(body_) || guarded;
+  // no correction shows as a cut (first person and the way into it follow their own paths)
+  if (f.mode == CamMode::FirstPerson || search_.entering()) {
+    motionLimit_.track(body_, f.dt);
+  } else if (motionLimit_.limit(body_, f.dt, settings_.guard.maxAcceleration)) {
+    guarded = guard_.keepPlane(body_) || guarded;
+  }
+  if (guarded) ++diagnostics_.guardContacts;
 }
 
 Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const {

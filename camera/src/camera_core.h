@@ -11,6 +11,7 @@
 #include "guard.h"
 #include "integrator.h"
 #include "line_of_sight_stage.h"
+#include "motion_limit.h"
 #include "ray_stage.h"
 #include "sphere_stage.h"
 #include "viewpoint_search.h"
@@ -128,6 +129,7 @@ class CameraCore {
   LineOfSightStage lineOfSight_;
   ViewpointSearch search_;
   Guard guard_;
+  MotionLimit motionLimit_;
 
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection_ = Eigen::Matrix4f::Identity();

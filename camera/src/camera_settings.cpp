@@ -34,8 +34,9 @@ bool LineOfSightSettings::valid() const {
 }
 
 bool GuardSettings::valid() const {
-  return allFinite({radius, extrapolate, rescueSpeed, rescueAcceleration}) && radius > 0 &&
-         extrapolate >= 0 && rescueSpeed > 0 && rescueAcceleration > 0;
+  return allFinite({radius, extrapolate, rescueSpeed, rescueAcceleration, maxAcceleration}) &&
+         radius > 0 && extrapolate >= 0 && rescueSpeed > 0 && rescueAcceleration > 0 &&
+         maxAcceleration > 0;
 }
 
 bool SubjectSettings::valid() const {

@@ -18,6 +18,7 @@ void Guard::report(double contactDistance, const Eigen::Vector3d& normal) {
 }
 
 bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
+  planeActive_ = false;
   if (!pending_) {
     outSpeed_ = 0.0;
     return false;
@@ -41,14 +42,23 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
   } else {
     outSpeed_ = 0.0;
   }
-  const double depth = n.dot(body.position - contact);
-  if (depth < 0.0) {
-    body.position -= n * depth;
-    moved = true;
-  }
+  planeActive_ = true;
+  planePoint_ = contact;
+  planeNormal_ = n;
+  if (keepPlane(body)) return true;
   const double into = n.dot(body.velocity);
   if (moved && into < 0.0) body.velocity -= n * into;
   return moved;
+}
+
+bool Guard::keepPlane(Body& body) const {
+  if (!planeActive_) return false;
+  const double depth = planeNormal_.dot(body.position - planePoint_);
+  if (depth >= 0.0) return false;
+  body.position -= planeNormal_ * depth;
+  const double into = planeNormal_.dot(body.velocity);
+  if (into < 0.0) body.velocity -= planeNormal_ * into;
+  return true;
 }
 
 void Guard::publish(bool enabled, const Eigen::Vector3d& position, const Eigen::Vector3d& predicted,

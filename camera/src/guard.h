@@ -26,11 +26,19 @@ class Guard {
   /// also moves it out along the normal at a speed that grows by settings.rescueAcceleration up
   /// to settings.rescueSpeed (no jump). Returns whether it moved the body.
   bool constrain(Body& body, double dt, const GuardSettings& settings);
+  /// Keeps the body on the free side of the contact plane constrain() last used (whatever
+  /// moved it since), without a push out. Returns whether it moved the body.
+  bool keepPlane(Body& body) const;
   /// Publishes the sweep from `position` towards `predicted` (where the camera will be after
   /// the next update), extended by settings.extrapolate times that motion.
   void publish(bool enabled, const Eigen::Vector3d& position, const Eigen::Vector3d& predicted,
                const GuardSettings& settings);
-  void reset() { pending_ = false; }
+  /// Forgets the pending contact and the plane (the camera was placed elsewhere).
+  void reset() {
+    pending_ = false;
+    planeActive_ = false;
+    outSpeed_ = 0.0;
+  }
 
  private:
   Eigen::Vector3d from_{0, 0, 0};
@@ -39,7 +47,10 @@ class Guard {
   bool pending_ = false;
   double contact_ = 0.0;
   Eigen::Vector3d normal_{0, 0, 0};
-  double outSpeed_ = 0.0;  // m/s of a push out of a start contact
+  double outSpeed_ = 0.0;     // m/s of a push out of a start contact
+  bool planeActive_ = false;  // constrain() found a contact: the plane below holds
+  Eigen::Vector3d planePoint_{0, 0, 0};
+  Eigen::Vector3d planeNormal_{0, 0, 0};  // unit, towards the free side
 };
 
 }  // namespace gamecam::detail

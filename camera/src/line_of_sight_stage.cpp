@@ -89,6 +89,12 @@ void LineOfSightStage::start(const Eigen::Vector3d& offset) {
   predictedOffset_ = offset;
 }
 
+void LineOfSightStage::placed() {
+  pullIn_ = PullIn{};
+  pinned_ = false;
+  rescueSpeed_ = 0.0;
+}
+
 bool LineOfSightStage::aheadReachable(std::uint64_t& ignored) {
   if (!sweeps_.pending[kPath]) return true;
   sweeps_.pending[kPath] = false;

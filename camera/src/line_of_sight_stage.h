@@ -56,6 +56,8 @@ class LineOfSightStage {
                    const Eigen::Vector3d& newDesired, double lookAheadTime);
   /// The first update: forgets the reports and starts the look-ahead from `offset`.
   void start(const Eigen::Vector3d& offset);
+  /// The camera was put elsewhere (a snap): the pull-in and the rescue start afresh there.
+  void placed();
 
   /// Consumes the reports: limits both ends of `target` along the desired line, proves free
   /// capsules for the clamp and starts or stops the pull-in. `heldDesired` is the last

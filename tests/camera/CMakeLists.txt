@@ -14,6 +14,7 @@ add_executable(camera_tests
   line_of_sight_test.cpp
   smart_camera_test.cpp
   avoidance_selection_test.cpp
+  guard_test.cpp
 )
 target_link_libraries(camera_tests PRIVATE gamecam_camera_private GTest::gtest_main)
 gamecam_warnings(camera_tests)

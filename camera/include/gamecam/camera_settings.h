@@ -76,6 +76,10 @@ struct GuardSettings {
                               ///< typical 5 .. 30
   float rescueAcceleration = 200.0f;  ///< m/s^2: the speed of that way out grows at this rate;
                                       ///< typical 50 .. 1000
+  float maxAcceleration = 3000.0f;    ///< m/s^2: the camera's velocity changes by at most this
+                                      ///< much per second between updates outside first person,
+                                      ///< whatever corrected it (a cut is over 5,000); typical
+                                      ///< 1000 .. 4000
   bool valid() const;
 };
 

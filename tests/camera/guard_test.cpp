@@ -1,0 +1,164 @@
+// The guard's stages with numbers worked by hand: the contact plane, the gradual push out of a
+// start contact, the plane kept after later stages, and the motion limit; and through
+// GameCamera, that a snap forgets what was found from the old place.
+#include "guard.h"
+
+#include <gtest/gtest.h>
+
+#include "camera_test_util.h"
+#include "motion_limit.h"
+
+namespace gamecam::detail {
+namespace {
+
+constexpr double kDt = 1.0 / 60.0;
+
+GuardSettings settings() {
+  GuardSettings s;
+  s.radius = 0.16f;
+  s.extrapolate = 1.0f;
+  s.rescueSpeed = 12.0f;
+  s.rescueAcceleration = 200.0f;
+  return s;
+}
+
+// From the origin towards (1, 0, 0): extrapolated once, the sweep ends at (2, 0, 0).
+TEST(Guard, PublishesTheNextMotionExtendedByTheExtrapolation) {
+  Guard guard;
+  guard.publish(true, {0, 0, 0}, {1, 0, 0}, settings());
+  const SphereSweep s = guard.sweep();
+  EXPECT_FLOAT_EQ(s.to.x(), 2.0f);
+  EXPECT_FLOAT_EQ(s.radius, 0.16f);
+  guard.publish(false, {0, 0, 0}, {1, 0, 0}, settings());
+  EXPECT_FLOAT_EQ(guard.sweep().radius, 0.0f) << "disabled: nothing to test";
+}
+
+// A wall met 0.5 m along the sweep, normal -X: the camera integrated to x = 1 at 60 m/s is put
+// back on the plane x = 0.5 and loses the 60 m/s into it, not its 5 m/s along it.
+TEST(Guard, StopsTheCameraAtTheContactsPlaneAndKeepsItsSlide) {
+  Guard guard;
+  guard.publish(true, {0, 0, 0}, {1, 0, 0}, settings());
+  guard.report(0.5, {-1, 0, 0});
+  Body body;
+  body.position = {1, 0, 0};
+  body.velocity = {60, 0, 5};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  EXPECT_NEAR(body.position.x(), 0.5, 1e-12);
+  EXPECT_NEAR(body.velocity.x(), 0.0, 1e-12);
+  EXPECT_NEAR(body.velocity.z(), 5.0, 1e-12);
+  // a later stage carries it to x = 0.9: the plane still holds
+  body.position = {0.9, 0, 0.2};
+  EXPECT_TRUE(guard.keepPlane(body));
+  EXPECT_NEAR(body.position.x(), 0.5, 1e-12);
+  EXPECT_NEAR(body.position.z(), 0.2, 1e-12);
+  // on the free side nothing moves
+  body.position = {0.3, 0, 0};
+  EXPECT_FALSE(guard.keepPlane(body));
+  EXPECT_NEAR(body.position.x(), 0.3, 1e-12);
+  guard.reset();
+  body.position = {0.9, 0, 0};
+  EXPECT_FALSE(guard.keepPlane(body)) << "a reset forgets the plane";
+}
+
+TEST(Guard, LeavesAClearMotionAlone) {
+  Guard guard;
+  guard.publish(true, {0, 0, 0}, {1, 0, 0}, settings());
+  guard.report(2.0, {0, 0, 0});  // the sweep's whole length: clear
+  Body body;
+  body.position = {1, 0, 0};
+  EXPECT_FALSE(guard.constrain(body, kDt, settings()));
+  EXPECT_FALSE(guard.keepPlane(body));
+  EXPECT_EQ(body.position.x(), 1.0);
+}
+
+// Touching the floor (normal +Y) at the sweep's start, four updates at rest: the way out's speed
+// grows by 200 m/s^2 x 1/60 s = 3.333 m/s an update up to 12 m/s, so the camera rises
+// 0.0556, 0.1111, 0.1667 then 0.2 m (12/60): at 0.0556, 0.1667, 0.3333, 0.5333 m.
+TEST(Guard, MovesACameraTouchingGeometryOutAtARampedSpeed) {
+  Guard guard;
+  Body body;
+  const double expected[] = {0.05556, 0.16667, 0.33333, 0.53333};
+  for (double y : expected) {
+    guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), settings());
+    guard.report(0.0, {0, 1, 0});
+    EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+    EXPECT_NEAR(body.position.y(), y, 1e-5);
+  }
+  // clear again: the ramp starts from zero next time
+  guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), settings());
+  guard.report(2.0, {0, 0, 0});
+  EXPECT_FALSE(guard.constrain(body, kDt, settings()));
+  guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), settings());
+  guard.report(0.0, {0, 1, 0});
+  guard.constrain(body, kDt, settings());
+  EXPECT_NEAR(body.position.y(), 0.53333 + 0.05556, 1e-5);
+}
+
+// dt 0.01 s, at most 3000 m/s^2: the velocity changes by at most 30 m/s an update.
+TEST(MotionLimit, BoundsTheChangeOfVelocityBetweenUpdates) {
+  MotionLimit limit;
+  limit.reset();  // at rest
+  Body body;
+  limit.begin(body);
+  body.position = {1, 0, 0};  // 100 m/s from rest: held to 30 m/s, 0.3 m
+  EXPECT_TRUE(limit.limit(body, 0.01, 3000.0));
+  EXPECT_NEAR(body.position.x(), 0.3, 1e-12);
+  EXPECT_NEAR(body.velocity.x(), 30.0, 1e-9);
+  limit.begin(body);
+  body.position = {0.8, 0, 0};  // 50 m/s: a change of 20, free
+  EXPECT_FALSE(limit.limit(body, 0.01, 3000.0));
+  EXPECT_NEAR(body.position.x(), 0.8, 1e-12);
+  limit.begin(body);  // stopped dead: only to 20 m/s, 0.2 m on
+  EXPECT_TRUE(limit.limit(body, 0.01, 3000.0));
+  EXPECT_NEAR(body.position.x(), 1.0, 1e-12);
+  // the change is bounded as a vector: (20, 0, 0) to (20, 40, 0) becomes (20, 30, 0)
+  limit.begin(body);
+  body.position += Eigen::Vector3d(0.2, 0.4, 0);
+  EXPECT_TRUE(limit.limit(body, 0.01, 3000.0));
+  EXPECT_NEAR(limit.lastVelocity().x(), 20.0, 1e-9);
+  EXPECT_NEAR(limit.lastVelocity().y(), 30.0, 1e-9);
+  // an update it does not apply to is taken as it is
+  limit.begin(body);
+  body.position += Eigen::Vector3d(0, -5, 0);
+  limit.track(body, 0.01);
+  EXPECT_NEAR(limit.lastVelocity().y(), -500.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace gamecam::detail
+
+namespace gamecam {
+namespace {
+
+// Two cameras follow a player walking along +X; one's guard then finds it touching a floor (its
+// motion sweep's contact at 0, normal up) and the game snaps both to their desired poses. The
+// next update starts there for both: the old contact (found from the old place) does not push
+// the one up.
+TEST(GuardedCamera, ASnapForgetsTheContactFoundFromTheOldPlace) {
+  GameCamera touched;
+  GameCamera clear;
+  for (GameCamera* c : {&touched, &clear}) {
+    c->initialize(16.0f / 9.0f, 50.0f);
+    c->setAvoidance(Avoidance::Guard);
+    c->setTpcAngle(0.0f);
+    c->setTpcDistance(8.0f);
+  }
+  const Eigen::Vector3f look(1, 0, 0);
+  Eigen::Vector3f player(0, 1.2f, 0);
+  for (int i = 0; i < 30; ++i) {
+    player.x() += 3.0f / 60;
+    touched.update(1.0f / 60, player, look, PadInput{});
+    clear.update(1.0f / 60, player, look, PadInput{});
+  }
+  ASSERT_GT(touched.sphereSweep(SweepKind::Motion).radius, 0.0f);
+  touched.setSweepResult(SweepKind::Motion, 0.0f, Eigen::Vector3f(0, 1, 0));
+  touched.snapToDesired();
+  clear.snapToDesired();
+  player.x() += 3.0f / 60;
+  touched.update(1.0f / 60, player, look, PadInput{});
+  clear.update(1.0f / 60, player, look, PadInput{});
+  EXPECT_LT((touched.pose().position - clear.pose().position).norm(), 1e-4f);
+}
+
+}  // namespace
+}  // namespace gamecam
