@@ -13,7 +13,7 @@ file(GLOB GAMECAM_SITUATION_SCRIPTS CONFIGURE_DEPENDS
 set(GAMECAM_GOLDEN_SITUATION_STRATEGIES ray smart)
 # Scripts (names as below: the path under scripts/ without .yaml) whose goldens are not made
 # yet: they get no golden test until their goldens are committed and the name leaves this list.
-set(GAMECAM_GOLDEN_PENDING house)
+set(GAMECAM_GOLDEN_PENDING)
 
 set(report ${CMAKE_BINARY_DIR}/golden-report)
 set(golden_tests)
