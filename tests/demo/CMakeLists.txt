@@ -24,10 +24,12 @@ add_dependencies(demo_tests gamecam)
 gamecam_warnings(demo_tests)
 gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The CI set of `gamecam random` (20 generated levels x 2 min, every strategy, headless):
+# The CI set of `gamecam random` (20 generated levels and the tour x 2 min, every strategy,
+# headless), with the goals for unscripted play:
 # ctest -L random.
 add_executable(random_ci_tests random_ci_test.cpp)
 target_link_libraries(random_ci_tests PRIVATE gamecam_demo GTest::gtest_main)
-target_compile_definitions(random_ci_tests PRIVATE GAMECAM_EXE="$<TARGET_FILE:gamecam>")
+target_compile_definitions(random_ci_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  GAMECAM_EXE="$<TARGET_FILE:gamecam>")
 gamecam_warnings(random_ci_tests)
 gtest_discover_tests(random_ci_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS random TIMEOUT 600)

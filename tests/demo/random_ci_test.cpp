@@ -1,8 +1,11 @@
-// The CI set of `gamecam random` (20 generated levels x 2 minutes, every strategy), headless:
-// every run finishes and every figure is finite. CTest label `random`. The camera's goals on
-// this set are asserted elsewhere; this only pins what holds for any camera.
+// The CI set of `gamecam random` (20 generated levels x 2 minutes and random play on the tour's
+// level, every strategy), headless: every run finishes with finite figures, and the default
+// strategy meets issue 13's goals for unscripted play where it does. CTest label `random`.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -13,17 +16,61 @@
 namespace gamecam::game {
 namespace {
 
-TEST(RandomCiSet, TwentyLevelsPlayTwoMinutesUnderEveryStrategyWithFiniteFigures) {
+// Judged frames and bad shots of one strategy over a set of runs (pooled, not a mean of
+// fractions: a run with few judged frames counts for few).
+struct SetFigures {
+  long judged = 0, bad = 0;
+  int cuts = 0, penetrating = 0, nonFinite = 0;
+  double longestBad = 0.0, stuck = 0.0, maxReversals = 0.0;
+  double badFraction() const { return judged > 0 ? double(bad) / double(judged) : 0.0; }
+  void add(const Summary& s) {
+    judged += s.judgedFrames;
+    bad += s.badShotFrames;
+    cuts += s.cuts;
+    penetrating += s.penetratingFrames;
+    nonFinite += s.nonFiniteValues;
+    longestBad = std::max(longestBad, s.longestBadShot);
+    stuck = std::max(stuck, s.stuckTime);
+    maxReversals = std::max(maxReversals, s.distanceReversalsPerSecond);
+  }
+};
+
+TEST(RandomCiSet, TwentyLevelsAndTheTourPlayTwoMinutesUnderEveryStrategy) {
   const std::filesystem::path dir = test::tempDir("random_ci_set");
+  RandomRunOptions options = randomCiSet(dir.string());
+  options.tourScript = std::string(GAMECAM_SOURCE_DIR) + "/scripts/tour.yaml";
   RandomRunResult r;
-  ASSERT_NO_THROW(r = runRandom(randomCiSet(dir.string())));
-  EXPECT_EQ(r.runs.size(), 20u * r.strategies.size());
+  ASSERT_NO_THROW(r = runRandom(options));
+  EXPECT_EQ(r.runs.size(), 21u * r.strategies.size());
+  // per set ("generated" or "tour") and strategy
+  std::map<std::string, std::map<std::string, SetFigures>> sets;
   for (const RandomRunRecord& run : r.runs) {
     EXPECT_EQ(run.summary.frames, 7201) << run.level << " " << run.strategy;
     for (const SummaryField& f : SummaryFields()) {
       EXPECT_TRUE(std::isfinite(f.get(run.summary)))
           << run.level << " " << run.strategy << " " << f.key << " (" << run.script << ")";
     }
+    sets[run.levelSeed ? "generated" : "tour"][run.strategy].add(run.summary);
+  }
+  for (const auto& [set, strategies] : sets) {
+    ASSERT_TRUE(strategies.count("smart") && strategies.count("ray")) << set;
+    const SetFigures& smart = strategies.at("smart");
+    const SetFigures& ray = strategies.at("ray");
+    std::printf(
+        "%s: smart %.2f %% bad shots (ray %.2f %%), %d cuts (ray %d), %d penetrating "
+        "frames (ray %d), longest bad %.2f s, at most %.2f reversals/s\n",
+        set.c_str(), 100.0 * smart.badFraction(), 100.0 * ray.badFraction(), smart.cuts, ray.cuts,
+        smart.penetrating, ray.penetrating, smart.longestBad, smart.maxReversals);
+    // the goals met
+    EXPECT_EQ(smart.cuts, 0) << set;
+    EXPECT_EQ(smart.nonFinite, 0) << set;
+    EXPECT_LT(smart.badFraction(), 0.5 * ray.badFraction()) << set << ": better than ray";
+    EXPECT_LT(smart.penetrating, ray.penetrating / 20) << set;
+    // the goals not met yet (issue 13: <= 2 % bad shots, 0 penetrating frames): bounds at
+    // what the camera reaches today (4.0 % and 36 frames of 144,000 on the generated set),
+    // so that no change makes it worse unnoticed
+    EXPECT_LE(smart.badFraction(), 0.045) << set << ": the goal is 0.02";
+    EXPECT_LE(smart.penetrating, 60) << set << ": the goal is 0";
   }
   std::filesystem::remove_all(dir);  // ~150 MB of telemetry
 }
