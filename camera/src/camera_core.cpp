@@ -212,6 +212,10 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   lineOfSight_.trackOffset(f, previousDesired_.position, desired.position,
                            settings_.lineOfSight.lookAheadTime);
   const Target target = correctedTarget(f, desired);  // 4
+  // the way out of the head is followed exactly only while nothing limits its line
+  if (searching && search_.exiting() && lineOfSight_.limit() != kNoLimit) {
+    search_.abandonExit(context);
+  }
   motionLimit_.begin(body_);
   integrate(f, target, sphere_.takePenalty(settings_.sphere));  // 5
   constrain(f, context, target);                                // 6
@@ -350,6 +354,12 @@ SearchContext CameraCore::searchContext(const Frame& f, const Pose& routine) con
   return c;
 }
 
+bool CameraCore::following(const Frame& f) const {
+  // out of and into the head: the path followed exactly
+  return uses(Avoidance::ViewpointSearch) &&
+         ((aiming(f) && search_.exiting()) || search_.entering());
+}
+
 bool CameraCore::aiming(const Frame& f) const {
   return uses(Avoidance::ViewpointSearch) && f.mode != CamMode::FirstPerson &&
          search_.status().active;
@@ -410,9 +420,10 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
     aimStep_ = stepCoefficients(settings_, h, settings_.search.aimStiffness);
   }
   const bool aim = aiming(f);
-  // out of and into the head: the path followed exactly
-  const bool follow =
-      uses(Avoidance::ViewpointSearch) && ((aim && search_.exiting()) || search_.entering());
+  const bool follow = following(f);
+  // a followed path goes on from where the camera is (the last desired pose may lie elsewhere:
+  // first person's spring lags a walking player's head by metres)
+  const Eigen::Vector3d start = body_.position;
   for (int i = 0; i < n; ++i) {  // the target sampled at each sub-step's start time
     const double s = static_cast<double>(i) / n;
     Pose at = target.at(s);
@@ -420,9 +431,8 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
     lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
     integrateSubstep(body_, aim ? aimStep_ : step_, at, penalty);
     if (follow) {
-      const Eigen::Vector3d next = target.at(static_cast<double>(i + 1) / n).position;
-      body_.velocity = (next - at.position) / h;
-      body_.position = next;
+      body_.velocity = (target.to.position - start) / f.dt;
+      body_.position = start + (target.to.position - start) * (static_cast<double>(i + 1) / n);
     }
     lineOfSight_.afterSubstep(f, body_, at.position, static_cast<double>(i + 1) / n);
   }
@@ -445,8 +455,11 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
   // camera off the space the sweeps proved free goes back there, as gradually, but not across
   // the guard's plane
   bool guarded = guard_.constrain(body_, f.dt, settings_.guard);
-  lineOfSight_.rescue(body_, f.player, f.dt, settings_.guard.rescueSpeed,
-                      settings_.guard.rescueAcceleration);
+  // (not on a path followed exactly: the capsules were proved around where the camera was)
+  if (!following(f)) {
+    lineOfSight_.rescue(body_, f.player, f.dt, settings_.guard.rescueSpeed,
+                        settings_.guard.rescueAcceleration);
+  }
   guarded = guard_.keepPlane(body_) || guarded;
   // no correction shows as a cut (first person and the way into it follow their own paths)
   if (f.mode == CamMode::FirstPerson || search_.entering()) {
@@ -454,7 +467,12 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
   } else if (motionLimit_.limit(body_, f.dt, settings_.guard.maxAcceleration)) {
     guarded = guard_.keepPlane(body_) || guarded;
   }
-  if (guarded) ++diagnostics_.guardContacts;
+  if (guarded) {
+    ++diagnostics_.guardContacts;
+    // a way out of the head that meets geometry is left to the spring (followed on, it would
+    // go on through)
+    search_.abandonExit(context);
+  }
 }
 
 Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const {
@@ -466,12 +484,18 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
   ray_.publish(uses(Avoidance::Ray), mode_, f.player, uncorrected, icLookDir_, settings_.ray);
   search_.publish(uses(Avoidance::ViewpointSearch), f, context, settings_.search);
   const Eigen::Vector3d aim = lineOfSight_.limitedDesired(f.player, uncorrected.position);
-  lineOfSight_.publish(uses(Avoidance::LineOfSight), !uses(Avoidance::ViewpointSearch), f,
-                       uncorrected.position, predictedCamera(aim), settings_.lineOfSight);
+  // on the way out of the head the desired line is tested to where the way ends, so a way
+  // blocked further on is left while the camera is still slow
+  const Eigen::Vector3d tested = search_.exiting() ? search_.exitEnd() : uncorrected.position;
+  lineOfSight_.publish(uses(Avoidance::LineOfSight), !uses(Avoidance::ViewpointSearch), f, tested,
+                       predictedCamera(aim), settings_.lineOfSight);
   // the guard sweeps where the spring will take the camera, kept within the line of sight's
   // limit as the pull-in will keep it
   const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;
-  const Eigen::Vector3d spring = predictedPosition(body_, step_, aim, n, 0.0);
+  // (a path followed exactly goes on at its own velocity)
+  const Eigen::Vector3d spring = following(f)
+                                     ? Eigen::Vector3d(body_.position + body_.velocity * lastDt_)
+                                     : predictedPosition(body_, step_, aim, n, 0.0);
   const Eigen::Vector3d nextFocus = f.player + f.playerVelocity * lastDt_;
   guard_.publish(uses(Avoidance::Guard), body_.position,
                  limitAlongLine(nextFocus, spring, lineOfSight_.limit()), settings_.guard);

@@ -74,6 +74,8 @@ class CameraCore {
   void applyPadControls(const Frame& frame, const PadInput& pad);
   Pose routineDesired(const Eigen::Vector3d& player) const;
   SearchContext searchContext(const Frame& frame, const Pose& routine) const;
+  /// Whether the body follows the search's path exactly this update (out of or into the head).
+  bool following(const Frame& frame) const;
   bool aiming(const Frame& frame) const;
   void placeAtDesired(const Frame& frame, const Pose& desired, const SearchContext& context);
   Target correctedTarget(const Frame& frame, const Pose& desired);

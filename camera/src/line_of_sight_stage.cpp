@@ -216,8 +216,10 @@ void LineOfSightStage::limitTarget(const Frame& f, const Eigen::Vector3d& heldDe
   }
   // the pull-in: the camera's distance to the focus is kept within a limit that follows the
   // distance limit with a fast, acceleration-bounded spring; while the camera is inside it, it
-  // starts over from the camera's own distance and rate (a shadow), so binding is smooth
-  pulling_ = lineTracked && limit_.limit != kNoLimit;
+  // starts over from the camera's own distance and rate (a shadow), so binding is smooth; not in
+  // first person, whose eye is not on a line from the focus (held on one as the focus fell into
+  // it, the camera kept a velocity of 190 m/s and left 2.7 m through the floor when let go)
+  pulling_ = lineTracked && limit_.limit != kNoLimit && f.mode != CamMode::FirstPerson;
   if (!pulling_) {
     pullIn_ = PullIn{};
     pinned_ = false;

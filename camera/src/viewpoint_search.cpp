@@ -243,6 +243,7 @@ int ViewpointSearch::stalest(const int* taken, int count) const {
 void ViewpointSearch::reset() {
   running_ = false;
   exiting_ = false;
+  inFirstPerson_ = false;
   restartChoice();
   for (bool& p : pending_) p = false;
   probeCount_ = 0;
@@ -268,7 +269,9 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
   const double distance = offset.norm();
   planned_ = Planned{};
   planned_.bearing = bearingOf(ctx, kCandidateOffsets[0], s);
-  exiting_ = distance < kExitDistance && s.exitTime > 0.0f;
+  // after first person wherever the spring left the camera (a walking player's lags 1.4 m)
+  exiting_ = (inFirstPerson_ || distance < kExitDistance) && s.exitTime > 0.0f;
+  inFirstPerson_ = false;
   if (exiting_) {  // out of the player's head: straight towards the user's viewpoint, smoothly,
                    // as far as a framed shot; the distance blends on from there
     exitFrom_ = offset;
@@ -293,6 +296,14 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
   blending_ = true;
   restartChoice();
   running_ = true;
+}
+
+void ViewpointSearch::abandonExit(const SearchContext& ctx) {
+  if (!exiting_) return;
+  exiting_ = false;
+  blendFrom_ = std::max((ctx.camera - ctx.subject.focus).norm(), 1e-3);
+  blendElapsed_ = 0.0;
+  blending_ = true;
 }
 
 void ViewpointSearch::rebase(const SearchContext& ctx) {
@@ -409,8 +420,9 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   pose.position = ctx.subject.focus + u * planned_.distance;
   if (exiting_) {
     exitElapsed_ += frame.dt;
-    const double k = smoothstep(exitElapsed_ / s.exitTime);
+    const double k = smootherstep(exitElapsed_ / s.exitTime);
     const double reach = std::min(ctx.userDistance, kExitReach);
+    exitEnd_ = ctx.subject.focus + u * reach;
     pose.position = ctx.subject.focus + exitFrom_ + (u * reach - exitFrom_) * k;
     if (k >= 1.0) {
       exiting_ = false;
@@ -471,6 +483,7 @@ Pose ViewpointSearch::enter(const Frame& frame, const SearchContext& ctx, const 
     enterFrom_ = ctx.camera - frame.player;
     enterElapsed_ = 0.0;
   }
+  inFirstPerson_ = true;
   if (!entering_) return routine;
   enterElapsed_ += frame.dt;
   const double k = smootherstep(enterElapsed_ / s.enterTime);

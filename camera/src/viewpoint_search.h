@@ -84,6 +84,11 @@ class ViewpointSearch {
   /// Whether the camera is leaving the player's head (after first person): it then follows the
   /// desired position exactly, on a smooth path out to the planned viewpoint.
   bool exiting() const { return exiting_; }
+  /// Where the way out of the head ends (m, world), while exiting().
+  const Eigen::Vector3d& exitEnd() const { return exitEnd_; }
+  /// Ends the way out of the head early (something limits the line it takes): the spring takes
+  /// the camera on, and the planned distance blends from the camera's own.
+  void abandonExit(const SearchContext& context);
   ViewpointStatus status() const { return status_; }
   /// Forgets everything (e.g. when the search is switched off).
   void reset();
@@ -189,7 +194,9 @@ class ViewpointSearch {
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;
   bool swinging_ = false;
-  double outSpeed_ = 0.0;  // m/s of the keep-out's way out
+  double outSpeed_ = 0.0;             // m/s of the keep-out's way out
+  Eigen::Vector3d exitEnd_{0, 0, 0};  // m
+  bool inFirstPerson_ = false;  // the last steer was in first person: the next start leaves it
   ViewpointStatus status_;
 };
 

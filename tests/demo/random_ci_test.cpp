@@ -67,7 +67,7 @@ TEST(RandomCiSet, TwentyLevelsAndTheTourPlayTwoMinutesUnderEveryStrategy) {
     EXPECT_LT(smart.badFraction(), 0.5 * ray.badFraction()) << set << ": better than ray";
     EXPECT_LT(smart.penetrating, ray.penetrating / 20) << set;
     // the goals not met yet (issue 13: <= 2 % bad shots, 0 penetrating frames): bounds at
-    // what the camera reaches today (4.0 % and 36 frames of 144,000 on the generated set),
+    // what the camera reaches today (4.15 % and 45 frames of 144,000 on the generated set),
     // so that no change makes it worse unnoticed
     EXPECT_LE(smart.badFraction(), 0.045) << set << ": the goal is 0.02";
     EXPECT_LE(smart.penetrating, 60) << set << ": the goal is 0";

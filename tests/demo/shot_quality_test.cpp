@@ -13,8 +13,6 @@
 namespace gamecam::game {
 namespace {
 
-constexpr float kTan25 = 0.4663077f;
-
 PlayerCapsule capsule() { return PlayerCapsule{{0, 0, 0}, 0.35f, 1.8f}; }
 
 // A level camera at `eye` looking along +X (its right is +Z), OpenGL look-at.

@@ -132,8 +132,8 @@ struct ViewpointSearchSettings {
                                      ///< typical 36 .. 400
   float modeBlendTime = 0.8f;        ///< s: after a mode switch the planned distance blends to the
                                      ///< new mode's over this time (smoothstep); typical 0.3 .. 2
-  float exitTime = 0.35f;            ///< s: leaving first person, the camera moves out of the
-                           ///< player's head to the planned viewpoint on a smoothstep path
+  float exitTime = 0.2f;             ///< s: leaving first person, the camera moves out of the
+                           ///< player's head to the planned viewpoint on a smootherstep path
                            ///< this long, followed exactly (not by the spring); 0: the
                            ///< spring takes it; typical 0.2 .. 1
   float enterTime = 0.8f;  ///< s: switching to first person, the camera flies from where it
