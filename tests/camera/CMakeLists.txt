@@ -15,6 +15,7 @@ add_executable(camera_tests
   smart_camera_test.cpp
   avoidance_selection_test.cpp
   guard_test.cpp
+  shot_model_test.cpp
 )
 target_link_libraries(camera_tests PRIVATE gamecam_camera_private GTest::gtest_main)
 gamecam_warnings(camera_tests)

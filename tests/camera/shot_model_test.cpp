@@ -1,0 +1,140 @@
+// The camera's shot model with numbers worked by hand: the subject's capsule at the focus, the
+// sight targets a view probe asks about, the subject's height in the picture, the open-space
+// shot and the inside test. The default subject: radius 0.35 m, 1.8 m tall, focus 1.2 m above
+// the feet; the default lens: tan 25 deg = 0.4663077, near plane 0.1 m.
+#include "shot_model.h"
+
+#include <gtest/gtest.h>
+
+namespace gamecam::detail {
+namespace {
+
+// Feet at the origin: focus (0, 1.2, 0), crown (0, 1.8, 0).
+Subject standing() { return subjectAt(Eigen::Vector3d(0, 1.2, 0), SubjectSettings{}); }
+
+void expectNear(const Eigen::Vector3f& actual, const Eigen::Vector3d& expected, double tol) {
+  EXPECT_NEAR(actual.x(), expected.x(), tol);
+  EXPECT_NEAR(actual.y(), expected.y(), tol);
+  EXPECT_NEAR(actual.z(), expected.z(), tol);
+}
+
+// Focus (1, 2, 3), focus height 1.2: feet (1, 0.8, 3).
+TEST(SubjectAt, PlacesTheCapsulesFeetFocusHeightBelowTheFocus) {
+  const Subject s = subjectAt(Eigen::Vector3d(1, 2, 3), SubjectSettings{});
+  EXPECT_EQ(s.focus, Eigen::Vector3d(1, 2, 3));
+  EXPECT_NEAR(s.feet.x(), 1.0, 1e-12);
+  EXPECT_NEAR(s.feet.y(), 0.8, 1e-6);  // 2 - 1.2f
+  EXPECT_NEAR(s.feet.z(), 3.0, 1e-12);
+  EXPECT_NEAR(s.radius, 0.35, 1e-7);
+  EXPECT_NEAR(s.height, 1.8, 1e-6);
+}
+
+// A capsule is never shorter than its two hemispheres: radius 1, height 1.5 -> 2.
+TEST(SubjectAt, KeepsTheHeightAtLeastTwoRadii) {
+  SubjectSettings settings;
+  settings.radius = 1.0f;
+  settings.height = 1.5f;
+  settings.focusHeight = 1.0f;
+  EXPECT_DOUBLE_EQ(subjectAt(Eigen::Vector3d(0, 1, 0), settings).height, 2.0);
+}
+
+// Seen from (-8, 0.9, 0), level with mid height: mid = (0, 0.9, 0), up x (mid - eye) =
+// (0, 1, 0) x (8, 0, 0) = (0, 0, -8), so the silhouette edges lie 0.9 x 0.35 = 0.315 m along
+// -Z and +Z. On the axis: feet 0, lower hemisphere's centre 0.35, mid 0.9, upper centre
+// 1.8 - 0.35 = 1.45, crown 1.8.
+TEST(SightTargets, AreTheFeetAxisCrownAndSilhouetteEdges) {
+  Eigen::Vector3f t[kSightTargets];
+  sightTargets(standing(), Eigen::Vector3d(-8, 0.9, 0), t);
+  expectNear(t[0], {0, 0, 0}, 1e-6);
+  expectNear(t[1], {0, 0.35, 0}, 1e-6);
+  expectNear(t[2], {0, 0.9, 0}, 1e-6);
+  expectNear(t[3], {0, 1.45, 0}, 1e-6);
+  expectNear(t[4], {0, 1.8, 0}, 1e-6);
+  expectNear(t[5], {0, 0.9, -0.315}, 1e-6);
+  expectNear(t[6], {0, 0.9, 0.315}, 1e-6);
+}
+
+// From straight above, up x (mid - eye) = 0: the edges lie along X instead.
+TEST(SightTargets, TakeTheXAxisAcrossFromStraightAbove) {
+  Eigen::Vector3f t[kSightTargets];
+  sightTargets(standing(), Eigen::Vector3d(0, 10, 0), t);
+  expectNear(t[5], {0.315, 0.9, 0}, 1e-6);
+  expectNear(t[6], {-0.315, 0.9, 0}, 1e-6);
+}
+
+// Level with the focus at 8 m: forward f = +X, up u = +Y; crown - eye = (8, 0.6, 0), feet - eye
+// = (8, -1.2, 0), both 8 m deep: (0.6 + 1.2) / 8 = 0.225 of the tangent plane, over the picture's
+// 2 tan 25 = 0.9326154: 0.2412570 picture heights.
+TEST(ScreenHeightFrom, IsTheFeetToCrownExtentOverThePictureHeight) {
+  const Lens lens;
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-8, 1.2, 0), lens), 0.2412570, 1e-6);
+  // at 1 m the same shot is 8 times taller: 1.8 / 0.9326154 = 1.930056
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-1, 1.2, 0), lens), 1.930056, 1e-6);
+  // the heading does not matter: from +Z at 8 m
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(0, 1.2, 8), lens), 0.2412570, 1e-6);
+}
+
+// 30 deg above the focus at 8 m: eye (-8 cos 30, 1.2 + 4, 0); f = (cos 30, -sin 30, 0), u =
+// (sin 30, cos 30, 0). Crown - eye = (8 cos 30, -3.4, 0): depth 8 cos^2 30 + 3.4 sin 30 = 6 + 1.7
+// = 7.7, height cos 30 (8 sin 30 - 3.4) = 0.6 cos 30 = 0.5196152. Feet - eye = (8 cos 30, -5.2,
+// 0): depth 6 + 2.6 = 8.6, height cos 30 (4 - 5.2) = -1.0392305. (0.5196152 / 7.7 + 1.0392305 /
+// 8.6) / 0.9326154 = (0.0674825 + 0.1208408) / 0.9326154 = 0.2019302.
+TEST(ScreenHeightFrom, ProjectsFeetAndCrownAtTheirOwnDepths) {
+  const double c30 = std::sqrt(3.0) / 2.0;
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-8 * c30, 5.2, 0), Lens{}), 0.2019302,
+              1e-6);
+}
+
+// The model counts only the feet-to-crown extent: from straight above both lie on the line of
+// sight, 0 picture heights (the capsule's width is not counted).
+TEST(ScreenHeightFrom, IsZeroFromStraightAbove) {
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(0, 10, 0), Lens{}), 0.0, 1e-12);
+}
+
+// At 0.2 m (in front of the near plane) 1.8 / 0.2 / 0.9326154 = 9.650; at 0.15 m 12.87 is
+// capped at `behind`; at 0.05 m the feet and crown lie 0.05 m deep, behind the 0.1 m near plane.
+TEST(ScreenHeightFrom, GivesBehindForACloserEyeAndCapsAtIt) {
+  const Lens lens;
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-0.2, 1.2, 0), lens), 9.650280, 1e-5);
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.15, 1.2, 0), lens), 9.99);
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), lens), 9.99);
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), lens, 5.0), 5.0);
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), lens, 50.0), 50.0)
+      << "behind the near plane, not just tall";
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(0, 1.2, 0), lens), 9.99)
+      << "at the focus: no direction";
+  // a 0.01 m near plane lets the 0.05 m eye see them: 36 / 0.9326154 = 38.60, below a `behind`
+  // of 50
+  EXPECT_NEAR(
+      screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), Lens{0.4663077, 0.01}, 50.0),
+      38.601121, 1e-5);
+}
+
+// The third-person shot in open space: the eye at `distance` and `angle` on the -X side.
+TEST(OpenShotHeight, IsTheScreenHeightOfTheThirdPersonShot) {
+  EXPECT_NEAR(openShotHeight(standing(), 8.0, 30.0, Lens{}), 0.2019302, 1e-6);  // as above
+  EXPECT_NEAR(openShotHeight(standing(), 8.0, 0.0, Lens{}), 0.2412570, 1e-6);
+  // a 60 deg lens (tan 30 = 0.5773503): 0.225 / 1.1547005 = 0.1948557
+  EXPECT_NEAR(openShotHeight(standing(), 8.0, 0.0, Lens{0.5773503, 0.1}), 0.1948557, 1e-6);
+}
+
+// The axis runs from y 0.35 to 1.45 (the hemispheres' centres). (0.4, 1, 0) is 0.4 m from it:
+// inside 0.35 + 0.138 = 0.488, outside 0.35. (0, 2, 0) is 0.55 m above the upper centre: outside
+// 0.488, inside 0.35 + 0.25 = 0.6.
+TEST(InsideSubject, TestsTheCapsuleGrownByTheNearSphere) {
+  const Subject s = standing();
+  EXPECT_TRUE(insideSubject(s, Eigen::Vector3d(0.4, 1.0, 0), 0.138));
+  EXPECT_FALSE(insideSubject(s, Eigen::Vector3d(0.4, 1.0, 0), 0.0));
+  EXPECT_FALSE(insideSubject(s, Eigen::Vector3d(0, 2.0, 0), 0.138));
+  EXPECT_TRUE(insideSubject(s, Eigen::Vector3d(0, 2.0, 0), 0.25));
+  // below the feet: (0, -0.1, 0.3) is hypot(0.45, 0.3) = 0.541 from the lower centre
+  EXPECT_FALSE(insideSubject(s, Eigen::Vector3d(0, -0.1, 0.3), 0.138));
+  EXPECT_TRUE(insideSubject(s, Eigen::Vector3d(0, -0.1, 0.3), 0.2));
+  // the capsule stands where the subject does: at feet (5, 0, 5), (5.4, 1, 5) is inside
+  const Subject there = subjectAt(Eigen::Vector3d(5, 1.2, 5), SubjectSettings{});
+  EXPECT_TRUE(insideSubject(there, Eigen::Vector3d(5.4, 1.0, 5), 0.138));
+  EXPECT_FALSE(insideSubject(there, Eigen::Vector3d(0.4, 1.0, 0), 0.138));
+}
+
+}  // namespace
+}  // namespace gamecam::detail
