@@ -16,6 +16,7 @@ add_executable(camera_tests
   avoidance_selection_test.cpp
   guard_test.cpp
   shot_model_test.cpp
+  probe_memory_test.cpp
 )
 target_link_libraries(camera_tests PRIVATE gamecam_camera_private GTest::gtest_main)
 gamecam_warnings(camera_tests)
