@@ -62,7 +62,9 @@ struct BoundingSphere {
   float radius = 0.0f;              ///< metres
 };
 
-/// The sphere sweeps the camera publishes after update() for the "smart" line of sight.
+/// The sphere sweeps the camera publishes after update(): four for the line of sight
+/// (Avoidance::LineOfSight), one for the guard (Avoidance::Guard). Answer each with
+/// GameCamera::setSweepResult(); one with radius 0 has nothing to test.
 enum class SweepKind {
   Desired,  ///< from the player's focus to the uncorrected desired position
   Current,  ///< from the player's focus to the camera's predicted next position
@@ -73,7 +75,9 @@ enum class SweepKind {
             ///< lookAheadTime; where it is blocked the player will stop, so the look-ahead
             ///< starts no further
   Motion,   ///< the camera's own motion (Avoidance::Guard): from where it is past where it
-            ///< will be after the next update; report the contact normal too
+            ///< will be after the next update, radius guard.radius (0.16 m); report the contact
+            ///< normal too (out of the surface, towards the side the sphere came from; at a start
+            ///< contact away from the geometry touched): the camera does not cross that plane
 };
 constexpr int kNumSweeps = 5;
 
@@ -86,26 +90,33 @@ struct SphereSweep {
   float radius = 0.0f;            ///< metres; 0: nothing to test
 };
 
-/// The most view probes the camera publishes in one update.
+/// The most view probes the camera publishes in one update (GameCamera::viewProbeCount()): a
+/// path probe, a lead probe and up to ViewpointSearchSettings::probesPerUpdate candidates.
 constexpr int kMaxViewProbes = 6;
-/// The most sight targets of one view probe.
+/// The most sight targets of one view probe (the capacity of ViewProbe::targets and of the bits a
+/// report uses; the camera asks about 7 points on the player today, and 0 for a path probe).
 constexpr int kMaxProbeTargets = 8;
 
-/// A candidate viewpoint the game should test after update() (Avoidance::ViewpointSearch): sweep
-/// a sphere of `radius` from `from` (the player's focus) to `to` (the candidate camera position)
-/// as for a SphereSweep; then, from the point where the sphere's centre stopped (`to` when it
-/// touched nothing), test the segment to each of the first `targetCount` `targets` (points on
-/// the player) against the geometry. Report the sweep's contact distance and which segments
-/// are blocked.
+/// A question the viewpoint search asks the game after update() (Avoidance::ViewpointSearch):
+/// can a camera stand at `to`, and what of the player would it see from there? Sweep a sphere of
+/// `radius` from `from` to `to` as for a SphereSweep (the first-contact distance t of its centre,
+/// metres; 0 touching at the start; |to - from| when clear); then, from where the centre stopped,
+/// from + (to - from) t / |to - from| (`to` when clear), test the segment to each of the first
+/// `targetCount` `targets` against the level's geometry (not the player's own body). Report t
+/// and the blocked segments as bits with GameCamera::setViewProbeResult(). The camera publishes
+/// three kinds, all answered alike: a path probe (from the player's focus along its velocity, no
+/// targets: where the player will stop), a lead probe (the way just ahead of a swinging camera)
+/// and candidate viewpoints (from where the focus will be shortly, at the user's distance).
 struct ViewProbe {
-  Eigen::Vector3f from{0, 0, 0};              ///< metres
-  Eigen::Vector3f to{0, 0, 0};                ///< metres
-  float radius = 0.0f;                        ///< metres; 0: nothing to test
-  int targetCount = 0;                        ///< 0 .. kMaxProbeTargets
-  Eigen::Vector3f targets[kMaxProbeTargets];  ///< metres, on the player
+  Eigen::Vector3f from{0, 0, 0};  ///< metres, the player's focus (now or predicted)
+  Eigen::Vector3f to{0, 0, 0};    ///< metres, the candidate camera position (or the path's end)
+  float radius = 0.0f;            ///< metres (search.probeRadius, 0.3); 0: nothing to test
+  int targetCount = 0;            ///< 0 .. kMaxProbeTargets; bit i of the report is targets[i]
+  Eigen::Vector3f targets[kMaxProbeTargets];  ///< metres, on the player: feet, three points on
+                                              ///< the axis, crown, the two silhouette edges
 };
 
-/// What the viewpoint search is doing, for HUDs and tests.
+/// What the viewpoint search is doing, for HUDs and tests (GameCamera::viewpointStatus()).
 struct ViewpointStatus {
   bool active = false;        ///< the search runs (third person or isometric, selected)
   bool userViewpoint = true;  ///< the camera is driven to the user's own viewpoint
@@ -115,6 +126,8 @@ struct ViewpointStatus {
   float elevationDeg = 0.0f;  ///< the chosen viewpoint's elevation above the focus, degrees
   float elevationOffsetDeg = 0.0f;  ///< relative to the user's, degrees
   bool goodShot = true;             ///< the chosen viewpoint is expected to give a good shot
+                                    ///< (seen, framed, not inside the player; as judged before
+                                    ///< this update's choice)
   float distance = 0.0f;            ///< m, the planned distance from the focus
 };
 

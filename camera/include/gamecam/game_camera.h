@@ -4,9 +4,10 @@
 // 3D Environments", chapters 3-4, with the printed errata fixed as camera/MODEL.md states).
 // Units: metres, seconds, degrees. +Y up, right-handed, yaw 0 looks along +X.
 //
-// The camera knows no geometry. After each update() it publishes a ray and a
-// bounding sphere; the game tests them against its own world and reports the
-// results before the next update(), which consumes each report once:
+// The camera knows no geometry and looks nothing up: it only asks. After each update() it
+// publishes the queries of the avoidance strategies selected with setAvoidance() (default: the
+// thesis's ray and sphere); the game tests them against its own world and reports the results
+// before the next update(), which consumes each report once:
 //
 //   camera.update(dt, playerFocus, playerLookDir, pad);
 //   Ray ray = camera.intersectionRay();
@@ -15,32 +16,62 @@
 //   if (auto hit = world.sphereContacts(s)) camera.setCollisionParameter(hit->avg, hit->at);
 //   draw(camera.viewMatrix(), camera.projectionMatrix());
 //
-// A game selects the strategies the camera runs with setAvoidance() (default: the thesis's ray
-// and sphere); the camera publishes their queries only, so the game can answer whatever is
-// published. The swept-sphere line of sight (Avoidance::LineOfSight, beyond the thesis) asks the
-// game to sweep four spheres (the desired line, the camera's own line, the player's predicted
-// path and the look-ahead line) and to report every sweep every frame, hit or not:
+// Beyond the thesis the camera asks for sphere sweeps (Avoidance::LineOfSight: the desired line,
+// the camera's own line, the player's predicted path and the look-ahead line; Avoidance::Guard:
+// the camera's own motion) and view probes (Avoidance::ViewpointSearch: candidate viewpoints
+// around the player). Avoidance::Smart, all three, asks this every update; answer every query
+// that has something to test, hit or not:
 //
 //   for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Ahead,
-//                       SweepKind::Path}) {
+//                       SweepKind::Path, SweepKind::Motion}) {
 //     SphereSweep s = camera.sphereSweep(k);
-//     camera.setSweepResult(k, world.firstContactDistance(s));  // |to - from| when clear
+//     if (s.radius <= 0 || s.from == s.to) continue;           // not asked this update
+//     float length = (s.to - s.from).norm();
+//     auto hit = world.sweepSphere(s.from, s.to, s.radius);     // the centre's first contact
+//     camera.setSweepResult(k, hit ? hit->distance : length,    // metres from s.from
+//                           hit ? hit->normal : Eigen::Vector3f::Zero());
 //   }
+//   for (int i = 0; i < camera.viewProbeCount(); ++i) {
+//     const ViewProbe& p = camera.viewProbe(i);
+//     float length = (p.to - p.from).norm();
+//     auto hit = world.sweepSphere(p.from, p.to, p.radius);
+//     float t = hit ? hit->distance : length;
+//     Eigen::Vector3f stop = p.from + (p.to - p.from) * (t / length);  // where the sphere stopped
+//     std::uint32_t blocked = 0;
+//     for (int k = 0; k < p.targetCount; ++k)
+//       if (world.segmentBlocked(stop, p.targets[k])) blocked |= 1u << k;
+//     camera.setViewProbeResult(i, t, blocked);
+//   }
+//
+// Rules for every answer: distances in metres along the query from its start to the moving
+// sphere's centre where the sphere first touches geometry, 0 when it touches at its start, its
+// length (or more) when it touches nothing; test the level's geometry, not the player's own body
+// (the probes' targets lie on it); normals point out of the surface, towards the side the sphere
+// came from. Non-finite or negative values and probe indices out of range are rejected and
+// counted in diagnostics(); a report for a line-of-sight sweep with nothing to test is counted as
+// ignored. Under Smart that is at most 3 sweeps (Desired, Current, Motion; the search looks ahead
+// itself, so Path and Ahead have radius 0) and kMaxViewProbes (6) probes of one sweep and up to 7
+// segment tests each per update. With no sweep or probe reported the camera behaves exactly as
+// the thesis's.
 //
 // A contact of the desired or look-ahead sweep limits the desired distance at once; it is
 // released after releaseDelay at releaseRate (hysteresis). The camera's distance follows the
 // limit with a fast spring of bounded acceleration (no cut), started early by the look-ahead.
 // A contact of the current-position sweep clamps the camera, after the next integration, into
 // the free part of its line of sight to the player, so it is neither occluded nor inside
-// geometry. With no sweep reported the camera behaves exactly as the thesis's.
+// geometry (with the guard: moves it back there gradually). The view probes' answers score the
+// candidate viewpoints; the camera swings to the best one. A contact of the motion sweep becomes a
+// plane the camera slides along and does not cross.
 //
 // Implemented: the three control routines (3.4), pad controls per second with
 // clamps (A.2.5), the servo with the yaw tie-break on the player's turn
 // direction (3.5.1), leap-frog with velocity friction, fixed sub-steps and a
 // dt cap (3.5.2), the first update placing the camera at its desired pose,
 // third-person and isometric ray corrections (4.4, 4.8, with a margin), the
-// bounding sphere and penalty force (4.12-4.13), and the swept-sphere line of sight
-// (src/line_of_sight.h). update() allocates nothing.
+// bounding sphere and penalty force (4.12-4.13), and beyond the thesis the swept-sphere line of
+// sight (src/line_of_sight.h), the viewpoint search (src/viewpoint_search.h), the guard and its
+// motion limit (src/guard.h, src/motion_limit.h); camera/MODEL.md states the model. update()
+// allocates nothing.
 #pragma once
 
 #include <cstdint>
@@ -99,7 +130,12 @@ class GameCamera {
   void setIcLookDir(const Eigen::Vector3f& dir);
 
   /// The avoidance strategies the camera runs (default Avoidance::Thesis: ray and sphere). It
-  /// publishes the queries of these only; the others have nothing to test.
+  /// publishes the queries of these only; the others have nothing to test (radius or maxT 0):
+  /// Ray the intersection ray, Sphere the bounding sphere, LineOfSight the sweeps Desired and
+  /// Current (and Path, Ahead without the search), ViewpointSearch the view probes, Guard the
+  /// Motion sweep. Avoidance::Smart = LineOfSight | ViewpointSearch | Guard. May be changed between
+  /// any two updates; switching the search off forgets what it learnt, switching the guard off
+  /// its contact. Unknown bits are rejected and counted.
   Avoidance avoidance() const;
   void setAvoidance(Avoidance strategies);
 
@@ -121,14 +157,17 @@ class GameCamera {
   void setCollisionParameter(const Eigen::Vector3f& avgCollisionPoint,
                              const Eigen::Vector3f& substepPosition);
 
-  /// The sphere sweep `which` to test after update() (Avoidance::LineOfSight; radius 0 when it
-  /// is not selected). SweepKind::Desired runs from the player's focus to the uncorrected
-  /// desired position, SweepKind::Current from the focus to the camera's predicted next position
-  /// (one more update of the last dt towards the desired position, then sweepLookAhead further
-  /// along the velocity), SweepKind::Path from the focus to where it will be in lookAheadTime and
+  /// The sphere sweep `which` to test after update(), metres (radius 0 when its strategy is not
+  /// selected). SweepKind::Desired runs from the player's focus to the uncorrected desired
+  /// position, SweepKind::Current from the focus to the camera's predicted next position (one more
+  /// update of the last dt towards the desired position, then sweepLookAhead further along the
+  /// velocity), SweepKind::Path from the focus to where it will be in lookAheadTime and
   /// SweepKind::Ahead from there (as far as the last Path report was free) to where the desired
-  /// position will be. Radii: sweepRadius (clampRadius for Current). A sweep whose from == to or
-  /// radius == 0 has nothing to test.
+  /// position will be (Avoidance::LineOfSight; Path and Ahead not with the viewpoint search).
+  /// SweepKind::Motion (Avoidance::Guard) runs from the camera's position past where it will be
+  /// after the next update (guard.extrapolate times that motion further). Radii: sweepRadius
+  /// (clampRadius for Current, guard.radius for Motion). A sweep whose from == to or radius == 0
+  /// has nothing to test: skip it.
   SphereSweep sphereSweep(SweepKind which) const;
   /// Reports the sweep `which`: the distance from its `from` to the sphere's centre where the
   /// sphere first touches geometry, metres (0 when it touches at the start); any value >= the
@@ -137,24 +176,41 @@ class GameCamera {
   /// update that received none runs the thesis's model unchanged. Negative or non-finite
   /// distances are rejected and counted.
   void setSweepResult(SweepKind which, float contactDistance);
-  /// The same with the surface normal at the contact (SweepKind::Motion uses it: the guard keeps
-  /// the camera on the free side of the contact's plane; zero: unknown).
+  /// The same with the surface normal at the contact, any length (the other kinds ignore it).
+  /// SweepKind::Motion uses it: the guard keeps the camera on the free side of the plane through
+  /// the sphere's centre at contact with this normal, pointing out of the surface towards the side
+  /// the sphere came from. For a sphere touching at its start (distance 0) give the direction away
+  /// from the geometry it touches: the camera is then moved out along it at a bounded, ramped
+  /// speed (guard.rescueSpeed, guard.rescueAcceleration). Zero: unknown (the sweep's direction
+  /// reversed is taken, and there is no push out). A clear sweep needs no normal. A non-finite
+  /// normal is rejected and counted.
   void setSweepResult(SweepKind which, float contactDistance, const Eigen::Vector3f& normal);
   /// The limit the desired sweeps currently put on the distance from the player to the
   /// desired position, metres; +infinity when there is none.
   float lineOfSightLimit() const;
 
-  /// The view probes to test after update() (Avoidance::ViewpointSearch; none in first person
-  /// or when it is not selected): candidate viewpoints around the player, a few each update.
+  /// The number of view probes to test after update(), 0 .. kMaxViewProbes (Avoidance::
+  /// ViewpointSearch; 0 when it is not selected, in first person, or before the search started,
+  /// i.e. after the camera's first update). The probes change every update: ask again each time.
   int viewProbeCount() const;
-  /// Probe `index` in [0, viewProbeCount()).
+  /// Probe `index` in [0, viewProbeCount()) (an empty probe, radius 0, otherwise): sweep a sphere
+  /// of `radius` from `from` to `to`, then test the segments from where its centre stopped to the
+  /// first `targetCount` `targets` (points on the player; 0 targets: the sweep alone). The
+  /// reference stays valid until the next update().
   const ViewProbe& viewProbe(int index) const;
-  /// Reports probe `index`: the sweep's first-contact distance as for setSweepResult() (the
-  /// length when clear), and bit i of `blockedTargets` set when the segment from where the
-  /// sphere stopped to target i hits geometry. Report every probe every update; the next update
-  /// scores the candidates with them. A bad index or distance is rejected and counted.
+  /// Reports probe `index`: `contactDistance` as for setSweepResult() (metres from `from` to the
+  /// sphere's centre at first contact, 0 touching at the start, the length when clear), and bit
+  /// i of `blockedTargets` set when the segment from where the sphere stopped (from + (to - from)
+  /// * contactDistance / |to - from|) to target i hits geometry (bits from targetCount on are
+  /// ignored). Report every probe every update, before the next update(), which scores the
+  /// candidates with them; an unanswered probe teaches the camera nothing (with no answers at all
+  /// it keeps the user's own viewpoint). A bad index or a negative or non-finite distance is
+  /// rejected and counted.
   void setViewProbeResult(int index, float contactDistance, std::uint32_t blockedTargets);
-  /// What the viewpoint search is doing (inactive when not selected or in first person).
+  /// What the viewpoint search is doing, for HUDs and tests (inactive when not selected or in
+  /// first person): whether the camera is driven to the user's own viewpoint or an alternative,
+  /// the chosen viewpoint's bearing relative to the user's, whether it is expected to give a good
+  /// shot, the planned distance.
   ViewpointStatus viewpointStatus() const;
 
   /// The current 5 degrees of freedom.
