@@ -97,8 +97,9 @@ struct SubjectSettings {
 /// to the best one, and pulls in only where nothing else is free.
 struct ViewpointSearchSettings {
   int probesPerUpdate = 4;       ///< candidate probes published per update (besides the path
-                                 ///< probe), 1 .. kMaxViewProbes - 1; each costs the game one
-                                 ///< sweep and a few rays
+                                 ///< and lead probes; fewer when all three would pass
+                                 ///< kMaxViewProbes), 1 .. kMaxViewProbes - 1; each costs the
+                                 ///< game one sweep and 7 segment tests
   float probeRadius = 0.3f;      ///< m, radius of the probes' sweeps (the clearance a viewpoint
                                  ///< keeps from geometry); typical 0.2 .. 0.6
   float minSeenFraction = 0.7f;  ///< of a probe's sight targets that must be unblocked for a good
@@ -130,8 +131,9 @@ struct ViewpointSearchSettings {
   float aimStiffness = 400.0f;       ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
                                      ///< from where the camera is, with this stiffness (omega^2);
                                      ///< typical 36 .. 400
-  float modeBlendTime = 0.8f;        ///< s: after a mode switch the planned distance blends to the
-                                     ///< new mode's over this time (smoothstep); typical 0.3 .. 2
+  float modeBlendTime = 0.8f;        ///< s: after a mode switch (and from where the search
+                                     ///< starts) the planned distance blends to the new mode's
+                                     ///< over this time (smootherstep); typical 0.3 .. 2
   float exitTime = 0.35f;            ///< s: leaving first person, the camera moves out of the
                            ///< player's head to the planned viewpoint on a smoothstep path
                            ///< this long, followed exactly (not by the spring); 0: the
