@@ -15,6 +15,9 @@ add_executable(camera_tests
   smart_camera_test.cpp
   avoidance_selection_test.cpp
   guard_test.cpp
+  shot_model_test.cpp
+  probe_memory_test.cpp
+  viewpoint_search_test.cpp
 )
 target_link_libraries(camera_tests PRIVATE gamecam_camera_private GTest::gtest_main)
 gamecam_warnings(camera_tests)
