@@ -445,6 +445,8 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
         lineOfSight_.free(out)) {
       search_.moveOut(body_, f, out, settings_.guard.rescueSpeed,
                       settings_.guard.rescueAcceleration);
+    } else {
+      search_.holdOut();
     }
   }
   if (!uses(Avoidance::Guard)) {  // the line of sight's clamp

@@ -71,7 +71,7 @@ bool CameraSettings::valid() const {
          tpcAngleMin >= -89.9f && tpcAngleMax <= 89.9f && tpcDistanceMin > 0 &&
          tpcDistanceMin <= tpcDistanceMax && icDistanceMin > 0 && icDistanceMin <= icDistanceMax &&
          nearPlane > 0 && farPlane > nearPlane && ray.valid() && sphere.valid() &&
-         lineOfSight.valid();
+         lineOfSight.valid() && search.valid() && guard.valid() && subject.valid();
 }
 
 }  // namespace gamecam

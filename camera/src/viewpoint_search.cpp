@@ -206,7 +206,9 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
     return;
   }
   const double margin = targetGood_ ? double(s.switchMargin) : 0.0;
-  if (!targetKnown || costs[best] < targetCost - margin) {
+  // (the user's own viewpoint without an answer yet, e.g. just after a fast turn, is kept: it is
+  // probed every update)
+  if ((!targetKnown && target_ != 0) || (targetKnown && costs[best] < targetCost - margin)) {
     setTarget(best, bearingOf(ctx, kCandidateOffsets[best], s));
   }
 }
@@ -244,6 +246,7 @@ void ViewpointSearch::reset() {
   running_ = false;
   exiting_ = false;
   inFirstPerson_ = false;
+  outSpeed_ = 0.0;
   restartChoice();
   for (bool& p : pending_) p = false;
   probeCount_ = 0;

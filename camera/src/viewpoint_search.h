@@ -78,6 +78,8 @@ class ViewpointSearch {
   /// to `maxSpeed` (m/s).
   void moveOut(Body& body, const Frame& frame, const Eigen::Vector3d& out, double maxSpeed,
                double acceleration);
+  /// No keep-out this update: the next way out starts its ramp from rest.
+  void holdOut() { outSpeed_ = 0.0; }
   /// Whether the camera is flying into the player's head (a switch to first person): it then
   /// follows the desired position exactly, on a smooth path in.
   bool entering() const { return entering_; }

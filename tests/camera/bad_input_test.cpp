@@ -174,6 +174,24 @@ TEST(BadInput, InvalidSettersAndSettingsAreRejected) {
   expectFinite(camera);
 }
 
+// Each settings group is checked with the whole: a bad value in the search's, the guard's or
+// the subject's group is rejected as one in the top level is.
+TEST(BadInput, ABadValueInAnySettingsGroupIsRejected) {
+  GameCamera camera = started();
+  CameraSettings s;
+  s.guard.maxAcceleration = kNaN;
+  camera.setSettings(s);
+  s = CameraSettings{};
+  s.search.probesPerUpdate = 0;
+  camera.setSettings(s);
+  s = CameraSettings{};
+  s.subject.height = -1.0f;
+  camera.setSettings(s);
+  EXPECT_EQ(camera.diagnostics().rejectedInputs, 3u);
+  EXPECT_FLOAT_EQ(camera.settings().guard.maxAcceleration, CameraSettings{}.guard.maxAcceleration);
+  EXPECT_TRUE(CameraSettings{}.valid());
+}
+
 TEST(BadInput, ExtremeButFiniteInputStaysFinite) {
   GameCamera camera = started();
   camera.update(1.0f / 60, {1e30f, -1e30f, 1e30f}, {1e30f, 1e30f, -1e30f}, PadInput{});

@@ -409,6 +409,22 @@ TEST(ViewpointSearch, FollowsTheUsersOwnViewpointExactly) {
   EXPECT_NEAR(scene.search.status().distance, 8.0f, 1e-5f);
 }
 
+// In open space, 30 updates settled, then the base heading jumps 12 deg in one update: the user's
+// new direction (10.4 deg from its last answer, so without one) is kept, as it is after smaller
+// turns, not left for an answered candidate (it was, for 19 updates).
+TEST(ViewpointSearch, KeepsTheUsersViewpointThroughAFastTurn) {
+  Scene scene;
+  scene.steps(30);
+  ASSERT_TRUE(scene.search.status().userViewpoint);
+  scene.context.baseHeadingDeg = 192.0;
+  scene.context.routineYawDeg = 12.0;
+  for (int i = 0; i < 20; ++i) {
+    const Pose p = scene.step();
+    EXPECT_TRUE(scene.search.status().userViewpoint) << i;
+    expectNear(p.position, kFocus + 8.0 * along(192.0, 30), 1e-9);
+  }
+}
+
 // The user's viewpoint blocked at 2 m from the start: the second update knows candidates 0 - 3
 // and chooses 1 (0.210222, against 0.440192 for 2 and 0.6 x 50/45 + 0.3 (1 - cos 50) = 0.773831
 // for 3). The swing to it starts at rest with swingAcceleration 600 deg/s^2: 9.375 deg/s after
@@ -659,6 +675,31 @@ TEST(ViewpointSearchKeepOut, MovesOutAtARampedSpeedTakingBackWhatCameInAtOnce) {
   EXPECT_GT(body.position.x(), out.x());
   scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
   expectNear(body.position, out, 1e-12);
+}
+
+// A keep-out that ends before the camera is out (the camera left the framed distance some other
+// way) leaves no speed behind: after three updates at 3.125, 6.25, 9.375 m/s and an update
+// without a keep-out (holdOut), the next way out starts again at 3.125 m/s x 1/64 = 0.048828125
+// m; so it does after a reset().
+TEST(ViewpointSearchKeepOut, ANewWayOutStartsItsRampFromRest) {
+  Scene scene;
+  scene.step();
+  const Eigen::Vector3d out = kFocus + Eigen::Vector3d(-2.896243, 0, 0);
+  Body body;
+  body.position = kFocus + Eigen::Vector3d(-1, 0, 0);
+  for (int i = 0; i < 3; ++i) scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
+  EXPECT_NEAR(body.position.x(), -1.0 - 0.048828125 * 6, 1e-12);
+  scene.search.holdOut();
+  body.position = kFocus + Eigen::Vector3d(-1, 0, 0);
+  scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
+  EXPECT_NEAR(body.position.x(), -1.0 - 0.048828125, 1e-12);
+  scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
+  scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
+  scene.search.reset();
+  scene.step();
+  body.position = kFocus + Eigen::Vector3d(-1, 0, 0);
+  scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
+  EXPECT_NEAR(body.position.x(), -1.0 - 0.048828125, 1e-12);
 }
 
 // The player walks into the still camera at 3 m/s: relative to it the camera comes in at 3 m/s,
