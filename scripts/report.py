@@ -4,11 +4,15 @@ headless and writes the measured table, the goal check, one plot per script and 
 thesis's chapter-4 claims checked against the numbers.
 
     scripts/report [--gamecam PATH] [--strategies a,b,...] [--scripts FILE...]
-                   [--out out/report] [--jobs 2] [--no-sheets] [--quiet]
+                   [--out out/report] [--jobs 2] [--no-sheets] [--no-random]
+                   [--validation-seeds 101-150] [--quiet]
 
 Writes OUT/report.md, OUT/report.html, OUT/<script>.png (one per script, linked
 relatively from the page), OUT/runs/<script>/<strategy>/{telemetry.csv,summary.json} and the
 contact sheets' pictures OUT/sheets/<script>/<strategy>/at_<time>.png (--no-sheets: none).
+The random-play sets (issue 13; --no-random: none) go to OUT/random/ci (`gamecam random
+--level-seeds 1-20 --tour`, the CI set) and OUT/random/validation (`--level-seeds 101-150
+--play-seed 2`, never tuned against), their contact sheet to OUT/sheets/random-ci/.
 Exit codes: 0 written, 2 gamecam missing, a run failed or bad arguments.
 
 Uses Debian's /usr/bin/python3 (python3-matplotlib, listed in scripts/install-deps).
@@ -28,6 +32,7 @@ import tempfile
 import time
 
 import contact_sheets
+import random_sets
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -905,6 +910,10 @@ def write_markdown(path, ctx):
         for strat, worse in tvr:
             L.append(f"- `{strat}`: " + ("no metric worse than ray" if not worse else
                                           "worse than ray in " + "; ".join(worse)))
+    if ctx.get("random") is not None:
+        L += [""] + random_sets.markdown(ctx["random"], ctx.get("random_sheet_note"))
+    elif ctx.get("random_skipped"):
+        L += ["", "## Random play", "", ctx["random_skipped"]]
     L += ["", "## The thesis's claims, measured", "",
           "Each verdict is computed from the metrics above by the stated rule; "
           "\"not measured\" when the needed runs were not selected.", ""]
@@ -996,6 +1005,10 @@ def write_html(path, ctx):
                 "no metric worse than ray" if not worse else
                 "worse than ray in " + e("; ".join(worse))) + "</li>")
         H.append("</ul>")
+    if ctx.get("random") is not None:
+        H += random_sets.html_section(ctx["random"], ctx.get("random_sheet"))
+    elif ctx.get("random_skipped"):
+        H += ["<h2 id='random-play'>Random play</h2>", f"<p>{e(ctx['random_skipped'])}</p>"]
     H += ["<h2>The thesis's claims, measured</h2>",
           "<p>Each verdict is computed from the metrics above by the stated rule; "
           "&ldquo;not measured&rdquo; when the needed runs were not selected.</p>", "<ol>"]
@@ -1134,10 +1147,27 @@ def main(argv):
     ap.add_argument("--no-sheets", action="store_true",
                     help="no contact sheets (they render the worst shots with gamecam, which "
                     "needs a GL context; the rest of the report does not)")
+    ap.add_argument("--no-random", action="store_true",
+                    help="no random-play sets (the CI set: level seeds "
+                    f"{random_sets.CI_SEEDS} and the tour; the validation set)")
+    ap.add_argument("--validation-seeds", default=random_sets.VALIDATION_SEEDS, metavar="A-B",
+                    help="level seeds of the validation set (default "
+                    f"{random_sets.VALIDATION_SEEDS}; play seed "
+                    f"{random_sets.VALIDATION_PLAY_SEED}); A-B, a,b,c or a mix")
+    # For the tests: a smaller CI set and shorter scripts (the report then shows them).
+    ap.add_argument("--random-ci-seeds", default=random_sets.CI_SEEDS, help=argparse.SUPPRESS)
+    ap.add_argument("--random-minutes", type=float, default=None, help=argparse.SUPPRESS)
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
     args = ap.parse_args(argv)
     if args.jobs < 1:
         raise ReportError("--jobs must be at least 1")
+    try:
+        random_sets.check_seed_list(args.validation_seeds, "--validation-seeds")
+        random_sets.check_seed_list(args.random_ci_seeds, "--random-ci-seeds")
+    except random_sets.RandomSetError as err:
+        raise ReportError(str(err))
+    if args.random_minutes is not None and not 0 < args.random_minutes <= 60:
+        raise ReportError("--random-minutes: give minutes in (0, 60]")
 
     import importlib.util
     if importlib.util.find_spec("matplotlib") is None:
@@ -1206,6 +1236,16 @@ def main(argv):
         except (OSError, ValueError, KeyError) as e:
             raise ReportError(f"{n} / {strat}: cannot read the results in {d}: {e}")
 
+    random = None
+    if not args.no_random:
+        random = random_sets.make_sets(out, args.random_ci_seeds, args.validation_seeds)
+        log = (lambda msg: None) if args.quiet else (lambda msg: print(msg, flush=True))
+        try:
+            random_sets.run_sets(gamecam, random, strategies, args.jobs, args.random_minutes,
+                                 REPO, log)
+        except random_sets.RandomSetError as err:
+            raise ReportError(str(err))
+
     sheets = None
     if not args.no_sheets:
         started = time.monotonic()
@@ -1214,6 +1254,17 @@ def main(argv):
         if not args.quiet:
             print(f"report: contact sheets rendered in {time.monotonic() - started:.1f} s",
                   flush=True)
+    random_sheet = random_sheet_note = None
+    if random is not None and not args.no_sheets:
+        started = time.monotonic()
+        try:
+            random_sheet, random_sheet_note = random_sets.make_sheet(
+                gamecam, random[0], strategies, out, args.jobs)
+        except (random_sets.RandomSetError, OSError, KeyError, ValueError) as err:
+            raise ReportError(f"random-play contact sheet: {err}")
+        if not args.quiet:
+            print(f"report: random-play contact sheet rendered in "
+                  f"{time.monotonic() - started:.1f} s", flush=True)
     claims = evaluate_claims(runs, names, strategies)
     # Plots in worker processes too (matplotlib is the slow part); forked, they share `runs`.
     global _PLOT_RUNS
@@ -1229,7 +1280,9 @@ def main(argv):
     ctx = {"names": names, "strategies": strategies, "runs": runs, "claims": claims,
            "command": command, "gamecam": os.path.relpath(gamecam, REPO)
            if gamecam.startswith(REPO + os.sep) else gamecam, "commit": git_commit(),
-           "sheets": sheets}
+           "sheets": sheets, "random": random, "random_sheet": random_sheet,
+           "random_sheet_note": random_sheet_note,
+           "random_skipped": "Not run (--no-random)." if random is None else None}
     write_markdown(os.path.join(out, "report.md"), ctx)
     write_html(os.path.join(out, "report.html"), ctx)
     if not args.quiet:
