@@ -1,7 +1,9 @@
 # scripts/report (issue 6): runs it on two situations x two strategies into the build folder
 # and checks its outputs (the Markdown table's rows and figures against the runs' own
-# summary.json, the HTML page's plots), and that it exits 2 with a message when gamecam is
-# missing, a strategy is unknown or a run fails. Needs Debian's /usr/bin/python3 with
+# summary.json, the HTML page's plots), the random-play section (issue 13) on a small CI and
+# validation set (its figures against the random_summary.json they came from), and that it
+# exits 2 with a message when gamecam is missing, a strategy is unknown, the validation seeds
+# are not a seed list or a run fails. Needs Debian's /usr/bin/python3 with
 # python3-matplotlib (scripts/install-deps).
 if(NOT TARGET gamecam)
   message(STATUS "tests/report: no gamecam target (the demo is not built): report tests skipped")
@@ -16,8 +18,9 @@ endif()
 set(check ${GAMECAM_REPORT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py
     --report ${PROJECT_SOURCE_DIR}/scripts/report.py --gamecam $<TARGET_FILE:gamecam>
     --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR})
-foreach(test WritesTheTableAndPlotsForTwoSituationsAndTwoStrategies
-             ExitsTwoWhenGamecamIsMissing ExitsTwoForAnUnknownStrategy ExitsTwoWhenARunFails)
+foreach(test WritesTheTableAndPlotsForTwoSituationsAndTwoStrategies WritesTheRandomPlaySection
+             ExitsTwoWhenGamecamIsMissing ExitsTwoForAnUnknownStrategy ExitsTwoWhenARunFails
+             ExitsTwoForBadValidationSeeds)
   add_test(NAME report.${test} COMMAND ${check} ${test})
   set_tests_properties(report.${test} PROPERTIES LABELS report TIMEOUT 300)
 endforeach()
