@@ -123,21 +123,52 @@ Eigen::Vector3d ViewpointSearch::unit(const Bearing& b) {
   return {std::cos(e) * std::cos(h), std::sin(e), std::cos(e) * std::sin(h)};
 }
 
+namespace {
+// cos and sin of each candidate's heading offset, computed once
+struct OffsetTrig {
+  double c[kCandidates], s[kCandidates];
+  OffsetTrig() {
+    for (int i = 0; i < kCandidates; ++i) {
+      c[i] = std::cos(kCandidateOffsets[i].yawDeg * kDegToRad);
+      s[i] = std::sin(kCandidateOffsets[i].yawDeg * kDegToRad);
+    }
+  }
+};
+}  // namespace
+
 void ViewpointSearch::placeCandidates(const SearchContext& ctx, const ViewpointSearchSettings& s) {
+  // the directions by angle addition on the base heading's cos and sin, and one cos and sin per
+  // distinct elevation (a few): the search's update is mostly trigonometry otherwise
+  static const OffsetTrig offsets;
+  const double h = ctx.baseHeadingDeg * kDegToRad;
+  const double ch = std::cos(h), sh = std::sin(h);
+  double elevations[kCandidates], ce[kCandidates], se[kCandidates];
+  int distinct = 0;
   const double since = clock_ - s.probeMaxAge;
   for (int i = 0; i < kCandidates; ++i) {
-    directions_[i] = unit(bearingOf(ctx, kCandidateOffsets[i], s));
+    const double e = bearingOf(ctx, kCandidateOffsets[i], s).elevation;
+    int k = 0;
+    while (k < distinct && elevations[k] != e) ++k;
+    if (k == distinct) {
+      elevations[k] = e;
+      ce[k] = std::cos(e * kDegToRad);
+      se[k] = std::sin(e * kDegToRad);
+      ++distinct;
+    }
+    const double cosHeading = ch * offsets.c[i] - sh * offsets.s[i];
+    const double sinHeading = sh * offsets.c[i] + ch * offsets.s[i];
+    directions_[i] = Eigen::Vector3d(ce[k] * cosHeading, se[k], ce[k] * sinHeading);
     known_[i] = memory_.find(i, directions_[i], kMatchCos, since);
   }
 }
 
 bool ViewpointSearch::goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
                                const SearchContext& ctx, const ViewpointSearchSettings& s) const {
+  // the cheap tests first
+  if (targets <= 0 || double(seen) / targets < s.minSeenFraction) return false;
   const Eigen::Vector3d eye = ctx.subject.focus + u * std::min(ctx.userDistance, free);
-  const bool framed = screenHeightFrom(ctx.subject, eye, ctx.lens) <= ctx.framingLimit;
-  const bool inside = insideSubject(ctx.subject, eye, ctx.nearRadius + kInsideMargin);
-  (void)s;
-  return framed && !inside && targets > 0 && double(seen) / targets >= s.minSeenFraction;
+  if (insideSubject(ctx.subject, eye, ctx.nearRadius + kInsideMargin)) return false;
+  return screenHeightFrom(ctx.subject, eye, ctx.lens) <= ctx.framingLimit;
 }
 
 double ViewpointSearch::cost(const Bearing& b, const Eigen::Vector3d& u, const ProbeSample& k,
@@ -156,12 +187,13 @@ double ViewpointSearch::cost(const Bearing& b, const Eigen::Vector3d& u, const P
   const double shortened = d > 0.0 ? 1.0 - free / d : 0.0;
   return s.yawCost * yaw / 90.0 + s.elevationCost * elevation / 45.0 +
          s.pullInCost * (pull + kShortenedShare * shortened) +
-         s.travelCost * (1.0 - unit(planned_.bearing).dot(u)) + kUnseenCost * (1.0 - seen) +
+         s.travelCost * (1.0 - plannedDirection_.dot(u)) + kUnseenCost * (1.0 - seen) +
          (good ? 0.0 : kNotGood);
 }
 
 void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSettings& s,
                              double dt) {
+  plannedDirection_ = unit(planned_.bearing);
   double costs[kCandidates];
   bool goods[kCandidates];
   for (int i = 0; i < kCandidates; ++i) {

@@ -196,8 +196,9 @@ class ViewpointSearch {
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;
   bool swinging_ = false;
-  double outSpeed_ = 0.0;             // m/s of the keep-out's way out
-  Eigen::Vector3d exitEnd_{0, 0, 0};  // m
+  double outSpeed_ = 0.0;                      // m/s of the keep-out's way out
+  Eigen::Vector3d exitEnd_{0, 0, 0};           // m
+  Eigen::Vector3d plannedDirection_{1, 0, 0};  // unit(planned_.bearing) while choosing
   bool inFirstPerson_ = false;  // the last steer was in first person: the next start leaves it
   ViewpointStatus status_;
 };
