@@ -8,6 +8,7 @@ rendered small by `gamecam play SCRIPT --avoidance S --shots-at T,... --overlay 
 shown beside the same moment under the default strategy, DEFAULT_STRATEGY.
 """
 
+import concurrent.futures
 import html
 import os
 import re
@@ -125,6 +126,29 @@ def render(gamecam, script, strategy, frames, fps, size, out_dir):
             if f.endswith(".png") and f not in keep:
                 os.remove(os.path.join(out_dir, f))
     return cmd, proc
+
+
+def render_all(gamecam, jobs, tasks):
+    """Runs render() for each task, `jobs` at once. `tasks` maps a key to (script, strategy,
+    frames, fps, size, out_dir). Returns ({key: out_dir} of the renderings that succeeded, [one
+    message per failure, naming the key's parts, the command and its output])."""
+    done, failures = {}, []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = {pool.submit(render, gamecam, *task): key for key, task in tasks.items()}
+        for fut in concurrent.futures.as_completed(futures):
+            key = futures[fut]
+            label = " / ".join(str(k) for k in key)
+            try:
+                cmd, proc = fut.result()
+            except OSError as err:
+                failures.append(f"{label}: cannot run {gamecam}: {err}")
+                continue
+            if proc.returncode != 0:
+                msg = proc.stderr.strip() or proc.stdout.strip() or "(no output)"
+                failures.append(f"{label}: exit {proc.returncode}: {' '.join(cmd)}\n    {msg}")
+                continue
+            done[key] = tasks[key][5]
+    return done, failures
 
 
 def caption(row):

@@ -19,7 +19,6 @@ the runs), each rendered with `gamecam play OUT/random/ci/scripts/<seed>.yaml --
 --overlay` beside the same moment under COMPANION_STRATEGY.
 """
 
-import concurrent.futures
 import csv
 import html
 import json
@@ -409,38 +408,26 @@ def make_sheet(gamecam, rset, strategies, out, jobs):
     for s in shots:
         by_level.setdefault(s.level, (s.record, set(), s.dt))[1].add(s.shot.frame)
     records = {(r["level"], r["strategy"]): r for r in rset.summary["runs"]}
-    failures, companion_rows = [], {}
-    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {}
-        for level, (rec, frames, dt) in by_level.items():
-            size = contact_sheets.sheet_size(rec["script"])
-            for strat in (CONTACT_STRATEGY, COMPANION_STRATEGY):
-                d = sheet_dir(out, level, strat)
-                futures[pool.submit(contact_sheets.render, gamecam, rec["script"], strat,
-                                    sorted(frames), contact_sheets.frame_rate(dt), size, d)] = \
-                    (level, strat, d)
-        for fut in concurrent.futures.as_completed(futures):
-            level, strat, d = futures[fut]
-            try:
-                cmd, proc = fut.result()
-            except OSError as err:
-                failures.append(f"{level} / {strat}: cannot run {gamecam}: {err}")
-                continue
-            if proc.returncode != 0:
-                msg = proc.stderr.strip() or proc.stdout.strip() or "(no output)"
-                failures.append(f"{level} / {strat}: exit {proc.returncode}: {' '.join(cmd)}"
-                                f"\n    {msg}")
-                continue
-            with open(os.path.join(d, "summary.json")) as f:
-                got = json.load(f)["state_hash"]
-            want = records[(level, strat)]["state_hash"]
-            if got != want:
-                failures.append(f"{level} / {strat}: the contact sheet's run ({d}) has state "
-                                f"hash {got}, the measured run {want}: the pictures would not "
-                                "show the measured moments")
-            if strat == COMPANION_STRATEGY:
-                companion_rows[level] = read_rows(os.path.join(d, "telemetry.csv"))
-            os.remove(os.path.join(d, "telemetry.csv"))  # the measured run's, again
+    tasks = {}
+    for level, (rec, frames, dt) in by_level.items():
+        size = contact_sheets.sheet_size(rec["script"])
+        for strat in (CONTACT_STRATEGY, COMPANION_STRATEGY):
+            tasks[(level, strat)] = (rec["script"], strat, sorted(frames),
+                                     contact_sheets.frame_rate(dt), size,
+                                     sheet_dir(out, level, strat))
+    rendered, failures = contact_sheets.render_all(gamecam, jobs, tasks)
+    companion_rows = {}
+    for (level, strat), d in rendered.items():
+        with open(os.path.join(d, "summary.json")) as f:
+            got = json.load(f)["state_hash"]
+        want = records[(level, strat)]["state_hash"]
+        if got != want:
+            failures.append(f"{level} / {strat}: the contact sheet's run ({d}) has state "
+                            f"hash {got}, the measured run {want}: the pictures would not "
+                            "show the measured moments")
+        if strat == COMPANION_STRATEGY:
+            companion_rows[level] = read_rows(os.path.join(d, "telemetry.csv"))
+        os.remove(os.path.join(d, "telemetry.csv"))  # the measured run's, again
     if failures:
         raise RandomSetError(f"{len(failures)} random-play contact-sheet renderings failed "
                              "(--no-sheets skips them):\n  " + "\n  ".join(sorted(failures)))

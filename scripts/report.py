@@ -1085,29 +1085,13 @@ def make_sheets(gamecam, scripts, names, strategies, runs, out, jobs):
     {(script, strategy): the sheet's HTML}. Each rendering run must be the measured run: its
     state hash is checked against the run's summary.json."""
     todo = contact_sheets.plan(names, strategies, runs)
-    rendered = {}
-    failures = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {}
-        for (name, strat), frames in todo.items():
-            fps = contact_sheets.frame_rate(runs[(name, strategies[0])].dt)
-            size = contact_sheets.sheet_size(scripts[name])
-            d = contact_sheets.sheet_dir(out, name, strat)
-            futures[pool.submit(contact_sheets.render, gamecam, scripts[name], strat, frames,
-                                fps, size, d)] = (name, strat, d)
-        for fut in concurrent.futures.as_completed(futures):
-            name, strat, d = futures[fut]
-            try:
-                cmd, proc = fut.result()
-            except OSError as err:
-                failures.append(f"{name} / {strat}: cannot run {gamecam}: {err}")
-                continue
-            if proc.returncode != 0:
-                msg = proc.stderr.strip() or proc.stdout.strip() or "(no output)"
-                failures.append(f"{name} / {strat}: exit {proc.returncode}: {' '.join(cmd)}"
-                                f"\n    {msg}")
-                continue
-            rendered[(name, strat)] = d
+    tasks = {}
+    for (name, strat), frames in todo.items():
+        fps = contact_sheets.frame_rate(runs[(name, strategies[0])].dt)
+        size = contact_sheets.sheet_size(scripts[name])
+        tasks[(name, strat)] = (scripts[name], strat, frames, fps, size,
+                                contact_sheets.sheet_dir(out, name, strat))
+    rendered, failures = contact_sheets.render_all(gamecam, jobs, tasks)
     if failures:
         raise ReportError(f"{len(failures)} contact-sheet renderings failed (--no-sheets skips "
                           "them):\n  " + "\n  ".join(sorted(failures)))

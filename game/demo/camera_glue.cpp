@@ -22,9 +22,10 @@ bool touchesAt(const CollisionWorld& world, const Eigen::Vector3f& center, float
   return contacts.count > 0;
 }
 
-// The sweep of a valid sphere whose start touches nothing.
-std::optional<float> sweepFromClearStart(const CollisionWorld& world, const Eigen::Vector3f& from,
-                                         const Eigen::Vector3f& to, float radius) {
+// Bullet's closest-contact sweep of a sphere from `from` to `to` (its start not tested).
+btCollisionWorld::ClosestConvexResultCallback bulletSweep(const CollisionWorld& world,
+                                                          const Eigen::Vector3f& from,
+                                                          const Eigen::Vector3f& to, float radius) {
   const btVector3 a(from.x(), from.y(), from.z());
   const btVector3 b(to.x(), to.y(), to.z());
   btTransform start = btTransform::getIdentity();
@@ -34,9 +35,22 @@ std::optional<float> sweepFromClearStart(const CollisionWorld& world, const Eige
   const btSphereShape shape(radius);
   btCollisionWorld::ClosestConvexResultCallback callback(a, b);
   world.bulletWorld().convexSweepTest(&shape, start, end, callback);
-  if (!callback.hasHit()) return std::nullopt;
+  return callback;
+}
+
+// The distance along from -> to at the callback's contact.
+float contactDistance(const btCollisionWorld::ClosestConvexResultCallback& callback,
+                      const Eigen::Vector3f& from, const Eigen::Vector3f& to) {
   return std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) *
          (to - from).norm();
+}
+
+// The sweep of a valid sphere whose start touches nothing.
+std::optional<float> sweepFromClearStart(const CollisionWorld& world, const Eigen::Vector3f& from,
+                                         const Eigen::Vector3f& to, float radius) {
+  const auto callback = bulletSweep(world, from, to, radius);
+  if (!callback.hasHit()) return std::nullopt;
+  return contactDistance(callback, from, to);
 }
 
 }  // namespace
@@ -51,23 +65,14 @@ std::optional<SweepHit> sphereSweepHit(const CollisionWorld& world, const Eigen:
     return SweepHit{
         0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized()) : Eigen::Vector3f::Zero()};
   }
-  const btVector3 a(from.x(), from.y(), from.z());
-  const btVector3 b(to.x(), to.y(), to.z());
-  btTransform start = btTransform::getIdentity();
-  btTransform end = btTransform::getIdentity();
-  start.setOrigin(a);
-  end.setOrigin(b);
-  const btSphereShape shape(radius);
-  btCollisionWorld::ClosestConvexResultCallback callback(a, b);
-  world.bulletWorld().convexSweepTest(&shape, start, end, callback);
+  const auto callback = bulletSweep(world, from, to, radius);
   if (!callback.hasHit()) return std::nullopt;
   const btVector3& n = callback.m_hitNormalWorld;
   Eigen::Vector3f normal(n.x(), n.y(), n.z());
   if ((to - from).dot(normal) > 0.0f) normal = -normal;  // facing the sphere
-  return SweepHit{
-      std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) *
-          (to - from).norm(),
-      normal.norm() > 1e-6f ? Eigen::Vector3f(normal.normalized()) : Eigen::Vector3f::Zero()};
+  return SweepHit{contactDistance(callback, from, to), normal.norm() > 1e-6f
+                                                           ? Eigen::Vector3f(normal.normalized())
+                                                           : Eigen::Vector3f::Zero()};
 }
 
 std::optional<float> sphereSweep(const CollisionWorld& world, const Eigen::Vector3f& from,
