@@ -211,7 +211,7 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   }
   lineOfSight_.trackOffset(f, previousDesired_.position, desired.position,
                            settings_.lineOfSight.lookAheadTime);
-  const Target target = correctedTarget(f, desired);  // 4
+  const Target target = correctedTarget(f, desired, context);  // 4
   // the way out of the head is followed exactly only while nothing limits its line
   if (searching && search_.exiting() && lineOfSight_.limit() != kNoLimit) {
     search_.abandonExit(context);
@@ -379,7 +379,8 @@ void CameraCore::placeAtDesired(const Frame& f, const Pose& desired, const Searc
   publish(f, desired, context);
 }
 
-Target CameraCore::correctedTarget(const Frame& f, const Pose& desired) {
+Target CameraCore::correctedTarget(const Frame& f, const Pose& desired,
+                                   const SearchContext& context) {
   Target t{previousDesired_, desired};
   if (f.modeChanged) t.from.yawDeg = nearestEquivalent(t.from.yawDeg, desired.yawDeg);
   // the reported ray hit corrects the previous and the new desired pose alike
@@ -389,7 +390,13 @@ Target CameraCore::correctedTarget(const Frame& f, const Pose& desired) {
   if (uses(Avoidance::ViewpointSearch)) {  // the search steers: turns, switches, never inside
     los.lineTurns = search_.swinging();
     los.holdOnSwitch = false;
-    los.floor = settings_.subject.radius + nearSphereRadius_ + kOutsideMargin;
+    // a line blocked nearer than a framed shot is no shot anyway: the camera is not pulled in
+    // there (it dove tens of metres into traps behind walls) but the search swings
+    los.floor = los.rescueFloor = settings_.subject.radius + nearSphereRadius_ + kOutsideMargin;
+    if (!search_.exiting() && search_.status().active) {
+      los.floor = std::max(los.floor, std::min((desired.position - f.player).norm(),
+                                               search_.keptDistance(context, desired.position)));
+    }
   }
   lineOfSight_.limitTarget(f, desired_.position, settings_.lineOfSight, nearSphereRadius_, los, t,
                            diagnostics_.ignoredReports);
@@ -456,13 +463,13 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
   // the guard keeps the camera out of geometry and moves it out gradually should it be near; a
   // camera off the space the sweeps proved free goes back there, as gradually, but not across
   // the guard's plane
-  bool guarded = guard_.constrain(body_, f.dt, settings_.guard);
-  // (not on a path followed exactly: the capsules were proved around where the camera was)
+  // (the rescue first, not on a path followed exactly: the capsules were proved around where
+  // the camera was; the guard's sweep went its way too)
   if (!following(f)) {
     lineOfSight_.rescue(body_, f.player, f.dt, settings_.guard.rescueSpeed,
                         settings_.guard.rescueAcceleration);
   }
-  guarded = guard_.keepPlane(body_) || guarded;
+  bool guarded = guard_.constrain(body_, f.dt, settings_.guard);
   // no correction shows as a cut (first person and the way into it follow their own paths)
   if (f.mode == CamMode::FirstPerson || search_.entering()) {
     motionLimit_.track(body_, f.dt);
@@ -499,8 +506,13 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
                                      ? Eigen::Vector3d(body_.position + body_.velocity * lastDt_)
                                      : predictedPosition(body_, step_, aim, n, 0.0);
   const Eigen::Vector3d nextFocus = f.player + f.playerVelocity * lastDt_;
-  guard_.publish(uses(Avoidance::Guard), body_.position,
-                 limitAlongLine(nextFocus, spring, lineOfSight_.limit()), settings_.guard);
+  Eigen::Vector3d next = limitAlongLine(nextFocus, spring, lineOfSight_.limit());
+  // and where the line of sight's rescue will move it from there
+  if (uses(Avoidance::Guard) && !following(f)) {
+    next += lineOfSight_.rescueStep(next, nextFocus, lastDt_, settings_.guard.rescueSpeed,
+                                    settings_.guard.rescueAcceleration);
+  }
+  guard_.publish(uses(Avoidance::Guard), body_.position, next, settings_.guard);
   rebuildView();
 }
 

@@ -78,7 +78,7 @@ class CameraCore {
   bool following(const Frame& frame) const;
   bool aiming(const Frame& frame) const;
   void placeAtDesired(const Frame& frame, const Pose& desired, const SearchContext& context);
-  Target correctedTarget(const Frame& frame, const Pose& desired);
+  Target correctedTarget(const Frame& frame, const Pose& desired, const SearchContext& context);
   void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty);
   void publish(const Frame& frame, const Pose& uncorrected, const SearchContext& context);
   Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;

@@ -204,6 +204,7 @@ void LineOfSightStage::limitTarget(const Frame& f, const Eigen::Vector3d& heldDe
                                    std::uint64_t& ignored) {
   capsuleCount_ = 0;
   floor_ = update.floor;
+  rescueFloor_ = update.rescueFloor;
   // the look-ahead's contact, when it has one for this mode's line (a sphere touching already at
   // its start, e.g. a predicted focus inside a wall the player will stop at, tells nothing)
   const bool reachable = aheadReachable(ignored);
@@ -284,17 +285,21 @@ void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics) {
   ++diagnostics.lineOfSightClamps;
 }
 
+bool LineOfSightStage::rescueTarget(const Eigen::Vector3d& position, const Eigen::Vector3d& focus,
+                                    Eigen::Vector3d& clamped) const {
+  clamped = capsuleCount_ > 0 ? clampIntoCapsules(position, capsules_, capsuleCount_) : position;
+  // never towards a place nearer the focus than the rescue floor (into the player)
+  return (clamped - position).norm() > 0.0 && !((clamped - focus).norm() < rescueFloor_);
+}
+
 void LineOfSightStage::rescue(Body& body, const Eigen::Vector3d& focus, double dt, double maxSpeed,
                               double acceleration) {
-  const Eigen::Vector3d clamped = capsuleCount_ > 0
-                                      ? clampIntoCapsules(body.position, capsules_, capsuleCount_)
-                                      : body.position;
-  const double distance = (clamped - body.position).norm();
-  // never towards a place nearer the focus than the floor (into the player)
-  if (!(distance > 0.0) || (clamped - focus).norm() < floor_) {
+  Eigen::Vector3d clamped;
+  if (!rescueTarget(body.position, focus, clamped)) {
     rescueSpeed_ = 0.0;
     return;
   }
+  const double distance = (clamped - body.position).norm();
   // the speed of the way back grows at a bounded rate: no jump, no jerk
   rescueSpeed_ = std::min(maxSpeed, rescueSpeed_ + acceleration * dt);
   const double step = std::min(distance, rescueSpeed_ * dt);
@@ -302,6 +307,16 @@ void LineOfSightStage::rescue(Body& body, const Eigen::Vector3d& focus, double d
   body.velocity = velocityAfterClamp(body.velocity, body.position, to);
   body.position = to;
   if (step >= distance) rescueSpeed_ = 0.0;
+}
+
+Eigen::Vector3d LineOfSightStage::rescueStep(const Eigen::Vector3d& position,
+                                             const Eigen::Vector3d& focus, double dt,
+                                             double maxSpeed, double acceleration) const {
+  Eigen::Vector3d clamped;
+  if (!rescueTarget(position, focus, clamped)) return Eigen::Vector3d::Zero();
+  const double distance = (clamped - position).norm();
+  const double speed = std::min(maxSpeed, rescueSpeed_ + acceleration * dt);
+  return (clamped - position) * (std::min(distance, speed * dt) / distance);
 }
 
 Eigen::Vector3d LineOfSightStage::limitedDesired(const Eigen::Vector3d& player,

@@ -24,6 +24,7 @@ struct LineOfSightUpdate {
   bool holdOnSwitch = true;  ///< after a mode switch the target is held until the new line is
                              ///< answered (false: another stage steers the switch)
   double floor = 0.0;        ///< m, the limit never pulls the camera nearer the focus than this
+  double rescueFloor = 0.0;  ///< m, nor does the rescue move it nearer than this
 };
 
 class LineOfSightStage {
@@ -77,9 +78,13 @@ class LineOfSightStage {
   void clamp(Body& body, CameraDiagnostics& diagnostics);
   /// The clamp as a way back instead of a jump: towards the free capsules at a speed that grows
   /// by `acceleration` (m/s^2) per second up to `maxSpeed` (m/s) while the camera is outside;
-  /// not when their nearest point lies nearer `focus` than the update's floor.
+  /// not when their nearest point lies nearer `focus` than the update's rescue floor.
   void rescue(Body& body, const Eigen::Vector3d& focus, double dt, double maxSpeed,
               double acceleration);
+  /// The displacement (m) the next rescue() would make from `position`, its speed grown once
+  /// more (zero when there is nothing to rescue): the guard sweeps it ahead of time.
+  Eigen::Vector3d rescueStep(const Eigen::Vector3d& position, const Eigen::Vector3d& focus,
+                             double dt, double maxSpeed, double acceleration) const;
   /// Whether `point` lies in this update's free capsules (or none were proved).
   bool free(const Eigen::Vector3d& point) const;
 
@@ -115,6 +120,9 @@ class LineOfSightStage {
                     const LineOfSightSettings& settings, double nearRadius,
                     const LineOfSightUpdate& update, Target& target, std::uint64_t& ignored);
   double effectiveLimit() const;
+  /// The nearest point of the free capsules to `position`, and whether a rescue goes there.
+  bool rescueTarget(const Eigen::Vector3d& position, const Eigen::Vector3d& focus,
+                    Eigen::Vector3d& clamped) const;
   void updateLimit(double allowed, double fullDistance, double dt, bool lineTurns,
                    const LineOfSightSettings& settings);
   void addCapsule(SweepKind kind, double nearRadius, std::uint64_t& ignored);
@@ -122,6 +130,7 @@ class LineOfSightStage {
   Sweeps sweeps_;
   DistanceLimit limit_;
   double floor_ = 0.0;        // m, of this update
+  double rescueFloor_ = 0.0;  // m, of this update
   double rescueSpeed_ = 0.0;  // m/s of the way back into the free capsules
   PullIn pullIn_;
   bool pulling_ = false;

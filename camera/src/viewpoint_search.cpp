@@ -479,17 +479,21 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   return pose;
 }
 
+double ViewpointSearch::keptDistance(const SearchContext& ctx, const Eigen::Vector3d& eye) const {
+  const double r = (eye - ctx.subject.focus).norm();
+  // the subject's height in the picture falls about as 1 / distance: where it fits
+  const double height = r > 1e-3 ? screenHeightFrom(ctx.subject, eye, ctx.lens) : 9.0;
+  const double framed = height < 9.0 ? r * height / (kKeepOutMargin * ctx.framingLimit) : 0.0;
+  return std::max(framed, ctx.subject.radius + ctx.nearRadius + kInsideMargin);
+}
+
 bool ViewpointSearch::keepOut(const Body& body, const Frame& frame, const SearchContext& ctx,
                               double desiredDistance, Eigen::Vector3d& out) const {
   if (!running_ || exiting_) return false;
   const Eigen::Vector3d offset = body.position - frame.player;
   const double r = offset.norm();
   if (!(r > 1e-3)) return false;
-  // the subject's height in the picture falls about as 1 / distance: where it fits
-  const double height = screenHeightFrom(ctx.subject, body.position, ctx.lens);
-  const double framed = height < 9.0 ? r * height / (kKeepOutMargin * ctx.framingLimit) : 0.0;
-  const double outside = ctx.subject.radius + ctx.nearRadius + kInsideMargin;
-  const double keep = std::min(desiredDistance, std::max(framed, outside));
+  const double keep = std::min(desiredDistance, keptDistance(ctx, body.position));
   if (!(r < keep)) return false;
   out = frame.player + offset * (keep / r);
   return true;

@@ -71,6 +71,9 @@ class ViewpointSearch {
   /// nearer than `desiredDistance`, m, the desired position's after the line of sight's limit)
   /// should move out along its line to the focus, and to where (`out`): the camera never comes
   /// into the player, whatever lags.
+  /// The distance (m) from the focus nearer than which a camera at `eye`'s bearing frames the
+  /// subject too big (or is inside it): the keep-out's, and the line of sight's floor.
+  double keptDistance(const SearchContext& context, const Eigen::Vector3d& eye) const;
   bool keepOut(const Body& body, const Frame& frame, const SearchContext& context,
                double desiredDistance, Eigen::Vector3d& out) const;
   /// Moves the body towards `out` (from keepOut()), removing the velocity that brought it in:

@@ -3,6 +3,8 @@
 // GameCamera, that a snap forgets what was found from the old place.
 #include "guard.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "camera_test_util.h"
@@ -158,6 +160,42 @@ TEST(GuardedCamera, ASnapForgetsTheContactFoundFromTheOldPlace) {
   touched.update(1.0f / 60, player, look, PadInput{});
   clear.update(1.0f / 60, player, look, PadInput{});
   EXPECT_LT((touched.pose().position - clear.pose().position).norm(), 1e-4f);
+}
+
+// The line of sight's desired sweep touches 0.5 m from the player (its sweep to the camera and
+// the view probes, from where the player will be, find their lines clear): a line blocked
+// nearer than a framed shot gives no
+// shot however far the camera is pulled in, so under the search the line of sight pulls it in
+// no further than where the player would fill the picture (about 2.6 m at 30 deg here), not to
+// 0.5 m, and the search is left to swing. The line of sight alone pulls it in to the contact.
+double distanceAfterBlockedLines(Avoidance avoidance) {
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(avoidance);
+  camera.setTpcAngle(30.0f);
+  camera.setTpcDistance(8.0f);
+  const Eigen::Vector3f focus(0, 1.2f, 0);
+  for (int i = 0; i < 180; ++i) {
+    camera.update(1.0f / 60, focus, Eigen::Vector3f(1, 0, 0), PadInput{});
+    const SphereSweep d = camera.sphereSweep(SweepKind::Desired);
+    camera.setSweepResult(SweepKind::Desired, std::min(0.5f, (d.to - d.from).norm()));
+    const SphereSweep c = camera.sphereSweep(SweepKind::Current);
+    camera.setSweepResult(SweepKind::Current, (c.to - c.from).norm());
+    const SphereSweep m = camera.sphereSweep(SweepKind::Motion);
+    if (m.radius > 0) camera.setSweepResult(SweepKind::Motion, (m.to - m.from).norm());
+    for (int p = 0; p < camera.viewProbeCount(); ++p) {
+      const ViewProbe& probe = camera.viewProbe(p);
+      camera.setViewProbeResult(p, (probe.to - probe.from).norm(), 0u);
+    }
+  }
+  return (camera.pose().position - focus).norm();
+}
+
+TEST(GuardedCamera, IsNotPulledInNearerThanAFramedShotUnderTheSearch) {
+  const double searched = distanceAfterBlockedLines(Avoidance::Smart);
+  EXPECT_GT(searched, 2.0);
+  EXPECT_LT(searched, 3.5);
+  EXPECT_LT(distanceAfterBlockedLines(Avoidance::LineOfSight), 0.8);
 }
 
 }  // namespace
