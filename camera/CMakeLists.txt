@@ -17,6 +17,7 @@ add_library(gamecam_camera
   src/line_of_sight_stage.cpp
   src/pad_controls.cpp
   src/probe_memory.cpp
+  src/retrace.cpp
   src/ray_correction.cpp
   src/ray_stage.cpp
   src/shot_model.cpp

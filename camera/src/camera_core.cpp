@@ -122,22 +122,30 @@ void CameraCore::setAvoidance(Avoidance strategies) {
     return;
   }
   avoidance_ = strategies;
-  if (!uses(Avoidance::ViewpointSearch)) search_.reset();
+  if (!uses(Avoidance::ViewpointSearch)) {
+    search_.reset();
+    retrace_.reset();
+  }
   if (!uses(Avoidance::Guard)) guard_.reset();
 }
 
 const ViewProbe& CameraCore::viewProbe(int index) const {
   static const ViewProbe kNone{};
-  return index >= 0 && index < search_.probeCount() ? search_.probe(index) : kNone;
+  if (index >= 0 && index < search_.probeCount()) return search_.probe(index);
+  return index >= 0 && index < viewProbeCount() ? retrace_.probe() : kNone;
 }
 
 void CameraCore::reportViewProbe(int index, float contactDistance, std::uint32_t blockedTargets) {
-  if (index < 0 || index >= search_.probeCount() || !finite(contactDistance) ||
+  if (index < 0 || index >= viewProbeCount() || !finite(contactDistance) ||
       contactDistance < 0.0f) {
     ++diagnostics_.rejectedInputs;
     return;
   }
-  search_.report(index, contactDistance, blockedTargets);
+  if (index < search_.probeCount()) {
+    search_.report(index, contactDistance, blockedTargets);
+  } else {
+    retrace_.report(contactDistance);
+  }
 }
 
 void CameraCore::reportRay(float t) {
@@ -199,6 +207,7 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   trackPlayer(f);
   applyPadControls(f, pad);  // 2
   const bool searching = uses(Avoidance::ViewpointSearch);
+  if (searching) retrace_.record(f.player);
   if (initialized_) lineOfSight_.beginUpdate(f, body_, settings_.lineOfSight, !searching);
   // 3: the routine's pose, pivoted around the player on a switch, or the search's viewpoint
   const Pose routine = routineDesired(f.player);
@@ -211,14 +220,22 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   }
   lineOfSight_.trackOffset(f, previousDesired_.position, desired.position,
                            settings_.lineOfSight.lookAheadTime);
-  const Target target = correctedTarget(f, desired, context);  // 4
+  Target target = correctedTarget(f, desired, context);  // 4
+  const bool retracing = retraced(f, context, target);
   // the way out of the head is followed exactly only while nothing limits its line
   if (searching && search_.exiting() && lineOfSight_.limit() != kNoLimit) {
     search_.abandonExit(context);
   }
   motionLimit_.begin(body_);
-  integrate(f, target, sphere_.takePenalty(settings_.sphere));  // 5
-  constrain(f, context, target);                                // 6
+  integrate(f, target, sphere_.takePenalty(settings_.sphere), retracing);  // 5
+  constrain(f, context, target, retracing);                                // 6
+  // held outside the line of sight's free space a while, the camera goes back along the
+  // player's trail; where that ends the search plans on from the camera
+  if (retrace_.track(aiming(f) && uses(Avoidance::Guard), !lineOfSight_.free(body_.position),
+                     f.dt) &&
+      aiming(f)) {
+    search_.restartFrom(context, settings_.search);
+  }
   previousDesired_ = desired;
   desired_ = target.to;
   modeChanged_ = false;
@@ -372,6 +389,7 @@ void CameraCore::placeAtDesired(const Frame& f, const Pose& desired, const Searc
   sphere_.reset();
   guard_.reset();
   motionLimit_.reset();
+  retrace_.reset();
   lineOfSight_.start(desired.position - f.player);
   previousDesired_ = desired_ = desired;
   body_ =
@@ -403,6 +421,23 @@ Target CameraCore::correctedTarget(const Frame& f, const Pose& desired,
   return t;
 }
 
+bool CameraCore::retraced(const Frame& f, const SearchContext& context, Target& t) {
+  if (!retrace_.active()) return false;
+  // not to a trail point nearer the player than a framed shot (the camera would dive into the
+  // player): the newest one further away; none: the camera has come round, the search plans on
+  const double kept = std::max(search_.keptDistance(context, body_.position),
+                               settings_.subject.radius + nearSphereRadius_ + kOutsideMargin);
+  Eigen::Vector3d crumb;
+  if (!retrace_.target(f.player, kept, crumb)) {
+    if (!retrace_.reachedAny()) return false;
+    retrace_.stop();
+    search_.restartFrom(context, settings_.search);
+    return false;
+  }
+  t.from.position = t.to.position = crumb;
+  return true;
+}
+
 namespace {
 // The target's orientation replaced by the look at `focus` from `eye` (kept where the two are
 // too close to tell a direction; the heading kept where the eye is straight above or below).
@@ -419,7 +454,8 @@ void aimAt(Pose& target, const Eigen::Vector3d& eye, const Eigen::Vector3d& focu
 }
 }  // namespace
 
-void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Vector3d& penalty) {
+void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Vector3d& penalty,
+                           bool retracing) {
   const int n = substepCount(f.dt, settings_.maxSubstep);
   const double h = f.dt / n;
   if (h != step_.h) {
@@ -435,17 +471,21 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
     const double s = static_cast<double>(i) / n;
     Pose at = target.at(s);
     if (aim) aimAt(at, body_.position, f.playerAt(s), body_.yaw);
-    lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
+    // (a retrace leaves the line of sight: its pull-in would take the camera through the wall)
+    if (!retracing) lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
     integrateSubstep(body_, aim ? aimStep_ : step_, at, penalty);
     if (follow) {
       body_.velocity = (target.to.position - start) / f.dt;
       body_.position = start + (target.to.position - start) * (static_cast<double>(i + 1) / n);
     }
-    lineOfSight_.afterSubstep(f, body_, at.position, static_cast<double>(i + 1) / n);
+    if (!retracing) {
+      lineOfSight_.afterSubstep(f, body_, at.position, static_cast<double>(i + 1) / n);
+    }
   }
 }
 
-void CameraCore::constrain(const Frame& f, const SearchContext& context, const Target& target) {
+void CameraCore::constrain(const Frame& f, const SearchContext& context, const Target& target,
+                           bool retracing) {
   if (aiming(f)) {  // the search: never nearer the subject than a framed shot
     Eigen::Vector3d out;
     if (search_.keepOut(body_, f, context, (target.to.position - f.player).norm(), out) &&
@@ -465,7 +505,7 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
   // the guard's plane
   // (the rescue first, not on a path followed exactly: the capsules were proved around where
   // the camera was; the guard's sweep went its way too)
-  if (!following(f)) {
+  if (!following(f) && !retracing) {
     lineOfSight_.rescue(body_, f.player, f.dt, settings_.guard.rescueSpeed,
                         settings_.guard.rescueAcceleration);
   }
@@ -492,7 +532,9 @@ Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const
 void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchContext& context) {
   ray_.publish(uses(Avoidance::Ray), mode_, f.player, uncorrected, icLookDir_, settings_.ray);
   search_.publish(uses(Avoidance::ViewpointSearch), f, context, settings_.search);
-  const Eigen::Vector3d aim = lineOfSight_.limitedDesired(f.player, uncorrected.position);
+  const bool retracing = retrace_.active() && retrace_.reachedAny();
+  const Eigen::Vector3d aim =
+      retracing ? desired_.position : lineOfSight_.limitedDesired(f.player, uncorrected.position);
   // on the way out of the head the desired line is tested to where the way ends, so a way
   // blocked further on is left while the camera is still slow
   const Eigen::Vector3d tested = search_.exiting() ? search_.exitEnd() : uncorrected.position;
@@ -506,13 +548,15 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
                                      ? Eigen::Vector3d(body_.position + body_.velocity * lastDt_)
                                      : predictedPosition(body_, step_, aim, n, 0.0);
   const Eigen::Vector3d nextFocus = f.player + f.playerVelocity * lastDt_;
-  Eigen::Vector3d next = limitAlongLine(nextFocus, spring, lineOfSight_.limit());
+  Eigen::Vector3d next =
+      retracing ? spring : limitAlongLine(nextFocus, spring, lineOfSight_.limit());
   // and where the line of sight's rescue will move it from there
-  if (uses(Avoidance::Guard) && !following(f)) {
+  if (uses(Avoidance::Guard) && !following(f) && !retracing) {
     next += lineOfSight_.rescueStep(next, nextFocus, lastDt_, settings_.guard.rescueSpeed,
                                     settings_.guard.rescueAcceleration);
   }
   guard_.publish(uses(Avoidance::Guard), body_.position, next, settings_.guard);
+  retrace_.publish(body_.position);
   rebuildView();
 }
 

@@ -13,6 +13,7 @@
 #include "line_of_sight_stage.h"
 #include "motion_limit.h"
 #include "ray_stage.h"
+#include "retrace.h"
 #include "sphere_stage.h"
 #include "viewpoint_search.h"
 
@@ -52,7 +53,7 @@ class CameraCore {
   SphereSweep sweep(SweepKind which) const;
   void reportSweep(SweepKind which, float contactDistance, const Eigen::Vector3f& normal);
   double lineOfSightLimit() const { return lineOfSight_.limit(); }
-  int viewProbeCount() const { return search_.probeCount(); }
+  int viewProbeCount() const { return search_.probeCount() + retrace_.probeCount(); }
   const ViewProbe& viewProbe(int index) const;
   void reportViewProbe(int index, float contactDistance, std::uint32_t blockedTargets);
   ViewpointStatus viewpointStatus() const { return search_.status(); }
@@ -79,10 +80,15 @@ class CameraCore {
   bool aiming(const Frame& frame) const;
   void placeAtDesired(const Frame& frame, const Pose& desired, const SearchContext& context);
   Target correctedTarget(const Frame& frame, const Pose& desired, const SearchContext& context);
-  void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty);
+  /// While the camera retraces the player's trail: `target` goes to the trail point instead;
+  /// where none far enough from the player is left the retrace ends.
+  bool retraced(const Frame& frame, const SearchContext& context, Target& target);
+  void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty,
+                 bool retracing);
   void publish(const Frame& frame, const Pose& uncorrected, const SearchContext& context);
   Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
-  void constrain(const Frame& frame, const SearchContext& context, const Target& target);
+  void constrain(const Frame& frame, const SearchContext& context, const Target& target,
+                 bool retracing);
   bool uses(Avoidance strategy) const { return includes(avoidance_, strategy); }
   void rebuildView();
   void rebuildProjection();
@@ -132,6 +138,7 @@ class CameraCore {
   ViewpointSearch search_;
   Guard guard_;
   MotionLimit motionLimit_;
+  Retrace retrace_;
 
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection_ = Eigen::Matrix4f::Identity();

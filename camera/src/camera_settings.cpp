@@ -51,7 +51,7 @@ bool ViewpointSearchSettings::valid() const {
                     travelCost,    swingRate,       swingAcceleration, minElevation,
                     maxElevation,  aimStiffness,    modeBlendTime,     exitTime,
                     enterTime}) &&
-         probesPerUpdate >= 1 && probesPerUpdate < kMaxViewProbes && probeRadius > 0 &&
+         probesPerUpdate >= 1 && probesPerUpdate < kMaxViewProbes - 1 && probeRadius > 0 &&
          minSeenFraction >= 0 && minSeenFraction <= 1 && maxScreenHeight > 0 &&
          closeShotSlack > 0 && framingMargin > 0 && probeMaxAge > 0 && predictionTime >= 0 &&
          returnDelay >= 0 && switchMargin >= 0 && yawCost >= 0 && elevationCost >= 0 &&

@@ -333,6 +333,11 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
   running_ = true;
 }
 
+void ViewpointSearch::restartFrom(const SearchContext& ctx, const ViewpointSearchSettings& s) {
+  if (!running_ || inFirstPerson_) return;
+  start(ctx, s);
+}
+
 void ViewpointSearch::abandonExit(const SearchContext& ctx) {
   if (!exiting_) return;
   exiting_ = false;
@@ -570,9 +575,9 @@ void ViewpointSearch::publish(bool enabled, const Frame& frame, const SearchCont
   Subject subject = ctx.subject;  // moved with its focus
   subject.feet += focus - subject.focus;
   subject.focus = focus;
-  int chosen[kMaxViewProbes];
+  int chosen[kSearchProbes];
   int n = 0;
-  const int slots = std::min(s.probesPerUpdate, kMaxViewProbes - probeCount_);
+  const int slots = std::min(s.probesPerUpdate, kSearchProbes - probeCount_);
   if (n < slots) chosen[n++] = target_;
   if (target_ != 0 && n < slots) chosen[n++] = 0;
   while (n < slots) {

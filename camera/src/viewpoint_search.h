@@ -25,6 +25,9 @@ struct CandidateOffset {
   double elevationDeg;
 };
 
+/// The most probes the search publishes in one update (the trail probe takes the last slot).
+constexpr int kSearchProbes = kMaxViewProbes - 1;
+
 /// The candidate table; index 0 is the user's own viewpoint.
 constexpr int kCandidates = 26;
 extern const CandidateOffset kCandidateOffsets[kCandidates];
@@ -94,6 +97,9 @@ class ViewpointSearch {
   /// Ends the way out of the head early (something limits the line it takes): the spring takes
   /// the camera on, and the planned distance blends from the camera's own.
   void abandonExit(const SearchContext& context);
+  /// Plans on from where the camera is (after it went back along the player's trail): the
+  /// planned viewpoint at its bearing, the distance blending from its own.
+  void restartFrom(const SearchContext& context, const ViewpointSearchSettings& settings);
   ViewpointStatus status() const { return status_; }
   /// Forgets everything (e.g. when the search is switched off).
   void reset();
@@ -155,11 +161,11 @@ class ViewpointSearch {
 
   // probe answers, remembered by direction
   ProbeMemory memory_;
-  ViewProbe probes_[kMaxViewProbes];
-  int probeCandidate_[kMaxViewProbes] = {};
-  bool pending_[kMaxViewProbes] = {};
-  double contact_[kMaxViewProbes] = {};
-  std::uint32_t blocked_[kMaxViewProbes] = {};
+  ViewProbe probes_[kSearchProbes];
+  int probeCandidate_[kSearchProbes] = {};
+  bool pending_[kSearchProbes] = {};
+  double contact_[kSearchProbes] = {};
+  std::uint32_t blocked_[kSearchProbes] = {};
   int probeCount_ = 0;
   CamMode probeMode_ = CamMode::FirstPerson;  // of the published probes
   double probedAt_ = 0.0;                     // s, the clock when they were published

@@ -17,6 +17,7 @@ add_executable(camera_tests
   guard_test.cpp
   shot_model_test.cpp
   probe_memory_test.cpp
+  retrace_test.cpp
   viewpoint_search_test.cpp
 )
 target_link_libraries(camera_tests PRIVATE gamecam_camera_private GTest::gtest_main)

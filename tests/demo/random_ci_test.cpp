@@ -71,13 +71,36 @@ TEST(RandomCiSet, TwentyLevelsAndTheTourPlayTwoMinutesUnderEveryStrategy) {
       EXPECT_EQ(smart.penetrating, 0) << set;
     } else {
       // the goals not met yet on the generated levels (issue 13: <= 2 % bad shots, 0
-      // penetrating frames): bounds at what the camera reaches today (3.3 % and 32 frames of
+      // penetrating frames): bounds at what the camera reaches today (2.8 % and 27 frames of
       // 144,000), so that no change makes it worse unnoticed
-      EXPECT_LE(smart.badFraction(), 0.04) << set << ": the goal is 0.02";
-      EXPECT_LE(smart.penetrating, 45) << set << ": the goal is 0";
+      EXPECT_LE(smart.badFraction(), 0.032) << set << ": the goal is 0.02";
+      EXPECT_LE(smart.penetrating, 40) << set << ": the goal is 0";
     }
   }
   std::filesystem::remove_all(dir);  // ~150 MB of telemetry
+}
+
+// Level 1012 of the tuning set (not the CI set nor the validation set): the player walks into a
+// room through its door while the camera, outside, is held against the room's wall by the
+// guard, the player behind it. Without the way back along the player's trail the camera stayed
+// there 10.4 s (16 % bad shots, 34 penetrating frames); with it the camera follows through the
+// door (longest bad stretch 0.83 s, 3.7 %, none penetrating).
+TEST(RandomTuningLevel, ACameraHeldBehindAWallGoesBackAlongThePlayersTrail) {
+  const std::filesystem::path dir = test::tempDir("random_trail");
+  RandomRunOptions options;
+  options.levelSeeds = {1012};
+  options.strategies = {"smart"};
+  options.outDir = dir.string();
+  options.quiet = true;
+  RandomRunResult r;
+  ASSERT_NO_THROW(r = runRandom(options));
+  ASSERT_EQ(r.runs.size(), 1u);
+  const Summary& s = r.runs[0].summary;
+  EXPECT_LT(s.longestBadShot, 2.0);
+  EXPECT_LT(double(s.badShotFrames) / double(s.judgedFrames), 0.06);
+  EXPECT_EQ(s.penetratingFrames, 0);
+  EXPECT_EQ(s.cuts, 0);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

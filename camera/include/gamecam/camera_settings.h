@@ -98,7 +98,7 @@ struct SubjectSettings {
 struct ViewpointSearchSettings {
   int probesPerUpdate = 4;       ///< candidate probes published per update (besides the path
                                  ///< and lead probes; fewer when all three would pass
-                                 ///< kMaxViewProbes), 1 .. kMaxViewProbes - 1; each costs the
+                                 ///< kMaxViewProbes), 1 .. kMaxViewProbes - 2; each costs the
                                  ///< game one sweep and 7 segment tests
   float probeRadius = 0.3f;      ///< m, radius of the probes' sweeps (the clearance a viewpoint
                                  ///< keeps from geometry); typical 0.2 .. 0.6

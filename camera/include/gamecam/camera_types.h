@@ -91,8 +91,9 @@ struct SphereSweep {
 };
 
 /// The most view probes the camera publishes in one update (GameCamera::viewProbeCount()): a
-/// path probe, a lead probe and up to ViewpointSearchSettings::probesPerUpdate candidates.
-constexpr int kMaxViewProbes = 6;
+/// path probe, a lead probe and up to ViewpointSearchSettings::probesPerUpdate candidates, and
+/// while the camera goes back along the player's trail a trail probe.
+constexpr int kMaxViewProbes = 7;
 /// The most sight targets of one view probe (the capacity of ViewProbe::targets and of the bits a
 /// report uses; the camera asks about 7 points on the player today, and 0 for a path probe).
 constexpr int kMaxProbeTargets = 8;
@@ -104,11 +105,14 @@ constexpr int kMaxProbeTargets = 8;
 /// from + (to - from) t / |to - from| (`to` when clear), test the segment to each of the first
 /// `targetCount` `targets` against the level's geometry (not the player's own body). Report t
 /// and the blocked segments as bits with GameCamera::setViewProbeResult(). The camera publishes
-/// three kinds, all answered alike: a path probe (from the player's focus along its velocity, no
-/// targets: where the player will stop), a lead probe (the way just ahead of a swinging camera)
-/// and candidate viewpoints (from where the focus will be shortly, at the user's distance).
+/// four kinds, all answered alike: a path probe (from the player's focus along its velocity, no
+/// targets: where the player will stop), a lead probe (the way just ahead of a swinging camera),
+/// candidate viewpoints (from where the focus will be shortly, at the user's distance) and,
+/// while the camera is held behind geometry, a trail probe (from the camera to a point of the
+/// player's trail, no targets: can the camera go there).
 struct ViewProbe {
-  Eigen::Vector3f from{0, 0, 0};  ///< metres, the player's focus (now or predicted)
+  Eigen::Vector3f from{0, 0, 0};  ///< metres, the player's focus (now or predicted; the camera
+                                  ///< for a trail probe)
   Eigen::Vector3f to{0, 0, 0};    ///< metres, the candidate camera position (or the path's end)
   float radius = 0.0f;            ///< metres (search.probeRadius, 0.3); 0: nothing to test
   int targetCount = 0;            ///< 0 .. kMaxProbeTargets; bit i of the report is targets[i]

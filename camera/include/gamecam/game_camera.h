@@ -50,7 +50,7 @@
 // came from. Non-finite or negative values and probe indices out of range are rejected and
 // counted in diagnostics(); a report for a line-of-sight sweep with nothing to test is counted as
 // ignored. Under Smart that is at most 3 sweeps (Desired, Current, Motion; the search looks ahead
-// itself, so Path and Ahead have radius 0) and kMaxViewProbes (6) probes of one sweep and up to 7
+// itself, so Path and Ahead have radius 0) and kMaxViewProbes (7) probes of one sweep and up to 7
 // segment tests each per update. With no sweep or probe reported the camera behaves exactly as
 // the thesis's.
 //
