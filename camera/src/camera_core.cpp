@@ -222,8 +222,11 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
                            settings_.lineOfSight.lookAheadTime);
   Target target = correctedTarget(f, desired, context);  // 4
   const bool retracing = retraced(f, context, target);
-  // the way out of the head is followed exactly only while nothing limits its line
-  if (searching && search_.exiting() && lineOfSight_.limit() != kNoLimit) {
+  // the way out of the head is followed exactly only while nothing limits its line: a limit
+  // further out than the camera brings its end in, else the spring takes the camera on
+  if (searching && search_.exiting() && lineOfSight_.limit() != kNoLimit &&
+      !(lineOfSight_.limit() > (body_.position - f.player).norm() &&
+        search_.shortenExit(context, lineOfSight_.limit()))) {
     search_.abandonExit(context);
   }
   motionLimit_.begin(body_);

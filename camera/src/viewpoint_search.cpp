@@ -38,6 +38,7 @@ constexpr double kShortenedShare = 0.2;   // of the pull-in cost for any shorten
 constexpr double kArrived = 0.5;          // deg: a swing this close to its waypoint is there
 constexpr double kExitDistance = 1.0;     // m: a camera starting this close leaves the head
 constexpr double kExitReach = 4.0;        // m: how far its path out goes before the blend
+constexpr double kExitShortening = 0.05;  // m the path's point may move when its end comes in
 constexpr double kNotWorse = 0.05;        // m of free distance a way on may lose
 constexpr double kKeepOutMargin = 0.98;   // of the framing limit the keep-out aims at
 
@@ -311,6 +312,8 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
                    // as far as a framed shot; the distance blends on from there
     exitFrom_ = offset;
     exitElapsed_ = 0.0;
+    exitProgress_ = 0.0;
+    exitLimit_ = kNoLimit;
     planned_.distance = std::min(ctx.userDistance, kExitReach);
     blendFrom_ = planned_.distance;
     blending_ = ctx.userDistance > kExitReach;
@@ -336,6 +339,16 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
 void ViewpointSearch::restartFrom(const SearchContext& ctx, const ViewpointSearchSettings& s) {
   if (!running_ || inFirstPerson_) return;
   start(ctx, s);
+}
+
+bool ViewpointSearch::shortenExit(const SearchContext& ctx, double reach) {
+  if (!exiting_) return false;
+  const double now = (exitEnd_ - ctx.subject.focus).norm();
+  if (!(reach < now)) return true;
+  // the path's end moves in by (now - reach): its point now by that times the progress
+  if ((now - reach) * exitProgress_ > kExitShortening) return false;
+  exitLimit_ = reach;
+  return true;
 }
 
 void ViewpointSearch::abandonExit(const SearchContext& ctx) {
@@ -461,8 +474,9 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   if (exiting_) {
     exitElapsed_ += frame.dt;
     const double k = smootherstep(exitElapsed_ / s.exitTime);
-    const double reach = std::min(ctx.userDistance, kExitReach);
+    const double reach = std::min({ctx.userDistance, kExitReach, exitLimit_});
     exitEnd_ = ctx.subject.focus + u * reach;
+    exitProgress_ = k;
     pose.position = ctx.subject.focus + exitFrom_ + (u * reach - exitFrom_) * k;
     if (k >= 1.0) {
       exiting_ = false;

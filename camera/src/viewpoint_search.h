@@ -94,6 +94,10 @@ class ViewpointSearch {
   bool exiting() const { return exiting_; }
   /// Where the way out of the head ends (m, world), while exiting().
   const Eigen::Vector3d& exitEnd() const { return exitEnd_; }
+  /// Brings the end of the way out of the head in to `reach` (m from the focus: something limits
+  /// its line further out), the path's progress kept; false when that would move the path's
+  /// point by more than a few centimetres (the way is then to be abandoned).
+  bool shortenExit(const SearchContext& context, double reach);
   /// Ends the way out of the head early (something limits the line it takes): the spring takes
   /// the camera on, and the planned distance blends from the camera's own.
   void abandonExit(const SearchContext& context);
@@ -201,6 +205,8 @@ class ViewpointSearch {
   double enterElapsed_ = 0.0;           // s
   Eigen::Vector3d exitFrom_{0, 0, 0};   // m, the camera's offset from the focus as it began
   double exitElapsed_ = 0.0;            // s
+  double exitProgress_ = 0.0;           // of the way out, smootherstep of the elapsed time
+  double exitLimit_ = 1e30;             // m, how far out the way ends at most
   double blendElapsed_ = 0.0;
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;

@@ -587,6 +587,32 @@ TEST(ViewpointSearch, AnAbandonedExitBlendsFromTheCamerasDistance) {
   EXPECT_NEAR((scene.step().position - kFocus).norm(), from + (8.0 - from) * k, 1e-9);
 }
 
+// Something limits the way out's line further out than the camera: early on (2 updates: x =
+// 2/64 / 0.2 = 0.15625, k = 0.029765) its end comes in from 4 to 2.5 m, the path's point moving
+// by 1.5 k = 0.045 m (< 0.05): the way goes on and ends at F + 2.5 along(180, 30) on the 13th
+// update. Late (10 updates: k = 0.926675) a 2 m end would move it by 1.85 m: refused.
+TEST(ViewpointSearch, AWayOutLimitedFurtherOutEndsNearerInsteadOfStopping) {
+  Scene scene;
+  scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  scene.steps(2);
+  ASSERT_TRUE(scene.search.exiting());
+  EXPECT_TRUE(scene.search.shortenExit(scene.context, 2.5));
+  scene.steps(10);
+  EXPECT_TRUE(scene.search.exiting());
+  expectNear(scene.search.exitEnd(), kFocus + 2.5 * along(180, 30), 1e-9);
+  const Pose end = scene.step();
+  EXPECT_FALSE(scene.search.exiting());
+  expectNear(end.position, kFocus + 2.5 * along(180, 30), 1e-9);
+
+  Scene late;
+  late.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  late.steps(10);
+  ASSERT_TRUE(late.search.exiting());
+  EXPECT_FALSE(late.search.shortenExit(late.context, 2.0));
+  EXPECT_TRUE(late.search.shortenExit(late.context, 4.5));  // not nearer: nothing to do
+  expectNear(late.search.exitEnd(), kFocus + 4.0 * along(180, 30), 1e-9);
+}
+
 // Switched to first person, the camera flies from where it is into the head (the routine's
 // position, here F + (0, 0.3, 0)) on a smootherstep path over enterTime 0.8 s; 0.5 s in, k =
 // 0.7247925: F + (-6.9282032, 4, 0)(1 - k) + (0, 0.3, 0) k. No probes meanwhile.
