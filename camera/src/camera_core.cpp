@@ -192,12 +192,15 @@ void CameraCore::reportSweep(SweepKind which, float contactDistance,
 
 void CameraCore::snapToDesired() {
   if (!initialized_) return;  // the first update places the camera anyway
+  putAt(desired_);
+  rebuildView();
+}
+
+void CameraCore::putAt(const Pose& pose) {
   motionLimit_.reset();
   guard_.reset();  // its contact was found from where the camera was
   lineOfSight_.placed();
-  body_ = Body{
-      desired_.position, Eigen::Vector3d::Zero(), desired_.yawDeg, 0.0, desired_.pitchDeg, 0.0};
-  rebuildView();
+  body_ = Body{pose.position, Eigen::Vector3d::Zero(), pose.yawDeg, 0.0, pose.pitchDeg, 0.0};
 }
 
 void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosition,
@@ -230,8 +233,15 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     search_.abandonExit(context);
   }
   motionLimit_.begin(body_);
+  const std::uint64_t contacts = diagnostics_.guardContacts;
   integrate(f, target, sphere_.takePenalty(settings_.sphere), retracing);  // 5
   constrain(f, context, target, retracing);                                // 6
+  // a flight into the head that meets geometry ends in the head at once (first person is not
+  // judged for cuts; followed on, the path would go through)
+  if (searching && search_.entering() && diagnostics_.guardContacts != contacts) {
+    search_.finishEnter();
+    putAt(routine);
+  }
   // held outside the line of sight's free space a while, the camera goes back along the
   // player's trail; where that ends the search plans on from the camera
   if (retrace_.track(aiming(f) && uses(Avoidance::Guard), !lineOfSight_.free(body_.position),

@@ -89,6 +89,8 @@ class CameraCore {
   Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
   void constrain(const Frame& frame, const SearchContext& context, const Target& target,
                  bool retracing);
+  /// Puts the camera at `pose`, at rest; the stages that track its motion start afresh there.
+  void putAt(const Pose& pose);
   bool uses(Avoidance strategy) const { return includes(avoidance_, strategy); }
   void rebuildView();
   void rebuildProjection();

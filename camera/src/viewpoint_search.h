@@ -89,6 +89,8 @@ class ViewpointSearch {
   /// Whether the camera is flying into the player's head (a switch to first person): it then
   /// follows the desired position exactly, on a smooth path in.
   bool entering() const { return entering_; }
+  /// Ends the flight into the head now (it met geometry: the camera is put in the head).
+  void finishEnter() { entering_ = false; }
   /// Whether the camera is leaving the player's head (after first person): it then follows the
   /// desired position exactly, on a smooth path out to the planned viewpoint.
   bool exiting() const { return exiting_; }

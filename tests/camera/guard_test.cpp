@@ -198,5 +198,35 @@ TEST(GuardedCamera, IsNotPulledInNearerThanAFramedShotUnderTheSearch) {
   EXPECT_LT(distanceAfterBlockedLines(Avoidance::LineOfSight), 0.8);
 }
 
+// Switched to first person, the camera flies into the head on a 0.8 s path (enterTime). Its
+// motion sweep touching geometry 0.2 s in (contact 0, normal +X) ends the flight at once: the
+// next update puts the camera in the head (the routine's first-person position, F + the offset
+// (0, 1.5, 0) here, at rest), where a path followed on would have gone through the wall. Without
+// the contact it is still more than 3 m out.
+double distanceFromHeadAfterAContact(bool contact) {
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(Avoidance::Smart);
+  camera.setTpcDistance(8.0f);
+  const Eigen::Vector3f player(0, 0, 0), look(1, 0, 0);
+  for (int i = 0; i < 60; ++i) camera.update(1.0f / 60, player, look, PadInput{});
+  camera.setMode(CamMode::FirstPerson);
+  for (int i = 0; i < 12; ++i) {
+    camera.update(1.0f / 60, player, look, PadInput{});
+    const SphereSweep m = camera.sphereSweep(SweepKind::Motion);
+    if (m.radius > 0) {
+      camera.setSweepResult(SweepKind::Motion, contact && i == 11 ? 0.0f : (m.to - m.from).norm(),
+                            Eigen::Vector3f(1, 0, 0));
+    }
+  }
+  camera.update(1.0f / 60, player, look, PadInput{});
+  return (camera.pose().position - Eigen::Vector3f(0, 1.5f, 0)).norm();
+}
+
+TEST(GuardedCamera, AFlightIntoTheHeadThatMeetsGeometryEndsInTheHead) {
+  EXPECT_LT(distanceFromHeadAfterAContact(true), 1e-5);
+  EXPECT_GT(distanceFromHeadAfterAContact(false), 3.0);
+}
+
 }  // namespace
 }  // namespace gamecam

@@ -66,15 +66,13 @@ TEST(RandomCiSet, TwentyLevelsAndTheTourPlayTwoMinutesUnderEveryStrategy) {
     EXPECT_EQ(smart.nonFinite, 0) << set;
     EXPECT_LT(smart.badFraction(), 0.5 * ray.badFraction()) << set << ": better than ray";
     EXPECT_LT(smart.penetrating, ray.penetrating / 20) << set;
+    EXPECT_EQ(smart.penetrating, 0) << set;
     if (set == "tour") {  // the goals met on the tour's level
       EXPECT_LE(smart.badFraction(), 0.02) << set;
-      EXPECT_EQ(smart.penetrating, 0) << set;
     } else {
-      // the goals not met yet on the generated levels (issue 13: <= 2 % bad shots, 0
-      // penetrating frames): bounds at what the camera reaches today (2.8 % and 27 frames of
-      // 144,000), so that no change makes it worse unnoticed
+      // the bad-shot goal not met yet on the generated levels (issue 13: <= 2 %): bounded at
+      // what the camera reaches today (2.9 %), so that no change makes it worse unnoticed
       EXPECT_LE(smart.badFraction(), 0.032) << set << ": the goal is 0.02";
-      EXPECT_LE(smart.penetrating, 40) << set << ": the goal is 0";
     }
   }
   std::filesystem::remove_all(dir);  // ~150 MB of telemetry
