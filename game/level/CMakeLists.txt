@@ -6,6 +6,7 @@ find_package(Bullet REQUIRED)
 add_library(gamecam_level STATIC
   src/closest_point_on_triangle.cpp
   src/collision_world.cpp
+  src/level_bounds.cpp
   src/level_loader.cpp
   src/stb_image_impl.cpp
   src/texture_loader.cpp

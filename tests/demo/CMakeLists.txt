@@ -2,6 +2,7 @@
 # telemetry and summary, playthroughs of the real scripts, the gamecam CLI, the
 # --compare split screen, random scripts and `gamecam random`.
 add_executable(demo_tests
+  bounds_test.cpp
   camera_glue_test.cpp
   compare_test.cpp
   frame_composer_test.cpp

@@ -205,6 +205,40 @@ TEST(BadScripts, RejectsAFileOverOneMebibyteBeforeParsingIt) {
       << e.what();
 }
 
+// A timeline of `events` left-stick settings 20 ms apart (more than a frame at 60 Hz), one per
+// line from line 4.
+std::string TimelineOf(std::size_t events, bool flow) {
+  std::string text = "level: level.glb\nduration: 500\ntimeline:";
+  text += flow ? " [\n" : "\n";
+  for (std::size_t i = 0; i < events; ++i) {
+    text += (flow ? "{at: " : "  - {at: ") + std::to_string(i * 0.02) + ", left_stick: [0, " +
+            (i % 2 ? "1" : "0.5") + "]}" + (flow ? ",\n" : "\n");
+  }
+  if (flow) text += "]\n";
+  return text;
+}
+
+TEST(BadScripts, AcceptsTheDocumentedNumberOfEvents) {
+  ScriptOptions options;
+  options.checkLevelExists = false;
+  for (const bool flow : {false, true}) {
+    const std::string text = TimelineOf(kMaxScriptEvents, flow);
+    ASSERT_LE(text.size(), kMaxScriptBytes);
+    EXPECT_EQ(ParseScript(text, "long.yaml", options).timeline.size(), kMaxScriptEvents);
+  }
+}
+
+TEST(BadScripts, RefusesOneEventMoreAtThatEvent) {
+  for (const bool flow : {false, true}) {
+    const ScriptError e = ErrorOf(TimelineOf(kMaxScriptEvents + 1, flow));
+    EXPECT_EQ(e.line(), 4 + static_cast<int>(kMaxScriptEvents)) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the timeline has more than 20000 events; expected at "
+                                         "most 20000 events; split the playthrough"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(BadScripts, ReportsAScriptFileThatDoesNotExistOrIsAFolder) {
   testing::TempDir dir;
   const std::string missing = (dir.path() / "nope.yaml").string();

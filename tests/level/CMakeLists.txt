@@ -1,14 +1,16 @@
 # tests/level: the level loader, the collision world, the level generator (committed and random
 # levels); bench_level.
+find_package(assimp REQUIRED)  # the bounds test imports scenes itself
 add_executable(level_tests
   closest_point_on_triangle_test.cpp
   collision_world_test.cpp
+  level_bounds_test.cpp
   level_builder_test.cpp
   level_loader_test.cpp
   random_level_test.cpp
   seeded_random_test.cpp
 )
-target_link_libraries(level_tests PRIVATE gamecam_level gamecam_levelgen gamecam_player GTest::gmock
+target_link_libraries(level_tests PRIVATE gamecam_level gamecam_levelgen gamecam_player assimp::assimp GTest::gmock
                                           GTest::gtest_main)
 target_compile_definitions(level_tests PRIVATE
   GAMECAM_LEVEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -125,7 +125,26 @@ class TreeBuilder : public YAML::EventHandler {
     Add(std::move(n));
   }
 
+  // The top-level timeline's events are counted as they arrive: a script with too many is
+  // refused before they are stored.
+  bool AddsTimelineEvent() const {
+    if (stack_.size() != 2 || stack_[0].kind != YamlNode::Kind::Map ||
+        stack_[1].kind != YamlNode::Kind::Sequence) {
+      return false;
+    }
+    const std::vector<YamlNode>& top = stack_[0].children;
+    return top.size() % 2 == 1 && top.back().kind == YamlNode::Kind::Scalar &&
+           top.back().value == "timeline";
+  }
+
   void Add(YamlNode n) {
+    if (AddsTimelineEvent() && stack_[1].children.size() >= kMaxScriptEvents) {
+      throw ScriptError(
+          file_, n.pos.line, n.pos.column,
+          "the timeline has more than " + std::to_string(kMaxScriptEvents) + " events",
+          "at most " + std::to_string(kMaxScriptEvents) +
+              " events; split the playthrough into several scripts");
+    }
     if (stack_.empty()) {
       root_ = std::move(n);
       hasRoot_ = true;

@@ -15,6 +15,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <gamecam/game/level_bounds.h>
 #include <gamecam/game/level_loader.h>
 
 #include "texture_loader.h"
@@ -349,6 +350,7 @@ render::SceneData LoadLevel(const std::string& path, const LevelLoadOptions& opt
   if (!scene->mRootNode) {
     throw LevelError(path + ": the file has no scene graph (no root node); re-export it");
   }
+  CheckLevelBounds(*scene, path);
   SceneConverter converter(path, *scene, options);
   return converter.convert();
 }

@@ -30,8 +30,9 @@
 // script_events.h (screenshot, mode, avoidance).
 //
 // Numbers are plain decimal YAML numbers (quoted numbers, .nan, .inf, hex are errors).
-// Anchors, aliases, tags, several documents, files over 1 MiB and nesting deeper than
-// kMaxScriptNesting are rejected. Every problem throws ScriptError (script_error.h).
+// Anchors, aliases, tags, several documents, files over 1 MiB, nesting deeper than
+// kMaxScriptNesting and timelines longer than kMaxScriptEvents are rejected. Every problem throws
+// ScriptError (script_error.h).
 #pragma once
 
 #include <cstddef>
@@ -55,6 +56,9 @@ inline constexpr std::size_t kMaxScriptBytes = 1024 * 1024;
 /// Deepest nesting of lists and maps accepted (the schema itself needs 4: top level, timeline,
 /// event, stick).
 inline constexpr int kMaxScriptNesting = 32;
+/// Most timeline events accepted (a 60-minute `gamecam random --x-presses` script has about
+/// 6,200): a longer timeline is refused while it is read, before its events are stored.
+inline constexpr std::size_t kMaxScriptEvents = 20000;
 
 /// Where and how the player starts.
 struct PlayerStart {

@@ -37,8 +37,10 @@ struct LevelLoadOptions {
 /// Points and lines are ignored. Thread-safe: imports on several threads run one at a time.
 ///
 /// Throws LevelError naming the file when: the options are invalid, the file cannot be read,
-/// assimp rejects it (its own error text included), it has no triangles, a face indexes past
-/// its mesh's vertices, a vertex is not finite, or a texture is missing (unless allowed).
+/// assimp rejects it (its own error text included), it has more than kMaxLevelTriangles
+/// triangles (level_bounds.h; counted on assimp's scene before anything is built), it has no
+/// triangles, a face indexes past its mesh's vertices, a vertex is not finite, or a texture is
+/// missing (unless allowed).
 render::SceneData LoadLevel(const std::string& path, const LevelLoadOptions& options = {});
 
 }  // namespace gamecam::game
