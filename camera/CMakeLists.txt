@@ -1,5 +1,6 @@
 # camera/: the reusable game camera. Depends on Eigen only; installable as a
-# CMake package: find_package(gamecam) -> gamecam::camera.
+# CMake package: find_package(gamecam) -> gamecam::camera. Its Bullet adapter (bullet/)
+# installs as the package's bullet component -> gamecam::bullet.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -58,3 +59,16 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gamecamConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gamecamConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/gamecamConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gamecam)
+
+# The Bullet adapter: always in the full build (the demo uses it); in a camera-only build when
+# Bullet is installed (GAMECAM_BULLET=OFF leaves it out).
+if(GAMECAM_CAMERA_ONLY)
+  find_package(Bullet QUIET)
+  set(_bullet_default ${BULLET_FOUND})
+else()
+  set(_bullet_default ON)
+endif()
+option(GAMECAM_BULLET "Build and install gamecam::bullet (needs Bullet)" ${_bullet_default})
+if(GAMECAM_BULLET)
+  add_subdirectory(bullet)
+endif()

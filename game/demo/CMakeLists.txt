@@ -1,11 +1,10 @@
-# game/demo: the demo game (camera glue, ground truth, telemetry, pictures) and
+# game/demo: the demo game (its camera queries answered by gamecam::bullet, ground truth, telemetry, pictures) and
 # the `gamecam` executable.
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_library(gamecam_demo
   avoidance.cpp
-  camera_glue.cpp
   compare_play.cpp
   demo_game.cpp
   frame_composer.cpp
@@ -23,7 +22,7 @@ add_library(gamecam_demo
   telemetry.cpp
 )
 target_include_directories(gamecam_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gamecam_demo PUBLIC gamecam::camera gamecam_framework gamecam_level
+target_link_libraries(gamecam_demo PUBLIC gamecam::camera gamecam::bullet gamecam_framework gamecam_level
                                           gamecam_player gamecam_render gamecam_output
                                           gamecam_levelgen
                                    PRIVATE gamecam_compare CLI11::CLI11 yaml-cpp)

@@ -116,7 +116,7 @@ void DemoGame::LoadContent() {
   world_ = std::make_unique<CollisionWorld>(scene_);
   player_ = std::make_unique<PlayerController>(world_->bulletWorld(), PlayerSettings{},
                                                script_.player.position, script_.player.yawDeg);
-  glue_ = std::make_unique<CameraGlue>(*world_);
+  queries_ = std::make_unique<bullet::CameraQueries>(world_->bulletWorld());
   loadSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   if (options_.render) {
     FrameOutputOptions fo;
@@ -196,14 +196,14 @@ void DemoGame::Update(const GameTime& gameTime) {
   if (!camera_.initialized()) settleCamera(focus, player_->orientation(), dt);
   camera_.update(dt, focus, player_->orientation(), camPad);
   clock.lap(timings_.camera);
-  GlueReport report;
-  glue_->reportRay(camera_, report);
+  bullet::QueryReport report;
+  queries_->answerRay(camera_, report);
   clock.lap(timings_.ray);
-  glue_->reportSweeps(camera_, report);
-  glue_->reportMotion(camera_, report);
-  glue_->reportProbes(camera_, report);
+  queries_->answerSweeps(camera_, report);
+  queries_->answerMotion(camera_, report);
+  queries_->answerProbes(camera_, report);
   clock.lap(timings_.sweeps);
-  glue_->reportSphere(camera_, report);
+  queries_->answerSphere(camera_, report);
   clock.lap(timings_.sphere);
 
   // Ground truth against the level itself.
@@ -253,10 +253,10 @@ void DemoGame::settleCamera(const Eigen::Vector3f& focus, const Eigen::Vector3f&
   const int updates = static_cast<int>(std::ceil(kSettleSeconds / dt));
   for (int i = 0; i < updates; ++i) {
     camera_.update(dt, focus, orientation, PadInput{});
-    glue_->report(camera_);
+    queries_->answer(camera_);
   }
   camera_.snapToDesired();
-  glue_->reset();
+  queries_->reset();
 }
 
 ShotView DemoGame::shotView() const {

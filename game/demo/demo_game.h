@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <gamecam/bullet/camera_queries.h>
 #include <gamecam/game/collision_world.h>
 #include <gamecam/game/game.h>
 #include <gamecam/game/gamepad_state.h>
@@ -22,7 +23,6 @@
 #include <gamecam/render/scene_data.h>
 
 #include "avoidance.h"
-#include "camera_glue.h"
 #include "frame_output.h"
 #include "play_options.h"
 #include "shot_quality.h"
@@ -83,7 +83,7 @@ class DemoGame : public Game {
   render::SceneData scene_;
   std::unique_ptr<CollisionWorld> world_;
   std::unique_ptr<PlayerController> player_;
-  std::unique_ptr<CameraGlue> glue_;
+  std::unique_ptr<bullet::CameraQueries> queries_;  // the camera's, answered from world_
   GameCamera camera_;
   std::string avoidance_ = "smart";
   GamePadState previousPad_;

@@ -4,7 +4,6 @@ find_package(assimp REQUIRED)
 find_package(Bullet REQUIRED)
 
 add_library(gamecam_level STATIC
-  src/closest_point_on_triangle.cpp
   src/collision_world.cpp
   src/level_bounds.cpp
   src/level_loader.cpp
@@ -14,7 +13,8 @@ add_library(gamecam_level STATIC
 target_include_directories(gamecam_level
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${BULLET_INCLUDE_DIRS}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gamecam_level PUBLIC gamecam_scene ${BULLET_LIBRARIES} PRIVATE assimp::assimp)
+target_link_libraries(gamecam_level PUBLIC gamecam_scene ${BULLET_LIBRARIES} PRIVATE gamecam::bullet
+                                                                                 assimp::assimp)
 gamecam_warnings(gamecam_level)
 # stb_image is third-party code compiled in our target: keep -Werror for ours only.
 set_source_files_properties(src/stb_image_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -1,9 +1,9 @@
 // The game's half of the thesis interface against real Bullet worlds: the ray's
 // t at a known wall, C_avg of a sphere touching two walls, sub-stepping, and the
 // ground truth measured independently of what the camera was told.
-#include "camera_glue.h"
-
 #include <gtest/gtest.h>
+
+#include <gamecam/bullet/camera_queries.h>
 
 #include "box_scene.h"
 #include "ground_truth.h"
@@ -31,9 +31,9 @@ GameCamera flatCamera(Avoidance strategies) {
 TEST(CameraGlue, ReportsTheRayHitAtAKnownWall) {
   const render::SceneData scene = wallScene();
   CollisionWorld world(scene);
-  CameraGlue glue(world);
+  bullet::CameraQueries glue(world.bulletWorld());
   GameCamera camera = flatCamera(Avoidance::Ray);
-  const GlueReport r = glue.report(camera);
+  const bullet::QueryReport r = glue.answer(camera);
   EXPECT_TRUE(r.rayTested);
   EXPECT_NEAR(r.rayHit, 5.0f, 1e-4f);  // from the player along -X to the plane x = -5
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
@@ -43,9 +43,9 @@ TEST(CameraGlue, ReportsTheRayHitAtAKnownWall) {
 TEST(CameraGlue, ReportsNothingWithAvoidanceNone) {
   const render::SceneData scene = wallScene();
   CollisionWorld world(scene);
-  CameraGlue glue(world);
+  bullet::CameraQueries glue(world.bulletWorld());
   GameCamera camera = flatCamera(Avoidance::None);
-  const GlueReport r = glue.report(camera);
+  const bullet::QueryReport r = glue.answer(camera);
   EXPECT_FALSE(r.rayTested);
   EXPECT_EQ(r.sweepsTested, 0);
   EXPECT_FALSE(r.sphereReported);
@@ -74,8 +74,8 @@ TEST(CameraGlue, ReportsTheMeanNearestPointOfASphereTouchingTwoWalls) {
   camera.setMode(CamMode::FirstPerson);
   camera.setFpcOffset({0, 0, 0});
   camera.update(1.0f / 60, {0.8f, 0, 0.8f}, {1, 0, 0}, PadInput{});
-  CameraGlue glue(world);
-  const GlueReport r = glue.report(camera);
+  bullet::CameraQueries glue(world.bulletWorld());
+  const bullet::QueryReport r = glue.answer(camera);
   ASSERT_TRUE(r.sphereReported);
   EXPECT_NEAR(r.avgPoint.x(), 0.9f, 1e-4f);
   EXPECT_NEAR(r.avgPoint.z(), 0.9f, 1e-4f);
@@ -91,16 +91,16 @@ TEST(CameraGlue, SubstepsAFastMoveThroughAThinWall) {
   render::SceneData scene;
   test::addBox(scene, {4.9f, -5, -5}, {5.1f, 5, 5});  // 20 cm thick at x = 5
   CollisionWorld world(scene);
-  CameraGlue glue(world);
+  bullet::CameraQueries glue(world.bulletWorld());
   GameCamera camera;
   camera.setAvoidance(Avoidance::Sphere);
   camera.setMode(CamMode::FirstPerson);
   camera.setFpcOffset({0, 0, 0});
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
-  glue.report(camera);  // remembers the start
+  glue.answer(camera);  // remembers the start
   camera.update(1.0f / 60, {10, 0, 0}, {1, 0, 0}, PadInput{});
   camera.snapToDesired();  // jumps 10 m through the wall in one frame
-  const GlueReport r = glue.report(camera);
+  const bullet::QueryReport r = glue.answer(camera);
   ASSERT_TRUE(r.sphereReported);
   EXPECT_GT(r.substeps, 10);
   EXPECT_NEAR(r.substep.x(), 4.9f - 0.3f, 0.31f);  // caught at the wall, not at x = 10

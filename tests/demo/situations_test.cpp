@@ -21,9 +21,10 @@
 
 #include <gtest/gtest.h>
 
+#include <gamecam/bullet/camera_queries.h>
+
 #include "avoidance.h"
 #include "box_scene.h"
-#include "camera_glue.h"
 #include "demo_game.h"
 #include "play_options.h"
 
@@ -44,11 +45,13 @@ TEST(SphereSweep, FirstTouchesAWallWhenTheCentreIsOneRadiusOff) {
   const render::SceneData scene = wallScene();
   const CollisionWorld world(scene);
   // along -X: the centre stops at x = -5 + 0.3, 4.7 m from the start
-  const std::optional<float> straight = sphereSweep(world, {0, 0, 0}, {-8, 0, 0}, 0.3f);
+  const std::optional<float> straight =
+      bullet::sphereSweep(world.bulletWorld(), {0, 0, 0}, {-8, 0, 0}, 0.3f);
   ASSERT_TRUE(straight);
   EXPECT_NEAR(*straight, 4.7f, 1e-3f);
   // obliquely to (-8, 0, 6), 10 m long: x reaches -4.7 after 4.7/8 of the path, 5.875 m
-  const std::optional<float> oblique = sphereSweep(world, {0, 0, 0}, {-8, 0, 6}, 0.3f);
+  const std::optional<float> oblique =
+      bullet::sphereSweep(world.bulletWorld(), {0, 0, 0}, {-8, 0, 6}, 0.3f);
   ASSERT_TRUE(oblique);
   EXPECT_NEAR(*oblique, 5.875f, 1e-3f);
 }
@@ -56,22 +59,26 @@ TEST(SphereSweep, FirstTouchesAWallWhenTheCentreIsOneRadiusOff) {
 TEST(SphereSweep, ReportsNothingWhenItStaysClearOrHasNothingToTest) {
   const render::SceneData scene = wallScene();
   const CollisionWorld world(scene);
-  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {-4.6f, 0, 0}, 0.3f));  // stops 0.1 m short
-  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {8, 0, 0}, 0.3f));      // away from it
-  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {0, 0, 0}, 0.3f));      // from == to
-  EXPECT_FALSE(sphereSweep(world, {0, 0, 0}, {-8, 0, 0}, 0.0f));     // no radius
+  EXPECT_FALSE(bullet::sphereSweep(world.bulletWorld(), {0, 0, 0}, {-4.6f, 0, 0},
+                                   0.3f));  // stops 0.1 m short
   EXPECT_FALSE(
-      sphereSweep(world, {0, 0, 0}, {std::numeric_limits<float>::quiet_NaN(), 0, 0}, 0.3f));
+      bullet::sphereSweep(world.bulletWorld(), {0, 0, 0}, {8, 0, 0}, 0.3f));  // away from it
+  EXPECT_FALSE(bullet::sphereSweep(world.bulletWorld(), {0, 0, 0}, {0, 0, 0}, 0.3f));  // from == to
+  EXPECT_FALSE(bullet::sphereSweep(world.bulletWorld(), {0, 0, 0}, {-8, 0, 0}, 0.0f));  // no radius
+  EXPECT_FALSE(bullet::sphereSweep(world.bulletWorld(), {0, 0, 0},
+                                   {std::numeric_limits<float>::quiet_NaN(), 0, 0}, 0.3f));
 }
 
 TEST(SphereSweep, GivesZeroForASphereAlreadyTouchingAtTheStart) {
   const render::SceneData scene = wallScene();
   const CollisionWorld world(scene);
   // the centre 0.2 m off the wall with radius 0.3, moving along it and towards it
-  const std::optional<float> along = sphereSweep(world, {-4.8f, 0, 0}, {-4.8f, 0, 5}, 0.3f);
+  const std::optional<float> along =
+      bullet::sphereSweep(world.bulletWorld(), {-4.8f, 0, 0}, {-4.8f, 0, 5}, 0.3f);
   ASSERT_TRUE(along);
   EXPECT_NEAR(*along, 0.0f, 1e-3f);
-  const std::optional<float> into = sphereSweep(world, {-4.8f, 0, 0}, {-8, 0, 0}, 0.3f);
+  const std::optional<float> into =
+      bullet::sphereSweep(world.bulletWorld(), {-4.8f, 0, 0}, {-8, 0, 0}, 0.3f);
   ASSERT_TRUE(into);
   EXPECT_NEAR(*into, 0.0f, 1e-3f);
 }
@@ -81,14 +88,14 @@ TEST(SphereSweep, GivesZeroForASphereAlreadyTouchingAtTheStart) {
 TEST(CameraGlue, ReportsBothSweepsAndTheCameraPullsIn) {
   const render::SceneData scene = wallScene();
   const CollisionWorld world(scene);
-  CameraGlue glue(world);
+  bullet::CameraQueries glue(world.bulletWorld());
   GameCamera camera;
   camera.initialize(16.0f / 9.0f, 50.0f);  // near-plane sphere 0.138 m
   camera.setTpcAngle(0.0f);
   camera.setTpcDistance(8.0f);
   camera.setAvoidance(Avoidance::LineOfSight);
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
-  const GlueReport r = glue.report(camera);
+  const bullet::QueryReport r = glue.answer(camera);
   EXPECT_EQ(r.sweepsTested, 3);  // desired, current, look-ahead (a player at rest: no path)
   EXPECT_NEAR(r.desiredSweepContact, 4.7f, 1e-3f);
   EXPECT_NEAR(r.aheadSweepContact, 4.7f, 1e-3f);  // at rest: the desired line itself
@@ -106,11 +113,11 @@ TEST(CameraGlue, ReportsClearSweepsAsTheirLength) {
   render::SceneData scene;
   test::addBox(scene, {50, -1, -1}, {51, 1, 1});  // far away
   const CollisionWorld world(scene);
-  CameraGlue glue(world);
+  bullet::CameraQueries glue(world.bulletWorld());
   GameCamera camera;
   camera.setAvoidance(Avoidance::LineOfSight);
   camera.update(1.0f / 60, {0, 0, 0}, {1, 0, 0}, PadInput{});
-  const GlueReport r = glue.report(camera);
+  const bullet::QueryReport r = glue.answer(camera);
   EXPECT_EQ(r.sweepsTested, 3);
   EXPECT_EQ(r.desiredSweepContact, -1.0f);
   EXPECT_EQ(r.currentSweepContact, -1.0f);
@@ -127,7 +134,7 @@ TEST(CameraGlue, ReportsClearSweepsAsTheirLength) {
 TEST(CameraGlue, AnswersTheSmartCamerasViewProbesWithTheirFreeDistanceAndHiddenTargets) {
   const render::SceneData scene = wallScene();
   const CollisionWorld world(scene);
-  CameraGlue glue(world);
+  bullet::CameraQueries glue(world.bulletWorld());
   GameCamera camera;
   camera.initialize(16.0f / 9.0f, 50.0f);
   camera.setTpcAngle(0.0f);
@@ -141,12 +148,13 @@ TEST(CameraGlue, AnswersTheSmartCamerasViewProbesWithTheirFreeDistanceAndHiddenT
   EXPECT_NEAR((user.from - Eigen::Vector3f(0, 1.2f, 0)).norm(), 0.0f, 1e-5f);
   EXPECT_NEAR((user.to - Eigen::Vector3f(-8, 1.2f, 0)).norm(), 0.0f, 1e-4f);
   EXPECT_EQ(user.targetCount, 7);
-  const GlueReport r = glue.report(camera);
+  const bullet::QueryReport r = glue.answer(camera);
   EXPECT_EQ(r.probesTested, camera.viewProbeCount());
   EXPECT_EQ(r.probeRays, 7 * camera.viewProbeCount());
   // that probe stops 0.3 m short of the wall (4.7 m out), whence every target is in sight
   ViewProbe toward = user;  // the glue's own answer, recomputed for the check
-  const std::optional<float> stop = sphereSweep(world, toward.from, toward.to, toward.radius);
+  const std::optional<float> stop =
+      bullet::sphereSweep(world.bulletWorld(), toward.from, toward.to, toward.radius);
   ASSERT_TRUE(stop);
   EXPECT_NEAR(*stop, 4.7f, 1e-3f);
   const Eigen::Vector3f eye = toward.from + Eigen::Vector3f(-1, 0, 0) * *stop;
@@ -162,16 +170,19 @@ TEST(SphereSweepHit, GivesTheContactNormalFacingTheSphere) {
   const render::SceneData scene = wallScene();
   const CollisionWorld world(scene);
   // towards the face x = -5 from x = 0: the centre stops at x = -4.84 (radius 0.16), normal +X
-  const std::optional<SweepHit> hit = sphereSweepHit(world, {0, 0, 0}, {-8, 0, 0}, 0.16f);
+  const std::optional<bullet::SweepHit> hit =
+      bullet::sphereSweepHit(world.bulletWorld(), {0, 0, 0}, {-8, 0, 0}, 0.16f);
   ASSERT_TRUE(hit);
   EXPECT_NEAR(hit->distance, 4.84f, 1e-3f);
   EXPECT_NEAR((hit->normal - Eigen::Vector3f(1, 0, 0)).norm(), 0.0f, 1e-3f);
   // starting 0.1 m off the face: touching at once, away from the nearest point (+X)
-  const std::optional<SweepHit> start = sphereSweepHit(world, {-4.9f, 0, 0}, {-4.9f, 0, 3}, 0.16f);
+  const std::optional<bullet::SweepHit> start =
+      bullet::sphereSweepHit(world.bulletWorld(), {-4.9f, 0, 0}, {-4.9f, 0, 3}, 0.16f);
   ASSERT_TRUE(start);
   EXPECT_EQ(start->distance, 0.0f);
   EXPECT_NEAR((start->normal - Eigen::Vector3f(1, 0, 0)).norm(), 0.0f, 1e-3f);
-  EXPECT_FALSE(sphereSweepHit(world, {0, 0, 0}, {3, 0, 0}, 0.16f)) << "away from the wall";
+  EXPECT_FALSE(bullet::sphereSweepHit(world.bulletWorld(), {0, 0, 0}, {3, 0, 0}, 0.16f))
+      << "away from the wall";
 }
 
 // --- situation x strategy ---

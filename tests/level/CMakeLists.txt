@@ -2,7 +2,6 @@
 # levels); bench_level.
 find_package(assimp REQUIRED)  # the bounds test imports scenes itself
 add_executable(level_tests
-  closest_point_on_triangle_test.cpp
   collision_world_test.cpp
   level_bounds_test.cpp
   level_builder_test.cpp

@@ -9,7 +9,8 @@
 
 #include <Eigen/Geometry>
 
-#include <gamecam/game/closest_point_on_triangle.h>
+#include <gamecam/bullet/closest_point_on_triangle.h>
+#include <gamecam/bullet/ray_triangle.h>
 #include <gamecam/game/collision_world.h>
 
 namespace gamecam::game {
@@ -23,28 +24,10 @@ btVector3 ToBt(const Vec3d& v) {
   return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
 }
 
-/// Moller-Trumbore: t of o + t d on triangle (a, b, c), and div = -dot(d, n) with
-/// n = (b - a) x (c - a). `slack` widens the barycentric tests so a ray through a shared
-/// edge cannot slip between its two triangles.
-bool IntersectRay(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b, const Vec3d& c,
-                  double slack, double* t, double* div) {
-  const Vec3d e1 = b - a, e2 = c - a;
-  const Vec3d s1 = d.cross(e2);
-  const double divisor = s1.dot(e1);
-  if (divisor == 0 || !std::isfinite(divisor)) return false;
-  const double inv = 1.0 / divisor;
-  const Vec3d s = o - a;
-  const double b1 = s.dot(s1) * inv;
-  if (b1 < -slack || b1 > 1 + slack) return false;
-  const Vec3d s2 = s.cross(e1);
-  const double b2 = d.dot(s2) * inv;
-  if (b2 < -slack || b1 + b2 > 1 + slack) return false;
-  *t = e2.dot(s2) * inv;
-  *div = divisor;
-  return true;
-}
+using bullet::ClosestPointOnTriangle;
+using bullet::IntersectRayTriangle;
 
-constexpr double kEdgeSlack = 1e-9;
+constexpr double kEdgeSlack = bullet::kRayEdgeSlack;
 
 /// Closest hit with t in (0, maxT].
 class ClosestRayCallback : public btTriangleCallback {
@@ -52,7 +35,7 @@ class ClosestRayCallback : public btTriangleCallback {
   ClosestRayCallback(const Vec3d& o, const Vec3d& d, double maxT) : o_(o), d_(d), maxT_(maxT) {}
   void processTriangle(btVector3* tri, int, int) override {
     double t = 0, div = 0;
-    if (IntersectRay(o_, d_, ToD(tri[0]), ToD(tri[1]), ToD(tri[2]), kEdgeSlack, &t, &div) &&
+    if (IntersectRayTriangle(o_, d_, ToD(tri[0]), ToD(tri[1]), ToD(tri[2]), kEdgeSlack, &t, &div) &&
         t > 0 && t <= maxT_ && t < best) {
       best = t;
     }
@@ -71,8 +54,8 @@ class WindingRayCallback : public btTriangleCallback {
   void processTriangle(btVector3* tri, int, int) override {
     double t = 0, div = 0;
     // No slack: a ray through a shared edge would count it twice.
-    if (IntersectRay(o_, d_, ToD(tri[0]), ToD(tri[1]), ToD(tri[2]), 0.0, &t, &div) && t > 0 &&
-        t <= 1) {
+    if (IntersectRayTriangle(o_, d_, ToD(tri[0]), ToD(tri[1]), ToD(tri[2]), 0.0, &t, &div) &&
+        t > 0 && t <= 1) {
       winding += div < 0 ? 1 : -1;
     }
   }

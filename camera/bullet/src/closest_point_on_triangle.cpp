@@ -3,9 +3,9 @@
 
 #include <Eigen/Geometry>
 
-#include <gamecam/game/closest_point_on_triangle.h>
+#include <gamecam/bullet/closest_point_on_triangle.h>
 
-namespace gamecam::game {
+namespace gamecam::bullet {
 
 Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -58,4 +58,4 @@ Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
   return a + ab * v + ac * w;
 }
 
-}  // namespace gamecam::game
+}  // namespace gamecam::bullet

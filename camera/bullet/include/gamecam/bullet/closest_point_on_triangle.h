@@ -5,11 +5,11 @@
 
 #include <Eigen/Core>
 
-namespace gamecam::game {
+namespace gamecam::bullet {
 
 /// The point of triangle (a, b, c) nearest to p. Exact for every region (vertex, edge, face);
 /// degenerate (zero-area) triangles give the nearest point of their edges.
 Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-}  // namespace gamecam::game
+}  // namespace gamecam::bullet

@@ -1,9 +1,9 @@
 // ClosestPointOnTriangle in each Voronoi region of a triangle, and on degenerate triangles.
 #include <gtest/gtest.h>
 
-#include <gamecam/game/closest_point_on_triangle.h>
+#include <gamecam/bullet/closest_point_on_triangle.h>
 
-namespace gamecam::game {
+namespace gamecam::bullet {
 namespace {
 
 using V = Eigen::Vector3d;
@@ -43,4 +43,4 @@ TEST(ClosestPointOnTriangle, HandlesDegenerateTriangles) {
 }
 
 }  // namespace
-}  // namespace gamecam::game
+}  // namespace gamecam::bullet

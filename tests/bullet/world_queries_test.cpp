@@ -1,0 +1,225 @@
+// The world queries against real Bullet worlds of boxes, triangle meshes (placed with a
+// rotation), planes and compounds: each query's answer worked by hand, and the collision
+// filter's group and mask honoured from both sides.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <gamecam/bullet/world_queries.h>
+
+#include "bullet_world.h"
+
+namespace gamecam::bullet {
+namespace {
+
+using test::BulletWorld;
+using V = Eigen::Vector3f;
+
+constexpr int kGlass = 64;  // a group of objects the camera may be told to ignore
+
+// A big triangle in the plane x = -5 (covering |y|, |z| < 20), as a triangle mesh.
+void addMeshWallAtMinus5(BulletWorld& w) {
+  w.addTriangles({{-5, -20, -20}, {-5, 40, -20}, {-5, -20, 40}});
+}
+
+TEST(RayCast, HitsABoxFaceAtItsDistance) {
+  BulletWorld w;
+  w.addBox({-6, -5, -5}, {-5, 5, 5});  // near face x = -5
+  const auto t = rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 10.0f);
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(*t, 5.0f, 1e-3f);
+  EXPECT_FALSE(rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 4.9f)) << "the box is past maxT";
+  EXPECT_FALSE(rayCast(w.world, {0, 0, 0}, {1, 0, 0}, 10.0f)) << "the other way";
+  EXPECT_FALSE(rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 0.0f)) << "maxT 0: nothing to test";
+  EXPECT_FALSE(rayCast(w.world, {NAN, 0, 0}, {-1, 0, 0}, 10.0f));
+}
+
+TEST(RayCast, IsExactOnATriangleMeshAndAtMaxT) {
+  BulletWorld w;
+  addMeshWallAtMinus5(w);
+  // along (-3, 0, 4) / 5 from (0, 1, 0): x = -5 after t = 5 / 0.6
+  const V dir = V(-3, 0, 4).normalized();
+  const auto t = rayCast(w.world, {0, 1, 0}, dir, 20.0f);
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(*t, 5.0f / 0.6f, 1e-5f);
+  EXPECT_TRUE(rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 5.0f)) << "t == maxT is a hit";
+  EXPECT_FALSE(rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 4.999f));
+}
+
+TEST(RayCast, HonoursThePlacementOfAMesh) {
+  BulletWorld w;
+  // The wall's triangle in its own frame lies in z = 0; turned 90 deg about +Y ((x, y, z) ->
+  // (z, y, -x)) and moved to x = -5, it is the plane x = -5 again, z in [-40, 20].
+  btTransform at = btTransform::getIdentity();
+  at.setRotation(btQuaternion(btVector3(0, 1, 0), static_cast<btScalar>(M_PI / 2)));
+  at.setOrigin(btVector3(-5, 0, 0));
+  w.addTriangles({{-20, -20, 0}, {-20, 40, 0}, {40, -20, 0}}, at);
+  const auto t = rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 10.0f);
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(*t, 5.0f, 1e-5f);
+}
+
+TEST(RayCast, HonoursTheFilterGroupAndMask) {
+  BulletWorld w;
+  w.addBox({-6, -5, -5}, {-5, 5, 5});
+  w.addBox({-2.5f, -5, -5}, {-2, 5, 5}, kGlass, btBroadphaseProxy::AllFilter);  // near face -2
+  EXPECT_NEAR(*rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 10.0f), 2.0f, 1e-3f);
+  QueryFilter ignoreGlass;
+  ignoreGlass.mask = btBroadphaseProxy::AllFilter ^ kGlass;
+  EXPECT_NEAR(*rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 10.0f, ignoreGlass), 5.0f, 1e-3f);
+  // The object's side: the static box's mask leaves out StaticFilter queries.
+  QueryFilter asStatic;
+  asStatic.group = btBroadphaseProxy::StaticFilter;
+  asStatic.mask = btBroadphaseProxy::StaticFilter;
+  EXPECT_FALSE(rayCast(w.world, {0, 0, 0}, {-1, 0, 0}, 10.0f, asStatic));
+}
+
+TEST(SegmentBlocked, TellsWhetherTheOpenSegmentMeetsAnything) {
+  BulletWorld w;
+  addMeshWallAtMinus5(w);
+  w.addBox({2, -1, -1}, {3, 1, 1}, kGlass, btBroadphaseProxy::AllFilter);
+  EXPECT_TRUE(segmentBlocked(w.world, {0, 0, 0}, {-6, 0, 0}));
+  EXPECT_FALSE(segmentBlocked(w.world, {0, 0, 0}, {-4.9f, 0, 0}));
+  EXPECT_TRUE(segmentBlocked(w.world, {0, 0, 0}, {4, 0, 0}));
+  QueryFilter ignoreGlass;
+  ignoreGlass.mask = btBroadphaseProxy::AllFilter ^ kGlass;
+  EXPECT_FALSE(segmentBlocked(w.world, {0, 0, 0}, {4, 0, 0}, ignoreGlass));
+  EXPECT_FALSE(segmentBlocked(w.world, {1, 1, 1}, {1, 1, 1}));
+}
+
+// Two mesh walls meeting at a corner, faces x = 1 and z = 1, one triangle each. A sphere of
+// radius 0.3 at (0.8, 0, 0.8): nearest points (1, 0, 0.8) and (0.8, 0, 1), 0.2 m away each;
+// C_avg (0.9, 0, 0.9).
+TEST(SphereContacts, GiveEachTrianglesNearestPointAndTheirMean) {
+  BulletWorld w;
+  w.addTriangles({{1, -20, -20}, {1, 40, -20}, {1, -20, 40}});
+  w.addTriangles({{-20, -20, 1}, {40, -20, 1}, {-20, 40, 1}});
+  const SphereContacts c = sphereContacts(w.world, {0.8f, 0, 0.8f}, 0.3f);
+  ASSERT_EQ(c.count, 2);
+  EXPECT_NEAR((c.contacts[0].point - V(1, 0, 0.8f)).norm(), 0.0f, 1e-6f);
+  EXPECT_NEAR((c.contacts[1].point - V(0.8f, 0, 1)).norm(), 0.0f, 1e-6f);
+  EXPECT_EQ(c.contacts[0].object, 0);
+  EXPECT_EQ(c.contacts[1].object, 1);
+  EXPECT_EQ(c.contacts[0].index, 0);
+  EXPECT_NEAR(c.minDistance, 0.2f, 1e-6f);
+  EXPECT_NEAR((c.avgPoint - V(0.9f, 0, 0.9f)).norm(), 0.0f, 1e-6f);
+  // 0.19 m: neither wall within reach
+  const SphereContacts none = sphereContacts(w.world, {0.8f, 0, 0.8f}, 0.19f);
+  EXPECT_EQ(none.count, 0);
+  EXPECT_EQ(none.avgPoint, V(0.8f, 0, 0.8f));
+  EXPECT_EQ(sphereContacts(w.world, {0.8f, 0, 0.8f}, 0.0f).count, 0);
+}
+
+TEST(SphereContacts, FindABoxsNearestSurfacePoint) {
+  BulletWorld w;
+  w.addBox({-6, -5, -5}, {-5, 5, 5});
+  const SphereContacts c = sphereContacts(w.world, {-4.7f, 1, 2}, 0.5f);
+  ASSERT_EQ(c.count, 1);
+  EXPECT_NEAR((c.contacts[0].point - V(-5, 1, 2)).norm(), 0.0f, 1e-3f);
+  EXPECT_NEAR(c.contacts[0].distance, 0.3f, 1e-3f);
+  EXPECT_EQ(c.contacts[0].part, -1);
+  EXPECT_EQ(sphereContacts(w.world, {-4.7f, 1, 2}, 0.29f).count, 0);
+}
+
+TEST(SphereContacts, FindEachChildOfACompound) {
+  BulletWorld w;
+  // two 1 m cubes centred at (2, 0, 1.2) and (1.2, 0, 2): faces x = 1.5 and z = 1.5 near the
+  // sphere, 0.3 m from its centre
+  auto compound = std::make_unique<btCompoundShape>();
+  btCollisionShape& cube = w.own(std::make_unique<btBoxShape>(btVector3(0.5f, 0.5f, 0.5f)));
+  btTransform a = btTransform::getIdentity(), b = btTransform::getIdentity();
+  a.setOrigin(btVector3(2, 0, 1.2f));
+  b.setOrigin(btVector3(1.2f, 0, 2));
+  compound->addChildShape(a, &cube);
+  compound->addChildShape(b, &cube);
+  w.add(std::move(compound), btTransform::getIdentity());
+  const SphereContacts c = sphereContacts(w.world, {1.2f, 0, 1.2f}, 0.4f);
+  ASSERT_EQ(c.count, 2);
+  // nearest points (1.5, 0, 1.2) and (1.2, 0, 1.5): mean (1.35, 0, 1.35)
+  EXPECT_NEAR((c.avgPoint - V(1.35f, 0, 1.35f)).norm(), 0.0f, 2e-3f);
+}
+
+TEST(SphereContacts, FindAStaticPlane) {
+  BulletWorld w;
+  w.add(std::make_unique<btStaticPlaneShape>(btVector3(0, 1, 0), 0), btTransform::getIdentity());
+  const SphereContacts c = sphereContacts(w.world, {3, 0.4f, -2}, 0.5f);
+  ASSERT_GE(c.count, 1);  // the plane's triangles under the sphere
+  EXPECT_NEAR((c.avgPoint - V(3, 0, -2)).norm(), 0.0f, 1e-4f);
+  EXPECT_NEAR(c.minDistance, 0.4f, 1e-5f);
+}
+
+TEST(SphereContacts, HonourTheFilterGroupAndMask) {
+  BulletWorld w;
+  w.addBox({-6, -5, -5}, {-5, 5, 5}, kGlass, btBroadphaseProxy::AllFilter);
+  w.addTriangles({{1, -20, -20}, {1, 40, -20}, {1, -20, 40}}, btTransform::getIdentity(),
+                 btBroadphaseProxy::StaticFilter,
+                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::CharacterFilter);
+  EXPECT_EQ(sphereContacts(w.world, {-4.7f, 0, 0}, 0.5f).count, 1);
+  QueryFilter ignoreGlass;
+  ignoreGlass.mask = btBroadphaseProxy::AllFilter ^ kGlass;
+  EXPECT_EQ(sphereContacts(w.world, {-4.7f, 0, 0}, 0.5f, ignoreGlass).count, 0);
+  EXPECT_EQ(sphereContacts(w.world, {0.7f, 0, 0}, 0.5f).count, 1);
+  QueryFilter asCharacter;  // the mesh's mask leaves characters out
+  asCharacter.group = btBroadphaseProxy::CharacterFilter;
+  EXPECT_EQ(sphereContacts(w.world, {0.7f, 0, 0}, 0.5f, asCharacter).count, 0);
+}
+
+// From x = 0 to x = -10 with radius 0.5: 20 sub-steps of 0.5 m; the wall x = -5 is first
+// within reach at sub-step 9 (x = -4.5, exactly 0.5 m off).
+TEST(FirstContactAlong, FindsTheFirstSubstepWithinReach) {
+  BulletWorld w;
+  addMeshWallAtMinus5(w);
+  const SphereContactAlong a = firstContactAlong(w.world, {0, 0, 0}, {-10, 0, 0}, 0.5f);
+  ASSERT_TRUE(a.found);
+  EXPECT_EQ(a.substepCount, 20);
+  EXPECT_EQ(a.substepIndex, 9);
+  EXPECT_NEAR((a.substepPosition - V(-4.5f, 0, 0)).norm(), 0.0f, 1e-6f);
+  EXPECT_NEAR((a.contacts.avgPoint - V(-5, 0, 0)).norm(), 0.0f, 1e-6f);
+  const SphereContactAlong away = firstContactAlong(w.world, {0, 0, 0}, {4, 0, 0}, 0.5f);
+  EXPECT_FALSE(away.found);
+  EXPECT_EQ(away.substepCount, 8);
+}
+
+TEST(SphereSweep, StopsARadiusShortOfAFace) {
+  BulletWorld w;
+  w.addBox({-6, -5, -5}, {-5, 5, 5});
+  const auto d = sphereSweep(w.world, {0, 0, 0}, {-8, 0, 0}, 0.3f);
+  ASSERT_TRUE(d);
+  EXPECT_NEAR(*d, 4.7f, 1e-3f);
+  EXPECT_FALSE(sphereSweep(w.world, {0, 0, 0}, {-4.6f, 0, 0}, 0.3f)) << "stops 0.1 m short";
+  EXPECT_FALSE(sphereSweep(w.world, {0, 0, 0}, {8, 0, 0}, 0.3f)) << "away";
+  EXPECT_FALSE(sphereSweep(w.world, {0, 0, 0}, {0, 0, 0}, 0.3f)) << "from == to";
+  // touching at the start, moving along the face: 0
+  EXPECT_EQ(sphereSweep(w.world, {-4.8f, 0, 0}, {-4.8f, 0, 3}, 0.3f), 0.0f);
+}
+
+TEST(SphereSweep, OnATriangleMeshAndWithTheFilter) {
+  BulletWorld w;
+  addMeshWallAtMinus5(w);
+  w.addBox({-2.5f, -5, -5}, {-2, 5, 5}, kGlass, btBroadphaseProxy::AllFilter);
+  EXPECT_NEAR(*sphereSweep(w.world, {0, 0, 0}, {-8, 0, 0}, 0.3f), 1.7f, 1e-3f);
+  QueryFilter ignoreGlass;
+  ignoreGlass.mask = btBroadphaseProxy::AllFilter ^ kGlass;
+  EXPECT_NEAR(*sphereSweep(w.world, {0, 0, 0}, {-8, 0, 0}, 0.3f, ignoreGlass), 4.7f, 1e-3f);
+  // a start touching only the glass: not touching once the glass is ignored
+  EXPECT_EQ(sphereSweep(w.world, {-1.8f, 0, 0}, {-1.8f, 0, 3}, 0.3f), 0.0f);
+  EXPECT_FALSE(sphereSweep(w.world, {-1.8f, 0, 0}, {-1.8f, 0, 3}, 0.3f, ignoreGlass));
+}
+
+TEST(SphereSweepHit, GivesTheNormalFacingTheSphere) {
+  BulletWorld w;
+  w.addBox({-6, -5, -5}, {-5, 5, 5});
+  const auto hit = sphereSweepHit(w.world, {0, 0, 0}, {-8, 0, 0}, 0.16f);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->distance, 4.84f, 1e-3f);
+  EXPECT_NEAR((hit->normal - V(1, 0, 0)).norm(), 0.0f, 1e-3f);
+  const auto start = sphereSweepHit(w.world, {-4.9f, 0, 0}, {-4.9f, 0, 3}, 0.16f);
+  ASSERT_TRUE(start);
+  EXPECT_EQ(start->distance, 0.0f);
+  EXPECT_NEAR((start->normal - V(1, 0, 0)).norm(), 0.0f, 1e-3f);
+  EXPECT_FALSE(sphereSweepHit(w.world, {0, 0, 0}, {3, 0, 0}, 0.16f));
+}
+
+}  // namespace
+}  // namespace gamecam::bullet
