@@ -35,3 +35,33 @@ if(GAMECAM_BUILD_BENCHMARKS)
     GAMECAM_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
   gamecam_warnings(bench_level)
 endif()
+
+# fuzz_level: libFuzzer over LoadLevel and CollisionWorld (GAMECAM_FUZZ=ON with clang): OBJ and
+# glTF bytes through assimp, the level bounds and the loader's validation. The level sources
+# are compiled into the target again so that the coverage instrumentation reaches them (assimp
+# itself is Debian's, uninstrumented). Seeds: the project's levels, tests/level/data and
+# tests/level/fuzz_seeds (small glTF and GLB files). Run by scripts/fuzz; by hand:
+#   mkdir -p /tmp/fuzz_level_corpus
+#   build-asan/tests/level/fuzz_level -max_total_time=60 -max_len=65536 -timeout=10 \
+#     /tmp/fuzz_level_corpus assets/levels tests/level/data tests/level/fuzz_seeds
+if(GAMECAM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  get_target_property(_lvl_sources gamecam_level SOURCES)
+  get_target_property(_lvl_dir gamecam_level SOURCE_DIR)
+  list(TRANSFORM _lvl_sources PREPEND "${_lvl_dir}/")
+  find_package(Bullet REQUIRED)
+  add_executable(fuzz_level fuzz_level.cpp ${_lvl_sources})
+  target_include_directories(fuzz_level PRIVATE ${_lvl_dir}/include ${_lvl_dir}/src)
+  target_include_directories(fuzz_level SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+  target_link_libraries(fuzz_level PRIVATE gamecam_scene gamecam::bullet assimp::assimp
+                                           ${BULLET_LIBRARIES})
+  if(GAMECAM_SANITIZE)
+    set(_fuzz_flags -fsanitize=fuzzer)  # on top of the root's address,undefined flags
+  else()
+    set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  endif()
+  target_compile_options(fuzz_level PRIVATE ${_fuzz_flags})
+  target_link_options(fuzz_level PRIVATE ${_fuzz_flags})
+  set_source_files_properties(${_lvl_dir}/src/stb_image_impl.cpp TARGET_DIRECTORY fuzz_level
+                              PROPERTIES COMPILE_OPTIONS "-w")
+  gamecam_warnings(fuzz_level)
+endif()
