@@ -30,7 +30,8 @@ add_test(NAME levelgen.ReproducesTheCommittedLevels
 if(GAMECAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_level bench_level.cpp)
-  target_link_libraries(bench_level PRIVATE gamecam_level gamecam_levelgen benchmark::benchmark)
+  target_link_libraries(bench_level PRIVATE gamecam_level gamecam::bullet gamecam_levelgen
+                                          benchmark::benchmark)
   target_compile_definitions(bench_level PRIVATE
     GAMECAM_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
   gamecam_warnings(bench_level)

@@ -12,6 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <gamecam/bullet/world_queries.h>
 #include <gamecam/game/collision_world.h>
 #include <gamecam/game/level_loader.h>
 #include <gamecam/levelgen/levels.h>
@@ -90,6 +91,29 @@ void BM_Frame(benchmark::State& state) {
   state.counters["sphere_contact_frames_%"] = 100.0 * touching / std::max<std::size_t>(1, i);
 }
 BENCHMARK(BM_Frame)->Arg(0)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+
+/// BM_Frame's queries through gamecam::bullet (the broadphase of the same btCollisionWorld,
+/// the same exact triangle tests): what the demo pays now against CollisionWorld's own path.
+void BM_FrameBulletAdapter(benchmark::State& state) {
+  const CollisionWorld& world = World(state.range(0));
+  const auto& frames = Frames();
+  gamecam::bullet::SphereContacts contacts;
+  std::size_t i = 0, hits = 0, touching = 0;
+  for (auto _ : state) {
+    const Frame& f = frames[i++ % frames.size()];
+    const V toCamera = f.camera - f.focus;
+    const float maxT = toCamera.norm();
+    const auto t = gamecam::bullet::rayCast(world.bulletWorld(), f.focus, toCamera / maxT, maxT);
+    gamecam::bullet::sphereContacts(world.bulletWorld(), f.camera, kSphereRadius, contacts);
+    benchmark::DoNotOptimize(t);
+    benchmark::DoNotOptimize(contacts.avgPoint);
+    hits += t.has_value();
+    touching += contacts.count > 0;
+  }
+  state.counters["ray_hit_frames_%"] = 100.0 * hits / std::max<std::size_t>(1, i);
+  state.counters["sphere_contact_frames_%"] = 100.0 * touching / std::max<std::size_t>(1, i);
+}
+BENCHMARK(BM_FrameBulletAdapter)->Arg(0)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
 
 /// The same, with the sphere grazing the floor (0.3 m above it): every frame has contacts,
 /// about r^2 / cell^2 of them on the dense levels.
