@@ -1,5 +1,5 @@
 // The camera strategies each avoidance name of the demo selects (the camera then publishes
-// their queries, and the camera glue answers whatever it publishes).
+// their queries, and gamecam::bullet answers whatever it publishes).
 #pragma once
 
 #include <string_view>

@@ -1,4 +1,4 @@
-# Demo game tests: the camera glue against real Bullet worlds, ground truth,
+# Demo game tests: the camera's queries (gamecam::bullet) on the demo's world, ground truth,
 # telemetry and summary, playthroughs of the real scripts, the gamecam CLI, the
 # --compare split screen, random scripts and `gamecam random`.
 add_executable(demo_tests

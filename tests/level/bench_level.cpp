@@ -1,4 +1,4 @@
-// bench_level: the camera glue's per-frame geometry queries (one rayCast + one sphereContacts)
+// bench_level: the per-frame geometry queries (one rayCast + one sphereContacts)
 // against the tour and against the same layout split into ~100k and ~1M triangles, plus the
 // ground-truth queries and the time to load the tour. Goal: <= 20 us per frame at 1M.
 //

@@ -1,5 +1,6 @@
 // CollisionWorld: a level's triangles in a Bullet btCollisionWorld (btBvhTriangleMeshShape)
-// with the deterministic queries the camera glue and the ground truth need.
+// with the deterministic queries the ground truth needs (the camera's own queries go through
+// gamecam::bullet on bulletWorld()).
 //
 // Implemented queries (metres, world space, all deterministic: the same world and inputs give
 // bit-identical results, in any order of calls):
