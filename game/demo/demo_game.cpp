@@ -379,9 +379,11 @@ void writeRunRecord(const DemoGame& game, const std::string& scriptPath, const S
       {"level", script.level},
       {"avoidance", game.avoidance()},
       {"backend", result.backendName.empty() ? "none" : result.backendName}};
-  std::vector<std::string> members;
-  if (pixels) members.push_back(pixelCheckJson(comparePixelCheck(game.telemetry())));
-  render::writeFileAtomically(result.summaryPath, summaryJson(result.summary, fields, members));
+  std::vector<std::pair<std::string, render::Json>> members;
+  if (pixels)
+    members.emplace_back("pixel_check", pixelCheckJson(comparePixelCheck(game.telemetry())));
+  render::writeFileAtomically(result.summaryPath,
+                              render::jsonText(summaryJson(result.summary, fields, members)));
 }
 
 }  // namespace gamecam::game

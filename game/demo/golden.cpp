@@ -8,11 +8,10 @@
 #include <fstream>
 #include <iterator>
 #include <set>
-#include <sstream>
+#include <stdexcept>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <gamecam/game/avoidance.h>
 #include <gamecam/game/script.h>
@@ -20,6 +19,7 @@
 #include <gamecam/render/atomic_file.h>
 #include <gamecam/render/compare_report.h>
 #include <gamecam/render/image_compare.h>
+#include <gamecam/render/json_file.h>
 #include <gamecam/render/png_io.h>
 
 #include "cli_parse.h"
@@ -39,41 +39,56 @@ struct GoldenMeta {
   std::vector<std::string> shots;
 };
 
-std::string metaJson(const GoldenMeta& m) {
-  std::ostringstream o;
-  o << "{\n  \"format\": \"gamecam-golden/1\",\n"
-    << "  \"script\": " << jsonString(m.script) << ",\n";
-  if (!m.avoidance.empty()) o << "  \"avoidance\": " << jsonString(m.avoidance) << ",\n";
-  o << "  \"backend\": " << jsonString(m.backend) << ",\n"
-    << "  \"gl_renderer\": " << jsonString(m.glRenderer) << ",\n"
-    << "  \"gl_version\": " << jsonString(m.glVersion) << ",\n"
-    << "  \"resolution\": [" << m.width << ", " << m.height << "],\n"
-    << "  \"state_hash\": \"" << m.stateHash << "\",\n  \"shots\": [";
-  for (size_t i = 0; i < m.shots.size(); ++i) {
-    o << (i ? ", " : "") << jsonString(m.shots[i]);
-  }
-  o << "]\n}\n";
-  return o.str();
+render::Json metaJson(const GoldenMeta& m) {
+  render::Json j = {{"format", "gamecam-golden/1"}, {"script", m.script}};
+  if (!m.avoidance.empty()) j["avoidance"] = m.avoidance;
+  j["backend"] = m.backend;
+  j["gl_renderer"] = m.glRenderer;
+  j["gl_version"] = m.glVersion;
+  j["resolution"] = {m.width, m.height};
+  j["state_hash"] = m.stateHash;
+  j["shots"] = m.shots;
+  return j;
 }
 
-// golden.json is JSON, which yaml-cpp reads as YAML.
+// The string member `key` of golden.json ("" when absent); throws naming it when it is not one.
+std::string metaText(const render::Json& j, const char* key) {
+  const render::Json& v = render::memberOf(j, key);
+  if (v.is_null()) return "";
+  if (!v.is_string()) throw std::runtime_error(std::string("\"") + key + "\" is not a string");
+  return v.get<std::string>();
+}
+
+// Reads golden.json; on a bad file `error` names it (FILE:LINE:COLUMN when it is no JSON).
 bool readMeta(const fs::path& path, GoldenMeta& m, std::string& error) {
   try {
-    const YAML::Node n = YAML::LoadFile(path.string());
-    m.script = n["script"].as<std::string>("");
-    m.avoidance = n["avoidance"].as<std::string>("");
-    m.backend = n["backend"].as<std::string>("");
-    m.glRenderer = n["gl_renderer"].as<std::string>("");
-    m.glVersion = n["gl_version"].as<std::string>("");
-    m.stateHash = n["state_hash"].as<std::string>("");
-    if (n["resolution"] && n["resolution"].size() == 2) {
-      m.width = n["resolution"][0].as<int>();
-      m.height = n["resolution"][1].as<int>();
+    const render::Json j = render::readJsonFile(path.string());
+    if (!j.is_object()) throw std::runtime_error("not a JSON object");
+    m.script = metaText(j, "script");
+    m.avoidance = metaText(j, "avoidance");
+    m.backend = metaText(j, "backend");
+    m.glRenderer = metaText(j, "gl_renderer");
+    m.glVersion = metaText(j, "gl_version");
+    m.stateHash = metaText(j, "state_hash");
+    const render::Json& res = render::memberOf(j, "resolution");
+    if (!res.is_null()) {
+      if (!res.is_array() || res.size() != 2 || !res[0].is_number_integer() ||
+          !res[1].is_number_integer()) {
+        throw std::runtime_error("\"resolution\" is not [width, height]");
+      }
+      m.width = res[0].get<int>();
+      m.height = res[1].get<int>();
     }
-    for (const auto& s : n["shots"]) m.shots.push_back(s.as<std::string>());
+    for (const render::Json& s : render::memberOf(j, "shots")) {
+      if (!s.is_string()) throw std::runtime_error("\"shots\" holds a non-string");
+      m.shots.push_back(s.get<std::string>());
+    }
     return true;
+  } catch (const render::JsonError& e) {
+    error = e.what();
+    return false;
   } catch (const std::exception& e) {
-    error = path.string() + ": " + e.what();
+    error = path.string() + ": error: " + e.what();
     return false;
   }
 }
@@ -137,15 +152,20 @@ int checkOne(const std::string& scriptPath, const GoldenOptions& opt) {
     fs::remove_all(out);
     return 1;
   }
-  if (!readMeta(dir / "golden.json", meta, error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
+  const auto badMeta = [&](const std::string& why) {
+    std::fprintf(stderr, "%s\n  fix the file, or rewrite it with: %s\n", why.c_str(),
+                 updateCommand(scriptPath, opt).c_str());
+    fs::remove_all(out);
     return 2;
-  }
+  };
+  if (!readMeta(dir / "golden.json", meta, error)) return badMeta(error);
   bool alternateUsed = false;
   if (meta.glRenderer != r.glRenderer) {
     const fs::path alt = dir / "alt" / rendererSlug(r.glRenderer);
     GoldenMeta altMeta;
-    if (fs::exists(alt / "golden.json") && readMeta(alt / "golden.json", altMeta, error)) {
+    const bool altExists = fs::exists(alt / "golden.json");
+    if (altExists && !readMeta(alt / "golden.json", altMeta, error)) return badMeta(error);
+    if (altExists) {
       meta = altMeta;
       goldenDir = alt;
       alternateUsed = true;
@@ -248,7 +268,7 @@ int updateOne(const std::string& scriptPath, const GoldenOptions& opt) {
     const render::Image img = render::readPng((out / (shot + ".png")).string());
     render::writePng((dir / (shot + ".png")).string(), img);
   }
-  render::writeFileAtomically((dir / "golden.json").string(), metaJson(meta));
+  render::writeFileAtomically((dir / "golden.json").string(), render::jsonText(metaJson(meta)));
   fs::remove_all(out);
   std::printf("updated %s: %zu shot(s), state hash %s, %s\n", dir.string().c_str(),
               meta.shots.size(), meta.stateHash.c_str(), r.glRenderer.c_str());

@@ -2,7 +2,6 @@
 #include "pixel_check.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "shot_quality.h"
 
@@ -35,13 +34,13 @@ PixelCheck comparePixelCheck(const std::vector<TelemetryRow>& rows) {
   return c;
 }
 
-std::string pixelCheckJson(const PixelCheck& c) {
-  char b[320];
-  std::snprintf(b, sizeof(b),
-                "\"pixel_check\": {\"frames\": %d, \"mean_abs_diff\": %.4f, \"max_abs_diff\": "
-                "%.4f, \"max_abs_diff_time_s\": %.4f, \"verdict_agreement\": %.4f}",
-                c.frames, c.meanAbsDiff, c.maxAbsDiff, c.maxAbsDiffTime, c.verdictAgreement);
-  return b;
+render::Json pixelCheckJson(const PixelCheck& c) {
+  using render::fixedDecimals;
+  return {{"frames", c.frames},
+          {"mean_abs_diff", fixedDecimals(c.meanAbsDiff, 4)},
+          {"max_abs_diff", fixedDecimals(c.maxAbsDiff, 4)},
+          {"max_abs_diff_time_s", fixedDecimals(c.maxAbsDiffTime, 4)},
+          {"verdict_agreement", fixedDecimals(c.verdictAgreement, 4)}};
 }
 
 }  // namespace gamecam::game

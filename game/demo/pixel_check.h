@@ -25,7 +25,8 @@ struct PixelCheck {
 /// person and camera-inside frames are left out).
 PixelCheck comparePixelCheck(const std::vector<TelemetryRow>& rows);
 
-/// The check as summary.json's "pixel_check" member: `"pixel_check": {...}` (no comma).
-std::string pixelCheckJson(const PixelCheck& check);
+/// The check as summary.json's "pixel_check" member: frames, then the fractions and the time
+/// (s) with 4 decimals.
+render::Json pixelCheckJson(const PixelCheck& check);
 
 }  // namespace gamecam::game

@@ -18,6 +18,7 @@
 #include <gamecam/levelgen/random_level.h>
 #include <gamecam/levelgen/seeded_random.h>
 #include <gamecam/render/atomic_file.h>
+#include <gamecam/render/json_file.h>
 
 #include "play_options.h"
 #include "random_play.h"
@@ -205,16 +206,18 @@ std::string Hex(std::uint64_t v) {
   return b;
 }
 
-std::string RecordJson(const RandomRunRecord& r) {
-  std::string j =
-      "    {\"level\": " + jsonString(r.level) +
-      ", \"seed\": " + (r.levelSeed ? std::to_string(*r.levelSeed) : "null") +
-      ", \"strategy\": " + jsonString(r.strategy) + ",\n     \"spawn\": " + jsonString(r.spawn) +
-      ", \"script\": " + jsonString(r.script) + ", \"out\": " + jsonString(r.outDir) + ",\n     ";
+render::Json RecordJson(const RandomRunRecord& r) {
+  render::Json j = {{"level", r.level},
+                    {"seed", r.levelSeed ? render::Json(*r.levelSeed) : render::Json(nullptr)},
+                    {"strategy", r.strategy},
+                    {"spawn", r.spawn},
+                    {"script", r.script},
+                    {"out", r.outDir}};
   for (const SummaryField& f : SummaryFields()) {
-    j += "\"" + std::string(f.key) + "\": " + JsonNumber(f.get(r.summary), f.decimals) + ", ";
+    j[f.key] = render::fixedDecimals(f.get(r.summary), f.decimals);
   }
-  return j + "\"state_hash\": \"" + Hex(r.summary.stateHash) + "\"}";
+  j["state_hash"] = Hex(r.summary.stateHash);
+  return j;
 }
 
 std::vector<const Summary*> SummariesOf(const RandomRunResult& result,
@@ -226,47 +229,28 @@ std::vector<const Summary*> SummariesOf(const RandomRunResult& result,
   return runs;
 }
 
-std::string AggregateJson(const RandomRunResult& result, const std::string& strategy) {
+render::Json AggregateJson(const RandomRunResult& result, const std::string& strategy) {
   const std::vector<const Summary*> runs = SummariesOf(result, strategy);
-  std::string j = "    " + jsonString(strategy) + ": {\"runs\": " + std::to_string(runs.size());
+  render::Json j = {{"runs", runs.size()}};
   for (const SummaryField& f : SummaryFields()) {
     const FieldAggregate a = Aggregate(f, runs);
-    const std::string key = "\"" + std::string(f.key);
-    if (f.aggregate & kSumOverRuns) {
-      j += ",\n      " + key + "_sum\": " + JsonNumber(a.sum, f.decimals);
-    }
-    if (f.aggregate & kMeanOverRuns) {
-      j += ",\n      " + key + "_mean\": " + JsonNumber(a.mean, f.decimals);
-    }
-    if (f.aggregate & kMaxOverRuns) {
-      j += ",\n      " + key + "_max\": " + JsonNumber(a.max, f.decimals);
-    }
+    const std::string key = f.key;
+    if (f.aggregate & kSumOverRuns) j[key + "_sum"] = render::fixedDecimals(a.sum, f.decimals);
+    if (f.aggregate & kMeanOverRuns) j[key + "_mean"] = render::fixedDecimals(a.mean, f.decimals);
+    if (f.aggregate & kMaxOverRuns) j[key + "_max"] = render::fixedDecimals(a.max, f.decimals);
   }
-  return j + "}";
+  return j;
 }
 
-std::string RandomSummaryJson(const RandomRunOptions& o, const RandomRunResult& result) {
-  std::string seeds;
-  for (std::uint64_t s : o.levelSeeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s);
-  std::string strategies;
-  for (const std::string& s : result.strategies) {
-    strategies += (strategies.empty() ? "" : ", ") + jsonString(s);
-  }
-  std::string j = "{\n  \"level_seeds\": [" + seeds +
-                  "],\n  \"tour\": " + (o.tourScript.empty() ? "false" : "true") +
-                  ",\n  \"play_seed\": " + std::to_string(o.playSeed) +
-                  ",\n  \"minutes\": " + JsonNumber(o.minutes, 4) +
-                  ",\n  \"x_presses\": " + (o.xPresses ? "true" : "false") +
-                  ",\n  \"strategies\": [" + strategies + "],\n  \"runs\": [\n";
-  for (std::size_t i = 0; i < result.runs.size(); ++i) {
-    j += RecordJson(result.runs[i]) + (i + 1 < result.runs.size() ? ",\n" : "\n");
-  }
-  j += "  ],\n  \"aggregates\": {\n";
-  for (std::size_t i = 0; i < result.strategies.size(); ++i) {
-    j += AggregateJson(result, result.strategies[i]) +
-         (i + 1 < result.strategies.size() ? ",\n" : "\n");
-  }
-  return j + "  }\n}\n";
+render::Json RandomSummaryJson(const RandomRunOptions& o, const RandomRunResult& result) {
+  render::Json runs = render::Json::array();
+  for (const RandomRunRecord& r : result.runs) runs.push_back(RecordJson(r));
+  render::Json aggregates = render::Json::object();
+  for (const std::string& s : result.strategies) aggregates[s] = AggregateJson(result, s);
+  return {{"level_seeds", o.levelSeeds}, {"tour", !o.tourScript.empty()},
+          {"play_seed", o.playSeed},     {"minutes", render::fixedDecimals(o.minutes, 4)},
+          {"x_presses", o.xPresses},     {"strategies", result.strategies},
+          {"runs", std::move(runs)},     {"aggregates", std::move(aggregates)}};
 }
 
 bool ParseWhole(const std::string& text, std::uint64_t& value) {
@@ -321,7 +305,7 @@ RandomRunResult runRandom(const RandomRunOptions& given) {
   }
   PlayAll(result.runs, o.jobs, o.quiet);
   result.summaryPath = (root / "random_summary.json").string();
-  render::writeFileAtomically(result.summaryPath, RandomSummaryJson(o, result));
+  render::writeFileAtomically(result.summaryPath, render::jsonText(RandomSummaryJson(o, result)));
   return result;
 }
 

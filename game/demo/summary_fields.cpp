@@ -63,11 +63,4 @@ FieldAggregate Aggregate(const SummaryField& field, const std::vector<const Summ
   return a;
 }
 
-std::string JsonNumber(double value, int decimals) {
-  if (!std::isfinite(value)) return "null";
-  char b[64];
-  std::snprintf(b, sizeof(b), "%.*f", decimals, value);
-  return b;
-}
-
 }  // namespace gamecam::game

@@ -47,7 +47,4 @@ struct FieldAggregate {
 /// `field` over `runs` (empty: all zero).
 FieldAggregate Aggregate(const SummaryField& field, const std::vector<const Summary*>& runs);
 
-/// `value` with `decimals` digits, or "null" when it is not finite (JSON has no NaN).
-std::string JsonNumber(double value, int decimals);
-
 }  // namespace gamecam::game

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "shot_quality.h"
 
@@ -182,71 +181,41 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   return s;
 }
 
-std::string jsonString(const std::string& v) {
-  std::string out = "\"";
-  for (char c : v) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof(b), "\\u%04x", c);
-          out += b;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string summaryJson(const Summary& s,
-                        const std::vector<std::pair<std::string, std::string>>& fields,
-                        const std::vector<std::string>& members) {
-  std::ostringstream o;
-  char b[64];
-  auto num = [&](const char* key, double v, const char* fmt) {
-    std::snprintf(b, sizeof(b), fmt, v);
-    o << "  \"" << key << "\": " << b << ",\n";
-  };
-  o << "{\n";
-  for (const auto& [k, v] : fields) o << "  " << jsonString(k) << ": " << jsonString(v) << ",\n";
-  o << "  \"frames\": " << s.frames << ",\n";
-  num("duration_s", s.duration, "%.4f");
-  num("wall_time_s", s.wallTime, "%.4f");
-  num("occluded_fraction", s.occludedFraction, "%.6f");
-  num("longest_occluded_s", s.longestOccluded, "%.4f");
-  o << "  \"occluded_frames\": " << s.occludedFrames << ",\n";
-  num("penetrating_fraction", s.penetratingFraction, "%.6f");
-  o << "  \"penetrating_frames\": " << s.penetratingFrames << ",\n";
-  num("max_penetration_m", s.maxPenetration, "%.5f");
-  num("stuck_time_s", s.stuckTime, "%.4f");
-  num("distance_reversals_per_s", s.distanceReversalsPerSecond, "%.4f");
-  num("max_acceleration_m_s2", s.maxAcceleration, "%.3f");
-  num("max_jerk_m_s3", s.maxJerk, "%.3f");
-  o << "  \"judged_frames\": " << s.judgedFrames << ",\n";
-  o << "  \"bad_shot_frames\": " << s.badShotFrames << ",\n";
-  num("bad_shot_fraction", s.badShotFraction, "%.6f");
-  num("longest_bad_shot_s", s.longestBadShot, "%.4f");
-  o << "  \"unseen_frames\": " << s.unseenFrames << ",\n";
-  o << "  \"inside_frames\": " << s.insideFrames << ",\n";
-  o << "  \"close_frames\": " << s.closeFrames << ",\n";
-  num("mean_seen_fraction", s.meanSeenFraction, "%.4f");
-  o << "  \"cuts\": " << s.cuts << ",\n";
-  num("max_judged_acceleration_m_s2", s.maxJudgedAcceleration, "%.3f");
-  o << "  \"non_finite_values\": " << s.nonFiniteValues << ",\n";
-  for (const std::string& m : members) o << "  " << m << ",\n";
-  std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(s.stateHash));
-  o << "  \"state_hash\": \"" << b << "\"\n}\n";
-  return o.str();
+render::Json summaryJson(const Summary& s,
+                         const std::vector<std::pair<std::string, std::string>>& fields,
+                         const std::vector<std::pair<std::string, render::Json>>& members) {
+  using render::fixedDecimals;
+  render::Json o = render::Json::object();
+  for (const auto& [k, v] : fields) o[k] = v;
+  o["frames"] = s.frames;
+  o["duration_s"] = fixedDecimals(s.duration, 4);
+  o["wall_time_s"] = fixedDecimals(s.wallTime, 4);
+  o["occluded_fraction"] = fixedDecimals(s.occludedFraction, 6);
+  o["longest_occluded_s"] = fixedDecimals(s.longestOccluded, 4);
+  o["occluded_frames"] = s.occludedFrames;
+  o["penetrating_fraction"] = fixedDecimals(s.penetratingFraction, 6);
+  o["penetrating_frames"] = s.penetratingFrames;
+  o["max_penetration_m"] = fixedDecimals(s.maxPenetration, 5);
+  o["stuck_time_s"] = fixedDecimals(s.stuckTime, 4);
+  o["distance_reversals_per_s"] = fixedDecimals(s.distanceReversalsPerSecond, 4);
+  o["max_acceleration_m_s2"] = fixedDecimals(s.maxAcceleration, 3);
+  o["max_jerk_m_s3"] = fixedDecimals(s.maxJerk, 3);
+  o["judged_frames"] = s.judgedFrames;
+  o["bad_shot_frames"] = s.badShotFrames;
+  o["bad_shot_fraction"] = fixedDecimals(s.badShotFraction, 6);
+  o["longest_bad_shot_s"] = fixedDecimals(s.longestBadShot, 4);
+  o["unseen_frames"] = s.unseenFrames;
+  o["inside_frames"] = s.insideFrames;
+  o["close_frames"] = s.closeFrames;
+  o["mean_seen_fraction"] = fixedDecimals(s.meanSeenFraction, 4);
+  o["cuts"] = s.cuts;
+  o["max_judged_acceleration_m_s2"] = fixedDecimals(s.maxJudgedAcceleration, 3);
+  o["non_finite_values"] = s.nonFiniteValues;
+  for (const auto& [k, v] : members) o[k] = v;
+  char hex[24];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(s.stateHash));
+  o["state_hash"] = hex;
+  return o;
 }
 
 }  // namespace gamecam::game

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include <gamecam/render/json_file.h>
+
 namespace gamecam::game {
 
 /// One simulated frame, as measured by the game against the level.
@@ -93,14 +95,12 @@ struct Summary {
 /// Computes the summary of rows taken at a fixed step `dt` (s).
 Summary summarize(const std::vector<TelemetryRow>& rows, double dt,
                   const MetricThresholds& thresholds = MetricThresholds{});
-/// `v` as a quoted JSON string (quotes, backslashes and control characters escaped).
-std::string jsonString(const std::string& v);
-
-/// The summary as JSON (keys in snake_case, fixed precision), with extra
-/// string fields (script, level, avoidance, backend...) first and `members` (JSON members,
-/// `"key": value` each, e.g. pixelCheckJson()) before the state hash.
-std::string summaryJson(const Summary& s,
-                        const std::vector<std::pair<std::string, std::string>>& fields,
-                        const std::vector<std::string>& members = {});
+/// The summary as summary.json holds it: the `fields` (script, level, avoidance, backend...)
+/// first as strings, then the metrics (keys in snake_case, each rounded to fixed decimals so
+/// runs compare byte for byte), then `members` (e.g. {"pixel_check", pixelCheckJson()}), then
+/// the state hash as 16 hex digits.
+render::Json summaryJson(const Summary& s,
+                         const std::vector<std::pair<std::string, std::string>>& fields,
+                         const std::vector<std::pair<std::string, render::Json>>& members = {});
 
 }  // namespace gamecam::game

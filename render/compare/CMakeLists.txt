@@ -5,11 +5,9 @@ find_package(CLI11 REQUIRED)
 add_library(gamecam_compare STATIC
   image_compare.cpp
   diff_image.cpp
-  json.cpp
   compare_report.cpp
   compare_cli.cpp)
 target_link_libraries(gamecam_compare PUBLIC gamecam_scene gamecam_output PRIVATE CLI11::CLI11)
-target_include_directories(gamecam_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gamecam_warnings(gamecam_compare)
 
 add_executable(gamecam-compare gamecam_compare_main.cpp)

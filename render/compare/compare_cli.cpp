@@ -9,9 +9,8 @@
 #include <gamecam/render/compare_cli.h>
 #include <gamecam/render/diff_image.h>
 #include <gamecam/render/image_compare.h>
+#include <gamecam/render/json_file.h>
 #include <gamecam/render/png_io.h>
-
-#include "json.h"
 
 namespace gamecam::render {
 
@@ -69,18 +68,18 @@ int compareMain(int argc, char** argv) {
       writePng(diffPath, makeDiffImage(actual, expected, tolerance));
     }
     if (!jsonPath.empty()) {
-      std::string j = "{\"actual\": " + json::quote(actualPath) +
-                      ", \"expected\": " + json::quote(expectedPath) +
-                      ", \"verdict\": " + json::quote(toString(result.verdict)) +
-                      ", \"reason\": " + json::quote(result.reason) +
-                      ", \"differing_pixels\": " + std::to_string(result.differingPixels) +
-                      ", \"differing_fraction\": " + json::number(result.differingFraction) +
-                      ", \"worst_block_x\": " + std::to_string(result.worstBlockX) +
-                      ", \"worst_block_y\": " + std::to_string(result.worstBlockY) +
-                      ", \"worst_block_fraction\": " + json::number(result.worstBlockFraction) +
-                      ", \"max_channel_delta\": " + std::to_string(result.maxChannelDelta) +
-                      ", \"mean_channel_delta\": " + json::number(result.meanChannelDelta) + "}\n";
-      writeFileAtomically(jsonPath, j);
+      const Json j = {{"actual", actualPath},
+                      {"expected", expectedPath},
+                      {"verdict", toString(result.verdict)},
+                      {"reason", result.reason},
+                      {"differing_pixels", result.differingPixels},
+                      {"differing_fraction", result.differingFraction},
+                      {"worst_block_x", result.worstBlockX},
+                      {"worst_block_y", result.worstBlockY},
+                      {"worst_block_fraction", result.worstBlockFraction},
+                      {"max_channel_delta", result.maxChannelDelta},
+                      {"mean_channel_delta", result.meanChannelDelta}};
+      writeFileAtomically(jsonPath, jsonText(j));
     }
   } catch (const std::exception& e) {
     std::cerr << prog << ": error: " << e.what() << "\n";

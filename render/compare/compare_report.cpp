@@ -8,9 +8,8 @@
 #include <gamecam/render/atomic_file.h>
 #include <gamecam/render/compare_report.h>
 #include <gamecam/render/diff_image.h>
+#include <gamecam/render/json_file.h>
 #include <gamecam/render/png_io.h>
-
-#include "json.h"
 
 namespace gamecam::render {
 namespace {
@@ -81,11 +80,28 @@ std::string percentText(double fraction) {
   return buffer;
 }
 
-std::string figureText(const json::Value& v) {
-  if (v.type == json::Value::Type::Number) return json::number(v.number);
-  if (v.type == json::Value::Type::String) return v.string;
-  if (v.type == json::Value::Type::Bool) return v.boolean ? "true" : "false";
+std::string figureText(const Json& v) {
+  if (v.is_number() || v.is_boolean()) return v.dump();
+  if (v.is_string()) return v.get<std::string>();
   return "-";
+}
+
+std::string textOf(const Json& v) { return v.is_string() ? v.get<std::string>() : std::string(); }
+double numberOf(const Json& v) { return v.is_number() ? v.get<double>() : 0.0; }
+
+// The figures member of a failure file.
+Json figuresJson(const CompareResult& r) {
+  return {{"changed_pixels", r.changedPixels},
+          {"differing_pixels", r.differingPixels},
+          {"differing_fraction", r.differingFraction},
+          {"max_channel_delta", r.maxChannelDelta},
+          {"mean_channel_delta", r.meanChannelDelta},
+          {"worst_block_x", r.worstBlockX},
+          {"worst_block_y", r.worstBlockY},
+          {"worst_block_width", r.worstBlockWidth},
+          {"worst_block_height", r.worstBlockHeight},
+          {"worst_block_differing_pixels", r.worstBlockDifferingPixels},
+          {"worst_block_fraction", r.worstBlockFraction}};
 }
 
 const char* kStyle = R"(
@@ -153,41 +169,27 @@ FailureArtefacts writeFailureArtefacts(const std::string& folder, const ShotDesc
     fs::remove(diffPath, ec);  // a stale diff of an earlier run would be misleading
   }
 
-  using json::number;
-  using json::quote;
-  std::string j = "{\n";
-  j += "  \"format\": " + quote(kFormat) + ",\n";
-  j += "  \"shot\": {\"name\": " + quote(shot.name) + ", \"group\": " + quote(shot.group) +
-       ", \"golden\": " + quote(shot.goldenPath) + ", \"note\": " + quote(shot.note) + "},\n";
-  j += "  \"verdict\": " + quote(toString(result.verdict)) + ",\n";
-  j += "  \"reason\": " + quote(result.reason) + ",\n";
-  j += "  \"images\": {\"expected\": " + quote(id + ".expected.png") +
-       ", \"actual\": " + quote(id + ".actual.png") +
-       ", \"diff\": " + (sameSize ? quote(id + ".diff.png") : std::string("null")) + "},\n";
-  j += "  \"actual_size\": [" + std::to_string(result.actualWidth) + ", " +
-       std::to_string(result.actualHeight) + "],\n";
-  j += "  \"expected_size\": [" + std::to_string(result.expectedWidth) + ", " +
-       std::to_string(result.expectedHeight) + "],\n";
-  j += "  \"figures\": {\n";
-  j += "    \"changed_pixels\": " + std::to_string(result.changedPixels) + ",\n";
-  j += "    \"differing_pixels\": " + std::to_string(result.differingPixels) + ",\n";
-  j += "    \"differing_fraction\": " + number(result.differingFraction) + ",\n";
-  j += "    \"max_channel_delta\": " + std::to_string(result.maxChannelDelta) + ",\n";
-  j += "    \"mean_channel_delta\": " + number(result.meanChannelDelta) + ",\n";
-  j += "    \"worst_block_x\": " + std::to_string(result.worstBlockX) + ",\n";
-  j += "    \"worst_block_y\": " + std::to_string(result.worstBlockY) + ",\n";
-  j += "    \"worst_block_width\": " + std::to_string(result.worstBlockWidth) + ",\n";
-  j += "    \"worst_block_height\": " + std::to_string(result.worstBlockHeight) + ",\n";
-  j += "    \"worst_block_differing_pixels\": " + std::to_string(result.worstBlockDifferingPixels) +
-       ",\n";
-  j += "    \"worst_block_fraction\": " + number(result.worstBlockFraction) + "\n";
-  j += "  },\n";
-  j += "  \"tolerance\": {\"channel_threshold\": " + std::to_string(tolerance.channelThreshold) +
-       ", \"max_differing_fraction\": " + number(tolerance.maxDifferingFraction) +
-       ", \"block_size\": " + std::to_string(tolerance.blockSize) +
-       ", \"max_block_fraction\": " + number(tolerance.maxBlockFraction) + "}\n";
-  j += "}\n";
-  writeFileAtomically(files.json, j);
+  const Json j = {{"format", kFormat},
+                  {"shot",
+                   {{"name", shot.name},
+                    {"group", shot.group},
+                    {"golden", shot.goldenPath},
+                    {"note", shot.note}}},
+                  {"verdict", toString(result.verdict)},
+                  {"reason", result.reason},
+                  {"images",
+                   {{"expected", id + ".expected.png"},
+                    {"actual", id + ".actual.png"},
+                    {"diff", sameSize ? Json(id + ".diff.png") : Json(nullptr)}}},
+                  {"actual_size", {result.actualWidth, result.actualHeight}},
+                  {"expected_size", {result.expectedWidth, result.expectedHeight}},
+                  {"figures", figuresJson(result)},
+                  {"tolerance",
+                   {{"channel_threshold", tolerance.channelThreshold},
+                    {"max_differing_fraction", tolerance.maxDifferingFraction},
+                    {"block_size", tolerance.blockSize},
+                    {"max_block_fraction", tolerance.maxBlockFraction}}}};
+  writeFileAtomically(files.json, jsonText(j));
   return files;
 }
 
@@ -195,7 +197,7 @@ namespace {
 
 struct ParsedFailure {
   FailureRecord record;
-  json::Value value;
+  Json value;
 };
 
 std::vector<ParsedFailure> readFailures(const std::string& folder) {
@@ -217,27 +219,29 @@ std::vector<ParsedFailure> readFailures(const std::string& folder) {
     ParsedFailure f;
     f.record.jsonPath = path;
     try {
-      const auto bytes = readWholeFile(path);
-      f.value = json::parse(std::string(bytes.begin(), bytes.end()));
+      f.value = readJsonFile(path);
     } catch (const std::exception& e) {
       f.record.error = e.what();
       f.record.shot.name = fs::path(path).filename().string();
       failures.push_back(std::move(f));
       continue;
     }
-    if (f.value["format"].str() != kFormat) continue;  // some other JSON: not ours
-    const json::Value& shot = f.value["shot"];
-    f.record.shot.name = shot["name"].str();
-    f.record.shot.group = shot["group"].str();
-    f.record.shot.goldenPath = shot["golden"].str();
-    f.record.shot.note = shot["note"].str();
-    f.record.verdict = f.value["verdict"].str();
-    f.record.reason = f.value["reason"].str();
-    f.record.expectedPng = f.value["images"]["expected"].str();
-    f.record.actualPng = f.value["images"]["actual"].str();
-    f.record.diffPng = f.value["images"]["diff"].str();
-    f.record.differingFraction = f.value["figures"]["differing_fraction"].num();
-    f.record.worstBlockFraction = f.value["figures"]["worst_block_fraction"].num();
+    const Json& v = f.value;
+    if (textOf(memberOf(v, "format")) != kFormat) continue;  // some other JSON: not ours
+    const Json& shot = memberOf(v, "shot");
+    f.record.shot.name = textOf(memberOf(shot, "name"));
+    f.record.shot.group = textOf(memberOf(shot, "group"));
+    f.record.shot.goldenPath = textOf(memberOf(shot, "golden"));
+    f.record.shot.note = textOf(memberOf(shot, "note"));
+    f.record.verdict = textOf(memberOf(v, "verdict"));
+    f.record.reason = textOf(memberOf(v, "reason"));
+    const Json& images = memberOf(v, "images");
+    f.record.expectedPng = textOf(memberOf(images, "expected"));
+    f.record.actualPng = textOf(memberOf(images, "actual"));
+    f.record.diffPng = textOf(memberOf(images, "diff"));
+    const Json& figures = memberOf(v, "figures");
+    f.record.differingFraction = numberOf(memberOf(figures, "differing_fraction"));
+    f.record.worstBlockFraction = numberOf(memberOf(figures, "worst_block_fraction"));
     failures.push_back(std::move(f));
   }
   std::sort(failures.begin(), failures.end(), [](const ParsedFailure& a, const ParsedFailure& b) {
@@ -323,8 +327,8 @@ std::string writeHtmlReport(const std::string& folder, const std::string& title)
   for (const auto& f : failures) {
     const FailureRecord& r = f.record;
     if (!r.error.empty()) continue;
-    const json::Value& figures = f.value["figures"];
-    const json::Value& tol = f.value["tolerance"];
+    const Json& figures = memberOf(f.value, "figures");
+    const Json& tol = memberOf(f.value, "tolerance");
     html += "<section class=\"shot\" id=\"" + escapeHtml(urlPath(artefactId(r.shot))) + "\">\n";
     html += "<h2>";
     if (!r.shot.group.empty())
@@ -336,24 +340,24 @@ std::string writeHtmlReport(const std::string& folder, const std::string& title)
             imageCell(folder, r.actualPng, "actual") + imageCell(folder, r.diffPng, "diff") +
             "</div>\n";
     html += "<table>\n";
-    const json::Value& as = f.value["actual_size"];
-    const json::Value& es = f.value["expected_size"];
-    if (as.array.size() == 2 && es.array.size() == 2) {
-      html += "<tr><th>size</th><td>actual " + figureText(as.array[0]) + "x" +
-              figureText(as.array[1]) + ", expected " + figureText(es.array[0]) + "x" +
-              figureText(es.array[1]) + "</td></tr>\n";
+    const Json& as = memberOf(f.value, "actual_size");
+    const Json& es = memberOf(f.value, "expected_size");
+    if (as.is_array() && as.size() == 2 && es.is_array() && es.size() == 2) {
+      html += "<tr><th>size</th><td>actual " + escapeHtml(figureText(as[0])) + "x" +
+              escapeHtml(figureText(as[1])) + ", expected " + escapeHtml(figureText(es[0])) + "x" +
+              escapeHtml(figureText(es[1])) + "</td></tr>\n";
     }
     if (r.verdict != toString(CompareVerdict::SizeMismatch)) {
       for (const auto& fig : kFigures) {
-        const json::Value& value = figures[fig[0]];
+        const Json& value = memberOf(figures, fig[0]);
         const std::string key = fig[0];
         std::string text = figureText(value);
-        if (value.type == json::Value::Type::Number) {
+        if (value.is_number()) {
           char buffer[48];
           if (key.find("fraction") != std::string::npos) {
-            text = percentText(value.number);
+            text = percentText(value.get<double>());
           } else if (key == "mean_channel_delta") {
-            std::snprintf(buffer, sizeof buffer, "%.3f", value.number);
+            std::snprintf(buffer, sizeof buffer, "%.3f", value.get<double>());
             text = buffer;
           }
         }
@@ -361,17 +365,18 @@ std::string writeHtmlReport(const std::string& folder, const std::string& title)
                 "</td></tr>\n";
       }
       html += "<tr><th>worst block</th><td>" +
-              escapeHtml(figureText(figures["worst_block_width"])) + "x" +
-              escapeHtml(figureText(figures["worst_block_height"])) + " at (" +
-              escapeHtml(figureText(figures["worst_block_x"])) + ", " +
-              escapeHtml(figureText(figures["worst_block_y"])) + ")</td></tr>\n";
+              escapeHtml(figureText(memberOf(figures, "worst_block_width"))) + "x" +
+              escapeHtml(figureText(memberOf(figures, "worst_block_height"))) + " at (" +
+              escapeHtml(figureText(memberOf(figures, "worst_block_x"))) + ", " +
+              escapeHtml(figureText(memberOf(figures, "worst_block_y"))) + ")</td></tr>\n";
     }
     html += "<tr><th>tolerance</th><td>channel delta &gt; " +
-            escapeHtml(figureText(tol["channel_threshold"])) + " differs; at most " +
-            escapeHtml(percentText(tol["max_differing_fraction"].num())) + " of the image and " +
-            escapeHtml(percentText(tol["max_block_fraction"].num())) + " of any " +
-            escapeHtml(figureText(tol["block_size"])) + "x" +
-            escapeHtml(figureText(tol["block_size"])) + " block</td></tr>\n";
+            escapeHtml(figureText(memberOf(tol, "channel_threshold"))) + " differs; at most " +
+            escapeHtml(percentText(numberOf(memberOf(tol, "max_differing_fraction")))) +
+            " of the image and " +
+            escapeHtml(percentText(numberOf(memberOf(tol, "max_block_fraction")))) + " of any " +
+            escapeHtml(figureText(memberOf(tol, "block_size"))) + "x" +
+            escapeHtml(figureText(memberOf(tol, "block_size"))) + " block</td></tr>\n";
     if (!r.shot.goldenPath.empty()) {
       html +=
           "<tr><th>golden</th><td><code>" + escapeHtml(r.shot.goldenPath) + "</code></td></tr>\n";
@@ -386,8 +391,7 @@ std::string writeHtmlReport(const std::string& folder, const std::string& title)
     if (f.record.error.empty()) continue;
     if (!anyError) html += "<h2 class=\"error\">Failure files that could not be read</h2>\n<ul>\n";
     anyError = true;
-    html += "<li><code>" + escapeHtml(f.record.jsonPath) +
-            "</code>: " + escapeHtml(f.record.error) + "</li>\n";
+    html += "<li><code>" + escapeHtml(f.record.error) + "</code></li>\n";  // names the file
   }
   if (anyError) html += "</ul>\n";
   html += "</body>\n</html>\n";

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <gamecam/render/compare_report.h>
+#include <gamecam/render/json_file.h>
 #include <gamecam/render/png_io.h>
 
 #include "compare_test_images.h"
-#include "json.h"
 #include "synthetic_frame.h"
 #include "test_support.h"
 
@@ -43,14 +43,34 @@ TEST(FailureArtefacts, WritesTheThreeImagesAndTheFigures) {
   EXPECT_EQ(readPng(files.actualPng).rgba, makeSyntheticFrame(320, 180).rgba);
   EXPECT_EQ(readPng(files.diffPng).width, 320);
 
-  const json::Value v = json::parse(readText(files.json));
-  EXPECT_EQ(v["format"].str(), "gamecam-compare-failure/1");
-  EXPECT_EQ(v["shot"]["golden"].str(), "tests/golden/tour/courtyard_iso.png");
-  EXPECT_EQ(v["verdict"].str(), "different");
-  EXPECT_EQ(v["figures"]["differing_pixels"].num(), 480);
-  EXPECT_EQ(v["figures"]["worst_block_fraction"].num(), 0.75);
-  EXPECT_EQ(v["images"]["diff"].str(), "tour--courtyard_iso.diff.png");
-  EXPECT_EQ(v["tolerance"]["block_size"].num(), 16);
+  const Json v = parseJson(readText(files.json), files.json);
+  EXPECT_EQ(v["format"], "gamecam-compare-failure/1");
+  EXPECT_EQ(v["shot"]["golden"], "tests/golden/tour/courtyard_iso.png");
+  EXPECT_EQ(v["verdict"], "different");
+  EXPECT_EQ(v["figures"]["differing_pixels"], 480);
+  EXPECT_EQ(v["figures"]["worst_block_fraction"], 0.75);
+  EXPECT_EQ(v["images"]["diff"], "tour--courtyard_iso.diff.png");
+  EXPECT_EQ(v["tolerance"]["block_size"], 16);
+}
+
+TEST(FailureArtefacts, KeepsTheFailureFileFormat) {
+  // The layout readers rely on: these members, in this order, of these types.
+  ScratchFolder folder;
+  const FailureArtefacts files = failPillarShot(folder.path(), {"pillar", "", "", "a note"});
+  const Json v = parseJson(readText(files.json), files.json);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : v.items()) keys.push_back(key);
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"format", "shot", "verdict", "reason", "images",
+                                      "actual_size", "expected_size", "figures", "tolerance"}));
+  EXPECT_EQ(v["shot"],
+            Json({{"name", "pillar"}, {"group", ""}, {"golden", ""}, {"note", "a note"}}));
+  EXPECT_EQ(v["actual_size"], Json({320, 180}));
+  EXPECT_TRUE(v["figures"]["changed_pixels"].is_number_integer());
+  EXPECT_TRUE(v["figures"]["differing_fraction"].is_number_float());
+  EXPECT_EQ(v["figures"].size(), 11u);
+  EXPECT_EQ(v["tolerance"].size(), 4u);
+  EXPECT_TRUE(v["tolerance"]["channel_threshold"].is_number_integer());
 }
 
 TEST(FailureArtefacts, WritesNoDiffForImagesOfAnotherSize) {
@@ -61,7 +81,9 @@ TEST(FailureArtefacts, WritesNoDiffForImagesOfAnotherSize) {
   EXPECT_TRUE(files.diffPng.empty());
   EXPECT_EQ(folder.entries(),
             (std::vector<std::string>{"small.actual.png", "small.expected.png", "small.json"}));
-  EXPECT_EQ(json::parse(readText(files.json))["verdict"].str(), "size mismatch");
+  const Json v = parseJson(readText(files.json), files.json);
+  EXPECT_EQ(v["verdict"], "size mismatch");
+  EXPECT_TRUE(v["images"]["diff"].is_null());
 }
 
 TEST(FailureArtefacts, KeepsOddShotNamesInsideTheFolder) {
@@ -112,7 +134,9 @@ TEST(HtmlReport, ListsUnreadableFailureFilesAndIgnoresOtherJson) {
   const std::string html = readText(writeHtmlReport(folder.path()));
   EXPECT_NE(html.find("1 failed shot "), std::string::npos);
   EXPECT_NE(html.find("could not be read"), std::string::npos);
-  EXPECT_NE(html.find("broken.json</code>: line 1"), std::string::npos);
+  EXPECT_NE(html.find("<li><code>" + (folder / "broken.json") + ":1:41: error: "),
+            std::string::npos)
+      << html;
   EXPECT_EQ(html.find("summary.json"), std::string::npos);
   const auto records = readFailureRecords(folder.path());
   ASSERT_EQ(records.size(), 2u);

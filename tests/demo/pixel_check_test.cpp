@@ -46,9 +46,9 @@ TEST(PixelCheck, ComparesTheJudgedFramesWithTheCameraOutsideThePlayer) {
   EXPECT_NEAR(c.maxAbsDiff, 0.3, 1e-6);
   EXPECT_DOUBLE_EQ(c.maxAbsDiffTime, 0.1);
   EXPECT_NEAR(c.verdictAgreement, 2.0 / 3.0, 1e-9) << "0.7 against 0.4 disagrees";
-  EXPECT_EQ(pixelCheckJson(c),
-            "\"pixel_check\": {\"frames\": 3, \"mean_abs_diff\": 0.1333, \"max_abs_diff\": "
-            "0.3000, \"max_abs_diff_time_s\": 0.1000, \"verdict_agreement\": 0.6667}");
+  EXPECT_EQ(pixelCheckJson(c).dump(),
+            "{\"frames\":3,\"mean_abs_diff\":0.1333,\"max_abs_diff\":0.3,"
+            "\"max_abs_diff_time_s\":0.1,\"verdict_agreement\":0.6667}");
   EXPECT_DOUBLE_EQ(comparePixelCheck({}).verdictAgreement, 1.0) << "nothing compared";
 }
 
@@ -110,7 +110,9 @@ TEST(PixelCheckCli, AddsTheColumnAndTheSummaryOnlyWhenAsked) {
     EXPECT_LE(pixel, 1.0) << "row " << i;
   }
   const std::string summary = slurp(dir / "c" / "summary.json");
-  EXPECT_NE(summary.find("\"pixel_check\": {\"frames\": 91,"), std::string::npos) << summary;
+  const render::Json check = render::parseJson(summary, "summary.json")["pixel_check"];
+  EXPECT_EQ(check["frames"], 91) << summary;
+  EXPECT_EQ(check.size(), 5u) << summary;
   const auto hash = [](const std::string& s) { return s.substr(s.find("\"state_hash\"")); };
   EXPECT_EQ(hash(summary), hash(slurp(dir / "a" / "summary.json")))
       << "the state hash covers the simulation alone";

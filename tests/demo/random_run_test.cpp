@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <gamecam/render/json_file.h>
+
 #include "demo_test_support.h"
 #include "summary_fields.h"
 
@@ -57,7 +59,12 @@ TEST(RandomRun, WritesLevelsScriptsRunsAndTheSummary) {
   EXPECT_NE(json.find("\"occluded_fraction_mean\""), std::string::npos);
   EXPECT_NE(json.find("\"longest_occluded_s_max\""), std::string::npos);
   EXPECT_NE(json.find("\"occluded_frames_sum\""), std::string::npos);
-  EXPECT_NE(json.find("\"seed\": 11, \"strategy\": \"ray\""), std::string::npos) << json;
+  const render::Json doc = render::parseJson(json, r.summaryPath);
+  ASSERT_EQ(doc["runs"].size(), 4u);
+  EXPECT_EQ(doc["runs"][3]["seed"], 11) << json;
+  EXPECT_EQ(doc["runs"][3]["strategy"], "ray") << json;
+  EXPECT_TRUE(doc["runs"][3]["frames"].is_number_integer()) << json;
+  EXPECT_EQ(doc["level_seeds"], render::Json({3, 11}));
   EXPECT_EQ(json.find("null"), std::string::npos) << "a figure is not finite";
   const std::string table = randomRunTable(r);
   EXPECT_NE(table.find("smart"), std::string::npos) << table;

@@ -2,9 +2,8 @@
 // each of them; Aggregate sums, averages and takes maxima over runs.
 #include "summary_fields.h"
 
-#include <set>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -16,19 +15,13 @@ namespace {
 TEST(SummaryFields, ListEveryNumberThatSummaryJsonWrites) {
   // When this fails after a field was added to Summary and summary.json, add its line to
   // SummaryFields() in game/demo/summary_fields.cpp (key, column, aggregates, decimals).
-  std::istringstream json(summaryJson(Summary{}, {}));
-  std::set<std::string> written;
-  for (std::string line; std::getline(json, line);) {
-    const auto open = line.find('"'), close = line.find('"', open + 1);
-    if (open != std::string::npos && close != std::string::npos) {
-      written.insert(line.substr(open + 1, close - open - 1));
-    }
-  }
-  std::set<std::string> listed = {"state_hash"};
-  for (const SummaryField& f : SummaryFields()) {
-    EXPECT_TRUE(listed.insert(f.key).second) << f.key << " is listed twice";
-  }
-  EXPECT_EQ(written, listed);
+  std::vector<std::string> written;
+  const render::Json summary = summaryJson(Summary{}, {});
+  for (const auto& [key, value] : summary.items()) written.push_back(key);
+  std::vector<std::string> listed;
+  for (const SummaryField& f : SummaryFields()) listed.push_back(f.key);
+  listed.push_back("state_hash");
+  EXPECT_EQ(written, listed) << "the same fields in the same order";
 }
 
 TEST(SummaryFields, ReadTheirOwnMember) {
@@ -65,8 +58,6 @@ TEST(SummaryFields, AggregateSumsAveragesAndTakesTheLargest) {
                             0,   false,   &SummaryValue<&Summary::occludedFraction>};
   EXPECT_DOUBLE_EQ(g.primary(counts), 0.6);
   EXPECT_EQ(Aggregate(field, {}).max, 0.0);
-  EXPECT_EQ(JsonNumber(0.125, 2), "0.12");
-  EXPECT_EQ(JsonNumber(1.0 / 0.0, 2), "null");
 }
 
 }  // namespace

@@ -132,7 +132,8 @@ TEST(Summary, StateHashChangesWithAnyRow) {
 }
 
 TEST(Summary, JsonHasEveryMetric) {
-  const std::string j = summaryJson(summarize(still(5), 0.1), {{"script", "a\"b.yaml"}});
+  const std::string j =
+      render::jsonText(summaryJson(summarize(still(5), 0.1), {{"script", "a\"b.yaml"}}));
   for (const char* key :
        {"\"frames\": 5", "\"occluded_fraction\"", "\"longest_occluded_s\"",
         "\"penetrating_fraction\"", "\"max_penetration_m\"", "\"max_acceleration_m_s2\"",
@@ -142,6 +143,34 @@ TEST(Summary, JsonHasEveryMetric) {
         "\"script\": \"a\\\"b.yaml\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key;
   }
+}
+
+TEST(Summary, JsonKeepsItsLayout) {
+  // summary.json as scripts/report.py, random_sets.py and users' tools read it: strings first,
+  // counts as integers, the figures rounded to their decimals, extra members, the hash last.
+  Summary s;
+  s.frames = 3;
+  s.duration = 0.1;
+  s.wallTime = 1.23456;
+  s.occludedFraction = 1.0 / 3.0;
+  s.maxPenetration = 0.0123456;
+  s.maxAcceleration = 2.0;
+  s.stateHash = 0xabcdefull;
+  const std::string expected =
+      "{\n  \"script\": \"s.yaml\",\n  \"level\": \"l\\\\x.obj\",\n  \"frames\": 3,\n"
+      "  \"duration_s\": 0.1,\n  \"wall_time_s\": 1.2346,\n  \"occluded_fraction\": 0.333333,\n"
+      "  \"longest_occluded_s\": 0.0,\n  \"occluded_frames\": 0,\n"
+      "  \"penetrating_fraction\": 0.0,\n  \"penetrating_frames\": 0,\n"
+      "  \"max_penetration_m\": 0.01235,\n  \"stuck_time_s\": 0.0,\n"
+      "  \"distance_reversals_per_s\": 0.0,\n  \"max_acceleration_m_s2\": 2.0,\n"
+      "  \"max_jerk_m_s3\": 0.0,\n  \"judged_frames\": 0,\n  \"bad_shot_frames\": 0,\n"
+      "  \"bad_shot_fraction\": 0.0,\n  \"longest_bad_shot_s\": 0.0,\n  \"unseen_frames\": 0,\n"
+      "  \"inside_frames\": 0,\n  \"close_frames\": 0,\n  \"mean_seen_fraction\": 0.0,\n"
+      "  \"cuts\": 0,\n  \"max_judged_acceleration_m_s2\": 0.0,\n  \"non_finite_values\": 0,\n"
+      "  \"extra\": {\n    \"n\": 1\n  },\n  \"state_hash\": \"0000000000abcdef\"\n}\n";
+  EXPECT_EQ(render::jsonText(summaryJson(s, {{"script", "s.yaml"}, {"level", "l\\x.obj"}},
+                                         {{"extra", render::Json({{"n", 1}})}})),
+            expected);
 }
 
 }  // namespace

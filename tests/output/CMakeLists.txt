@@ -1,6 +1,8 @@
-# Tests of render/output, and bench_output (PNG, video and comparator speed).
+# Tests of render/output (PNG, video, JSON files...), and bench_output (PNG, video and
+# comparator speed).
 add_executable(output_tests
   png_io_test.cpp
+  json_file_test.cpp
   video_writer_test.cpp
   yuv420_test.cpp
   frame_sequence_test.cpp
