@@ -15,8 +15,12 @@ gtest_discover_tests(output_tests DISCOVERY_TIMEOUT 30)
 
 if(GAMECAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+  find_package(ZLIB REQUIRED)
   add_executable(bench_output bench_output.cpp)
-  target_link_libraries(bench_output PRIVATE gamecam_output gamecam_compare benchmark::benchmark)
+  target_link_libraries(bench_output PRIVATE gamecam_output gamecam_compare benchmark::benchmark
+                                             PkgConfig::SPNG ZLIB::ZLIB)
   target_include_directories(bench_output PRIVATE ${PROJECT_SOURCE_DIR}/render/output)
   gamecam_warnings(bench_output)
 endif()
