@@ -18,6 +18,7 @@ gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 30)
 #   mkdir -p /tmp/fuzz_json_corpus
 #   build-asan/tests/compare/fuzz_failure_json -max_total_time=60 /tmp/fuzz_json_corpus
 if(GAMECAM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  find_package(nlohmann_json 3.10 REQUIRED)  # its imported target is local to a folder
   add_executable(fuzz_failure_json fuzz_failure_json.cpp
                  ${PROJECT_SOURCE_DIR}/render/output/json_file.cpp
                  ${PROJECT_SOURCE_DIR}/render/output/atomic_file.cpp)
