@@ -1,94 +1,32 @@
-// PNG encoding/decoding and atomic PNG writes.
-#include <cstdio>
-#include <cstring>
+// PNG encoding and decoding by libspng (over zlib), and atomic PNG writes.
+#include <cstdlib>
+#include <memory>
+#include <spng.h>
 #include <stdexcept>
 #include <zlib.h>
 
 #include <gamecam/render/atomic_file.h>
 #include <gamecam/render/png_io.h>
 
-#include "png_encoders.h"
-
-// A private copy of stb_image's PNG decoder: static symbols, so it cannot clash with the
-// level library's own STB_IMAGE_IMPLEMENTATION.
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#define STBI_NO_STDIO
-#define STBI_NO_LINEAR
-#define STBI_NO_HDR
-#define STBI_FAILURE_USERMSG
-#include <stb/stb_image.h>
+#include "png_chunks.h"
 
 namespace gamecam::render {
 namespace {
 
-constexpr std::uint8_t kPngSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+// The largest image decoded: 16384 px a side and 64 Mpx (256 MiB of RGBA8), so a damaged or
+// hostile header cannot make us allocate gigabytes.
+constexpr std::uint32_t kMaxSide = 16384;
+constexpr std::size_t kMaxPixels = std::size_t{1} << 26;
 
-std::uint32_t readBigEndian32(const std::uint8_t* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
-         std::uint32_t{p[3]};
-}
+struct ContextFree {
+  void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+};
+using Context = std::unique_ptr<spng_ctx, ContextFree>;
 
-std::string chunkTypeName(const std::uint8_t* p) {
-  std::string name;
-  for (int i = 0; i < 4; ++i) {
-    const char c = static_cast<char>(p[i]);
-    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z')) {
-      name += c;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", p[i]);
-      name += hex;
-    }
-  }
-  return name;
-}
-
-// Walks the chunk list and checks signature, lengths, CRCs, IHDR first and IEND last, so a
-// truncated or bit-flipped file is reported precisely instead of decoding to wrong pixels.
-void validatePngChunks(const std::vector<std::uint8_t>& bytes, const std::string& name) {
-  const std::size_t size = bytes.size();
-  if (size < 8 || std::memcmp(bytes.data(), kPngSignature, 8) != 0) {
-    throw std::runtime_error(name + ": not a PNG file (" +
-                             (size == 0
-                                  ? std::string("the file is empty")
-                                  : std::string("its first bytes are not the PNG signature")) +
-                             ")");
-  }
-  std::size_t pos = 8;
-  bool first = true;
-  while (true) {
-    if (size - pos < 12) {
-      throw std::runtime_error(name + ": truncated PNG: the file ends at byte " +
-                               std::to_string(size) + " before the IEND chunk; it was cut off");
-    }
-    const std::uint8_t* chunk = bytes.data() + pos;
-    const std::uint32_t length = readBigEndian32(chunk);
-    const std::string type = chunkTypeName(chunk + 4);
-    if (length > 0x7fffffffu) {
-      throw std::runtime_error(name + ": corrupt PNG: chunk " + type + " at byte " +
-                               std::to_string(pos) + " has an impossible length");
-    }
-    if (size - pos - 12 < length) {
-      throw std::runtime_error(name + ": truncated PNG: chunk " + type + " at byte " +
-                               std::to_string(pos) + " needs " + std::to_string(length) +
-                               " bytes but the file ends at byte " + std::to_string(size));
-    }
-    const std::uint32_t stored = readBigEndian32(chunk + 8 + length);
-    const auto computed =
-        static_cast<std::uint32_t>(crc32(crc32(0L, Z_NULL, 0), chunk + 4, length + 4));
-    if (stored != computed) {
-      throw std::runtime_error(name + ": corrupt PNG: chunk " + type + " at byte " +
-                               std::to_string(pos) + " has a bad CRC (the file is damaged)");
-    }
-    if (first && type != "IHDR") {
-      throw std::runtime_error(name + ": corrupt PNG: the first chunk is " + type + ", not IHDR");
-    }
-    first = false;
-    pos += 12 + std::size_t{length};
-    if (type == "IEND") return;
-  }
+Context newContext(int flags) {
+  Context ctx(spng_ctx_new(flags));
+  if (!ctx) throw std::runtime_error("libspng: out of memory");
+  return ctx;
 }
 
 void checkImage(const Image& image, const char* what) {
@@ -106,25 +44,54 @@ void checkImage(const Image& image, const char* what) {
   }
 }
 
+// A libspng error while decoding (the chunk walk has passed: the chunks are whole and their
+// CRCs match, so what is left is a bad header, zlib stream or filter).
+void check(int error, const std::string& name) {
+  if (error == 0) return;
+  const std::string what = spng_strerror(error);
+  if (error == SPNG_EIDAT_TOO_SHORT || error == SPNG_IO_EOF || error == SPNG_EOF) {
+    throw std::runtime_error(name + ": truncated PNG: the image data ends early (libspng: " + what +
+                             ")");
+  }
+  throw std::runtime_error(name + ": corrupt PNG, cannot decode it (libspng: " + what + ")");
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encodePng(const Image& image, const PngWriteOptions& options) {
   checkImage(image, "encodePng");
-  std::vector<std::uint8_t> png;
-  if (options.deflate == PngDeflate::StbBuiltin) {
-    png = detail::encodePngStbDeflate(image);
-  } else {
-    if (options.zlibLevel < 0 || options.zlibLevel > 9) {
-      throw std::invalid_argument("encodePng: zlibLevel must be in 0..9, got " +
-                                  std::to_string(options.zlibLevel));
-    }
-    png = detail::encodePngZlib(image, options.zlibLevel);
+  if (options.zlibLevel < 0 || options.zlibLevel > 9) {
+    throw std::invalid_argument("encodePng: zlibLevel must be in 0..9, got " +
+                                std::to_string(options.zlibLevel));
   }
-  if (png.empty()) {
+  const Context ctx = newContext(SPNG_CTX_ENCODER);
+  spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.zlibLevel);
+  // Filter None on every row: with zlib level 1 on game frames it gives the smallest files
+  // (zlib finds the repeated pixels itself) and skips the per-row filter trials.
+  spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_NONE);
+  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_STRATEGY, Z_DEFAULT_STRATEGY);
+  spng_ihdr ihdr{};
+  ihdr.width = std::uint32_t(image.width);
+  ihdr.height = std::uint32_t(image.height);
+  ihdr.bit_depth = 8;
+  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+  int error = spng_set_ihdr(ctx.get(), &ihdr);
+  if (error == 0) {
+    error = spng_encode_image(ctx.get(), image.rgba.data(), image.rgba.size(), SPNG_FMT_PNG,
+                              SPNG_ENCODE_FINALIZE);
+  }
+  std::size_t length = 0;
+  void* png = error == 0 ? spng_get_png_buffer(ctx.get(), &length, &error) : nullptr;
+  if (png == nullptr) {
     throw std::runtime_error("encodePng: compressing a " + std::to_string(image.width) + "x" +
-                             std::to_string(image.height) + " image failed (out of memory?)");
+                             std::to_string(image.height) +
+                             " image failed (libspng: " + spng_strerror(error) + ")");
   }
-  return png;
+  const auto* bytes = static_cast<const std::uint8_t*>(png);
+  std::vector<std::uint8_t> out(bytes, bytes + length);
+  std::free(png);
+  return out;
 }
 
 void writePng(const std::string& path, const Image& image, const PngWriteOptions& options) {
@@ -138,19 +105,29 @@ void writePng(const std::string& path, const Image& image, const PngWriteOptions
 }
 
 Image decodePng(const std::vector<std::uint8_t>& bytes, const std::string& name) {
-  validatePngChunks(bytes, name);
-  int width = 0, height = 0, channels = 0;
-  if (bytes.size() > 0x7fffffff) throw std::runtime_error(name + ": PNG file too large");
-  stbi_uc* pixels = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width,
-                                          &height, &channels, 4);
-  if (pixels == nullptr) {
-    throw std::runtime_error(name + ": cannot decode the PNG (" + stbi_failure_reason() + ")");
+  detail::validatePngChunks(bytes, name);
+  const Context ctx = newContext(0);
+  spng_ctx* c = ctx.get();
+  // Every chunk's CRC is checked, ancillary ones too: a damaged file is reported, not decoded
+  // into wrong pixels.
+  spng_set_crc_action(c, SPNG_CRC_ERROR, SPNG_CRC_ERROR);
+  spng_set_image_limits(c, kMaxSide, kMaxSide);
+  check(spng_set_png_buffer(c, bytes.data(), bytes.size()), name);
+  spng_ihdr ihdr{};
+  check(spng_get_ihdr(c, &ihdr), name);
+  if (std::size_t(ihdr.width) * ihdr.height > kMaxPixels) {
+    throw std::runtime_error(name + ": the PNG is " + std::to_string(ihdr.width) + "x" +
+                             std::to_string(ihdr.height) + ", more than the " +
+                             std::to_string(kMaxPixels >> 20) + " Mpx gamecam reads");
   }
+  std::size_t size = 0;
+  check(spng_decoded_image_size(c, SPNG_FMT_RGBA8, &size), name);
   Image image;
-  image.width = width;
-  image.height = height;
-  image.rgba.assign(pixels, pixels + std::size_t(width) * std::size_t(height) * 4);
-  stbi_image_free(pixels);
+  image.width = int(ihdr.width);
+  image.height = int(ihdr.height);
+  image.rgba.resize(size);
+  check(spng_decode_image(c, image.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS), name);
+  check(spng_decode_chunks(c), name);  // the chunks after the image, to IEND
   return image;
 }
 

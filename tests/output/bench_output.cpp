@@ -1,4 +1,4 @@
-// bench_output: PNG writes per second (zlib level 1 vs stb's own deflate), the RGBA -> I420
+// bench_output: PNG writes per second (libspng, zlib level 1 and 6) and reads, the RGBA -> I420
 // conversion, and H.264 encode frames per second through ffmpeg (the default path against the
 // old one: RGBA piped, ffmpeg converting, crf 20 on ffmpeg's threads), at 1280x720 on a
 // synthetic game-like frame.
@@ -12,7 +12,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <gamecam/render/atomic_file.h>
 #include <gamecam/render/diff_image.h>
 #include <gamecam/render/image_compare.h>
 #include <gamecam/render/png_io.h>
@@ -43,91 +42,10 @@ void pngWrite(benchmark::State& state, PngWriteOptions options) {
   state.counters["file_KiB"] = double(bytes) / 1024.0;
 }
 
-void BM_PngWrite720p_ZlibLevel1(benchmark::State& state) { pngWrite(state, {PngDeflate::Zlib, 1}); }
-void BM_PngWrite720p_ZlibLevel6(benchmark::State& state) { pngWrite(state, {PngDeflate::Zlib, 6}); }
-void BM_PngWrite720p_StbDeflate(benchmark::State& state) {
-  pngWrite(state, {PngDeflate::StbBuiltin, 1});
-}
-BENCHMARK(BM_PngWrite720p_ZlibLevel1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PngWrite720p_ZlibLevel6)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PngWrite720p_StbDeflate)->Unit(benchmark::kMillisecond);
-
-// libspng (Debian libspng-dev) beside today's writer, same run, same zlib settings: level 1 or
-// 6, filter None on every row, window 15, memory level 8, the default strategy (what
-// compress2() uses). Encodes to memory and writes the file the same way writePng() does.
-std::vector<std::uint8_t> spngEncode(const Image& image, int level) {
-  spng_ctx* ctx = spng_ctx_new(SPNG_CTX_ENCODER);
-  spng_set_option(ctx, SPNG_ENCODE_TO_BUFFER, 1);
-  spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, level);
-  spng_set_option(ctx, SPNG_IMG_WINDOW_BITS, 15);
-  spng_set_option(ctx, SPNG_IMG_MEM_LEVEL, 8);
-  spng_set_option(ctx, SPNG_IMG_COMPRESSION_STRATEGY, Z_DEFAULT_STRATEGY);
-  spng_set_option(ctx, SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_NONE);
-  spng_ihdr ihdr{};
-  ihdr.width = std::uint32_t(image.width);
-  ihdr.height = std::uint32_t(image.height);
-  ihdr.bit_depth = 8;
-  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
-  spng_set_ihdr(ctx, &ihdr);
-  int error = spng_encode_image(ctx, image.rgba.data(), image.rgba.size(), SPNG_FMT_PNG,
-                                SPNG_ENCODE_FINALIZE);
-  std::size_t length = 0;
-  void* png = error ? nullptr : spng_get_png_buffer(ctx, &length, &error);
-  spng_ctx_free(ctx);
-  if (png == nullptr) throw std::runtime_error(std::string("spng: ") + spng_strerror(error));
-  std::vector<std::uint8_t> bytes(static_cast<std::uint8_t*>(png),
-                                  static_cast<std::uint8_t*>(png) + length);
-  std::free(png);
-  return bytes;
-}
-
-void spngWrite(benchmark::State& state, int level) {
-  testing::ScratchFolder folder;
-  const std::string path = folder / "shot.png";
-  std::size_t bytes = 0;
-  for (auto _ : state) {
-    writeFileAtomically(path, spngEncode(frame720p(), level));
-    bytes = std::filesystem::file_size(path);
-  }
-  if (readPng(path).rgba != frame720p().rgba) state.SkipWithError("spng wrote other pixels");
-  state.counters["frames/s"] =
-      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["file_KiB"] = double(bytes) / 1024.0;
-}
-void BM_PngWrite720p_SpngLevel1(benchmark::State& state) { spngWrite(state, 1); }
-void BM_PngWrite720p_SpngLevel6(benchmark::State& state) { spngWrite(state, 6); }
-BENCHMARK(BM_PngWrite720p_SpngLevel1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PngWrite720p_SpngLevel6)->Unit(benchmark::kMillisecond);
-
-Image spngDecode(const std::vector<std::uint8_t>& png) {
-  spng_ctx* ctx = spng_ctx_new(0);
-  spng_set_png_buffer(ctx, png.data(), png.size());
-  spng_ihdr ihdr{};
-  std::size_t size = 0;
-  int error = spng_get_ihdr(ctx, &ihdr);
-  if (!error) error = spng_decoded_image_size(ctx, SPNG_FMT_RGBA8, &size);
-  Image image;
-  image.width = int(ihdr.width);
-  image.height = int(ihdr.height);
-  image.rgba.resize(size);
-  if (!error)
-    error = spng_decode_image(ctx, image.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS);
-  spng_ctx_free(ctx);
-  if (error) throw std::runtime_error(std::string("spng: ") + spng_strerror(error));
-  return image;
-}
-
-void BM_PngRead720p_Spng(benchmark::State& state) {
-  testing::ScratchFolder folder;
-  writePng(folder / "shot.png", frame720p());
-  for (auto _ : state) benchmark::DoNotOptimize(spngDecode(readWholeFile(folder / "shot.png")));
-  if (spngDecode(readWholeFile(folder / "shot.png")).rgba != frame720p().rgba) {
-    state.SkipWithError("spng read other pixels");
-  }
-  state.counters["frames/s"] =
-      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_PngRead720p_Spng)->Unit(benchmark::kMillisecond);
+void BM_PngWrite720p_Level1(benchmark::State& state) { pngWrite(state, {1}); }
+void BM_PngWrite720p_Level6(benchmark::State& state) { pngWrite(state, {6}); }
+BENCHMARK(BM_PngWrite720p_Level1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PngWrite720p_Level6)->Unit(benchmark::kMillisecond);
 
 void BM_PngRead720p(benchmark::State& state) {
   testing::ScratchFolder folder;

@@ -47,10 +47,7 @@ std::string messageOf(const std::function<void()>& f) {
 TEST(PngIo, RoundTripIsBitExactForEveryCompressor) {
   ScratchFolder folder;
   const Image original = frameWithAlpha(321, 123);  // odd sizes on purpose
-  const PngWriteOptions variants[] = {{PngDeflate::Zlib, 0},
-                                      {PngDeflate::Zlib, 1},
-                                      {PngDeflate::Zlib, 9},
-                                      {PngDeflate::StbBuiltin, 1}};
+  const PngWriteOptions variants[] = {{0}, {1}, {9}};
   int n = 0;
   for (const auto& options : variants) {
     const std::string path = folder / ("frame" + std::to_string(n++) + ".png");
@@ -74,9 +71,9 @@ TEST(PngIo, ZlibLevelOneFilesAreReadByFfprobeAsRgba) {
 
 TEST(PngIo, HigherZlibLevelsMakeSmallerFiles) {
   const Image frame = makeSyntheticFrame(640, 360);
-  const auto stored = encodePng(frame, {PngDeflate::Zlib, 0});
-  const auto fast = encodePng(frame, {PngDeflate::Zlib, 1});
-  const auto best = encodePng(frame, {PngDeflate::Zlib, 9});
+  const auto stored = encodePng(frame, {0});
+  const auto fast = encodePng(frame, {1});
+  const auto best = encodePng(frame, {9});
   EXPECT_GT(stored.size(), fast.size());
   EXPECT_GT(fast.size(), best.size());
 }
@@ -86,7 +83,7 @@ TEST(PngIo, RejectsAnImageWhoseBufferDoesNotMatchItsSize) {
   bad.rgba.pop_back();
   EXPECT_THROW(encodePng(bad), std::invalid_argument);
   EXPECT_THROW(encodePng(Image{}), std::invalid_argument);
-  EXPECT_THROW(encodePng(makeSyntheticFrame(4, 4), {PngDeflate::Zlib, 12}), std::invalid_argument);
+  EXPECT_THROW(encodePng(makeSyntheticFrame(4, 4), {12}), std::invalid_argument);
 }
 
 TEST(AtomicPngWrite, LeavesOnlyTheFinishedFileInTheFolder) {
