@@ -2,7 +2,8 @@
 // level, assets/levels/tour.obj, through the real renderer, along the real
 // playthrough), next to a bare draw of the same triangles (the level, the ground
 // disc and the player glyph in one VBO, one draw call, one minimal lit shader; the
-// clear colour stands in for the sky) and the clear + read-back floor, at 640x360,
+// clear colour stands in for the sky), the same draw with a flat unlit shader (what the
+// rasterizer itself costs) and the clear + read-back floor, at 640x360,
 // 1280x720 and 1920x1080, all in one process and run, each including glReadPixels
 // of the whole frame. With the video rows the same frames are also piped to ffmpeg
 // (H.264, as `gamecam play --video` does), ffmpeg started before the clock:
@@ -138,6 +139,19 @@ void main() {
 }
 )";
 
+// The flat draw: the same triangles, one constant colour, nothing interpolated: what the
+// rasterizer itself costs (setup, depth test, the sRGB write), the shading left out.
+constexpr const char* kFlatVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+uniform mat4 uViewProj;
+void main() { gl_Position = uViewProj * vec4(aPosition, 1.0); }
+)";
+
+constexpr const char* kFlatFragment = R"(#version 330 core
+out vec4 oColor;
+void main() { oColor = vec4(0.6, 0.6, 0.6, 1.0); }
+)";
+
 /// Whether --without= names `feature` (a comma-separated list).
 bool without(const char* feature) {
   return ("," + g_without + ",").find("," + std::string(feature) + ",") != std::string::npos;
@@ -147,11 +161,11 @@ bool without(const char* feature) {
 struct Rig {
   std::unique_ptr<Backend> backend;
   std::unique_ptr<Renderer> renderer;
-  detail::ShaderProgram bare;
+  detail::ShaderProgram bare, flat;
   GLuint vao = 0, vbo = 0, ibo = 0;
   // Index ranges [first, count) of the level, the ground disc and the player glyph.
   std::pair<GLsizei, GLsizei> levelRange, groundRange, playerRange;
-  GLint viewProj = -1;
+  GLint viewProj = -1, flatViewProj = -1;
   // The tail of the VBO the ground disc and the player glyph are written to each
   // frame, placed as the renderer places them (world space: one VBO, one draw).
   detail::TriangleMesh groundMesh, playerMesh;
@@ -187,6 +201,8 @@ struct Rig {
     backend->makeCurrent();
     bare = detail::ShaderProgram("bare", kBareVertex, nullptr, kBareFragment);
     viewProj = bare.uniform("uViewProj");
+    flat = detail::ShaderProgram("flat", kFlatVertex, nullptr, kFlatFragment);
+    flatViewProj = flat.uniform("uViewProj");
     std::vector<float> vertices;
     std::vector<std::uint32_t> indices;
     for (const MeshData& m : scene.meshes) {
@@ -244,6 +260,7 @@ struct Rig {
     glDeleteBuffers(1, &vbo);
     glDeleteBuffers(1, &ibo);
     bare = detail::ShaderProgram();
+    flat = detail::ShaderProgram();
     renderer.reset();
   }
 
@@ -293,8 +310,9 @@ struct Rig {
 
   /// The same triangles the tour frame draws (the level, the ground disc, the
   /// player glyph; not the sky dome, whose place the clear colour takes) in one
-  /// draw call of one VBO with a minimal lit shader, from the same view, read back.
-  void bareFrame() {
+  /// draw call of one VBO with a minimal lit shader (`lit`) or one flat colour, from
+  /// the same view, read back.
+  void bareFrame(bool lit = true) {
     const Frame& frame = frames[advance()];
     backend->makeCurrent();
     glViewport(0, 0, backend->width(), backend->height());
@@ -306,9 +324,9 @@ struct Rig {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    bare.use();
+    (lit ? bare : flat).use();
     const Eigen::Matrix4f vp = frame.main.projection * frame.main.view;
-    glUniformMatrix4fv(viewProj, 1, GL_FALSE, vp.data());
+    glUniformMatrix4fv(lit ? viewProj : flatViewProj, 1, GL_FALSE, vp.data());
     placeDynamicParts(frame);
     // What the frame shows of the three ranges, in one draw call.
     GLsizei counts[3];
@@ -460,6 +478,9 @@ void BM_Floor(benchmark::State& s) {
 void BM_BareDraw(benchmark::State& s) {
   measure(s, "bare", false, [](Rig& r) { r.bareFrame(); });
 }
+void BM_FlatDraw(benchmark::State& s) {
+  measure(s, "flat", false, [](Rig& r) { r.bareFrame(false); });
+}
 void BM_Scene(benchmark::State& s) {
   measure(s, "scene", false, [](Rig& r) { r.sceneFrame(); });
 }
@@ -479,6 +500,7 @@ void registerBenchmarks() {
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
     std::vector<std::pair<const char*, void (*)(benchmark::State&)>> kinds = {
         {"floor", BM_Floor},
+        {"flat_draw", BM_FlatDraw},
         {"bare_draw", BM_BareDraw},
         {"scene", BM_Scene},
         {"scene_overlay", BM_SceneWithOverlay}};
@@ -526,16 +548,16 @@ void printSummary() {
     return std::string(text);
   };
   std::printf("fps (CPU ms per frame, all threads); ratios: throughput from fps (from CPU)\n");
-  std::printf("%-10s %17s %17s %17s %17s %12s %12s\n", "size", "floor", "bare draw", "scene",
-              "scene+overlay", "scene/bare", "+ovl/bare");
+  std::printf("%-10s %17s %17s %17s %17s %17s %12s %12s %12s\n", "size", "floor", "flat draw",
+              "bare draw", "scene", "scene+overlay", "scene/flat", "scene/bare", "+ovl/bare");
   for (const auto& [w, h] : kSizes) {
-    const Figures floor = get("floor", h), bare = get("bare", h), scene = get("scene", h),
-                  ovl = get("overlay", h);
+    const Figures floor = get("floor", h), flat = get("flat", h), bare = get("bare", h),
+                  scene = get("scene", h), ovl = get("overlay", h);
     char size[32];
     std::snprintf(size, sizeof size, "%dx%d", w, h);
-    std::printf("%-10s %17s %17s %17s %17s %12s %12s\n", size, cell(floor).c_str(),
-                cell(bare).c_str(), cell(scene).c_str(), cell(ovl).c_str(),
-                ratio(scene, bare).c_str(), ratio(ovl, bare).c_str());
+    std::printf("%-10s %17s %17s %17s %17s %17s %12s %12s %12s\n", size, cell(floor).c_str(),
+                cell(flat).c_str(), cell(bare).c_str(), cell(scene).c_str(), cell(ovl).c_str(),
+                ratio(scene, flat).c_str(), ratio(scene, bare).c_str(), ratio(ovl, bare).c_str());
   }
   if (g_video) {
     std::printf(
