@@ -15,6 +15,7 @@
 #include <gamecam/render/atomic_file.h>
 #include <gamecam/render/backend.h>
 #include <gamecam/render/frame_sequence.h>
+#include <gamecam/render/interrupt.h>
 #include <gamecam/render/png_io.h>
 #include <gamecam/render/progress_line.h>
 #include <gamecam/render/renderer.h>
@@ -242,9 +243,15 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
     progress.update(static_cast<int>(frame + 1));
   }
   progress.finish();
+  result.interruptedBy = render::interruptSignal();  // the games stopped with this frame
   if (video) {
-    video->finish();
-    result.videoPath = video->path();
+    try {
+      video->finish();
+      result.videoPath = video->path();
+    } catch (const std::runtime_error& e) {
+      if (result.interruptedBy == 0) throw;
+      result.videoLost = e.what();  // the writer removed its temporary file
+    }
   }
   renderer.reset();  // its GL objects go before the context
   backend.reset();
@@ -258,6 +265,9 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
     r.outDir = (fs::path(options.outDir) / strategies[i]).string();
     r.backendName = result.backendName;
     r.glRenderer = result.glRenderer;
+    r.interruptedBy = result.interruptedBy;
+    r.framesPlanned = static_cast<int>(script.frameCount());
+    r.videoLost = result.videoLost;
     writeRunRecord(g, options.script, script, wallTime, r);
     result.plays.push_back(std::move(r));
   }

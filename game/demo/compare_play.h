@@ -25,6 +25,8 @@ struct CompareResult {
   int height = 0;                        ///< pixels
   std::string backendName;               ///< the GL backend used
   std::string glRenderer;                ///< GL_RENDERER
+  int interruptedBy = 0;                 ///< as PlayResult::interruptedBy
+  std::string videoLost;                 ///< as PlayResult::videoLost
 };
 
 /// The strategies of a `--compare` list: comma-separated names from kAvoidanceNames, each

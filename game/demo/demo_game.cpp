@@ -1,6 +1,7 @@
 // The demo game: pad -> player -> camera -> queries -> ground truth -> telemetry.
 #include "demo_game.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,11 +12,13 @@
 #include <gamecam/game/gamepad.h>
 #include <gamecam/game/simulated_pad.h>
 #include <gamecam/render/atomic_file.h>
+#include <gamecam/render/interrupt.h>
 #include <gamecam/render/progress_line.h>
 
 #include "ground_truth.h"
 #include "level_assets.h"
 #include "pixel_check.h"
+#include "segment_record.h"
 
 namespace gamecam::game {
 
@@ -87,6 +90,11 @@ DemoGame::DemoGame(const Script& script, const PlayOptions& options)
       events_(script),
       timedShots_(scheduleShots(options.shotsAt, script)) {
   SetFrameRate(script.frameRate);
+  frames_.end = script.frameCount();
+  if (options.segment) {
+    frames_ =
+        segmentFrames(*options.segment, script.frameCount(), keyframeInterval(script.frameRate));
+  }
 }
 
 DemoGame::~DemoGame() { GamePad::SetSource(nullptr); }
@@ -128,6 +136,7 @@ void DemoGame::LoadContent() {
     fo.overlay = options_.overlay;
     fo.video = options_.video;
     fo.framesDir = options_.framesDir;
+    fo.firstFrameIndex = static_cast<int>(frames_.first);
     output_ = std::make_unique<FrameOutput>(scene_, fo);
   }
   // frame, fps, ETA on stderr when it is a terminal; --quiet silences it
@@ -242,7 +251,8 @@ void DemoGame::Update(const GameTime& gameTime) {
   whole.lap(timings_.total);
   progress_->update(static_cast<int>(gameTime.Frame + 1));
 
-  if (gameTime.Frame + 1 >= script_.frameCount()) Exit();
+  // A SIGINT / SIGTERM (render::InterruptHandling) ends the run with this frame.
+  if (gameTime.Frame + 1 >= frames_.end || render::interruptSignal() != 0) Exit();
 }
 
 void DemoGame::settleCamera(const Eigen::Vector3f& focus, const Eigen::Vector3f& orientation,
@@ -303,10 +313,10 @@ FrameState DemoGame::frameState() const {
 }
 
 void DemoGame::Draw(const GameTime& gameTime) {
-  (void)gameTime;
   if (!output_) return;
   const FrameState s = frameState();
-  output_->record(s);
+  output_->record(s);  // the trail, also before a segment: its first picture shows the same
+  if (gameTime.Frame < frames_.first) return;
   if (options_.pixelCheck) {
     rows_.back().pixelSeenFraction = float(output_->playerCoverage(s).fraction());
   }
@@ -319,15 +329,41 @@ void DemoGame::Draw(const GameTime& gameTime) {
   screenshots_.insert(screenshots_.end(), paths.begin(), paths.end());
 }
 
+std::string interruptedComment(const PlayResult& r, std::size_t framesPlayed) {
+  return "# interrupted by " + render::signalName(r.interruptedBy) + ": frames " +
+         std::to_string(framesPlayed) + " of " + std::to_string(r.framesPlanned) + " played";
+}
+
+std::string interruptedJson(const PlayResult& r, const std::vector<TelemetryRow>& rows) {
+  return "\"interrupted\": {\"signal\": " + jsonString(render::signalName(r.interruptedBy)) +
+         ", \"frames_played\": " + std::to_string(rows.size()) +
+         ", \"frames_planned\": " + std::to_string(r.framesPlanned) +
+         ", \"video_removed\": " + (r.videoLost.empty() ? "false" : "true") + "}";
+}
+
 std::string defaultOutDir(const std::string& scriptPath) {
   return (std::filesystem::path("out") / std::filesystem::path(scriptPath).stem()).string();
+}
+
+void finishVideo(FrameOutput& out, PlayResult& result) {
+  try {
+    out.finish();
+    if (!out.videoPath().empty()) result.videoPath = out.videoPath();
+  } catch (const std::runtime_error& e) {
+    if (result.interruptedBy == 0) throw;
+    result.videoLost = e.what();  // the writer removed its temporary file
+  }
 }
 
 PlayResult play(const PlayOptions& given) {
   PlayOptions options = given;
   const auto wallStart = std::chrono::steady_clock::now();
   const Script script = LoadScript(options.script);
-  if (options.outDir.empty()) options.outDir = defaultOutDir(options.script);
+  if (options.outDir.empty()) {
+    options.outDir = options.segment ? defaultSegmentOutDir(options.script, *options.segment)
+                                     : defaultOutDir(options.script);
+  }
+  if (options.segment) checkSegmentOptions(options, script);
   if (options.pixelCheck && !options.render) {
     throw std::invalid_argument("--pixel-check counts rendered pixels; drop --no-render");
   }
@@ -348,9 +384,10 @@ PlayResult play(const PlayOptions& given) {
 
   PlayResult result;
   result.outDir = options.outDir;
+  result.interruptedBy = render::interruptSignal();
+  result.framesPlanned = static_cast<int>(game.endFrame() - game.firstFrame());  // a segment's
   if (FrameOutput* out = game.output()) {
-    out->finish();
-    result.videoPath = out->videoPath();
+    finishVideo(*out, result);
     result.backendName = out->backendName();
     result.glRenderer = out->glRenderer();
     result.glVersion = out->glVersion();
@@ -358,29 +395,44 @@ PlayResult play(const PlayOptions& given) {
   result.screenshots = game.screenshots();
   result.timings = game.timings();
   result.loadSeconds = game.loadSeconds();
-  writeRunRecord(
-      game, options.script, script,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(), result);
+  const double wallTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  writeRunRecord(game, options.script, script, wallTime, result);
+  if (options.segment) writeSegmentRecord(game, options, script, result, wallTime);
   return result;
+}
+
+std::vector<std::pair<std::string, std::string>> runRecordFields(const DemoGame& game,
+                                                                 const std::string& scriptPath,
+                                                                 const Script& script,
+                                                                 const PlayResult& result) {
+  return {{"script", scriptPath},
+          {"level", script.level},
+          {"avoidance", game.avoidance()},
+          {"backend", result.backendName.empty() ? "none" : result.backendName}};
 }
 
 void writeRunRecord(const DemoGame& game, const std::string& scriptPath, const Script& script,
                     double wallTime, PlayResult& result) {
   const bool pixels = game.pixelCheck();
+  const std::vector<TelemetryRow>& all = game.telemetry();
+  const std::vector<TelemetryRow> rows(
+      all.begin() + std::min<std::ptrdiff_t>(std::ptrdiff_t(all.size()), game.firstFrame()),
+      all.end());
   std::string csv = telemetryHeader(pixels) + "\n";
-  for (const TelemetryRow& r : game.telemetry()) csv += telemetryLine(r, pixels) + "\n";
+  for (const TelemetryRow& r : rows) csv += telemetryLine(r, pixels) + "\n";
+  if (result.interruptedBy != 0) csv += interruptedComment(result, rows.size()) + "\n";
   result.telemetryPath = (std::filesystem::path(result.outDir) / "telemetry.csv").string();
   render::writeFileAtomically(result.telemetryPath, csv);
-  result.summary = summarize(game.telemetry(), 1.0 / script.frameRate);
+  result.summary = summarize(rows, 1.0 / script.frameRate);
   result.summary.wallTime = wallTime;
   result.summaryPath = (std::filesystem::path(result.outDir) / "summary.json").string();
-  const std::vector<std::pair<std::string, std::string>> fields = {
-      {"script", scriptPath},
-      {"level", script.level},
-      {"avoidance", game.avoidance()},
-      {"backend", result.backendName.empty() ? "none" : result.backendName}};
+  std::vector<std::pair<std::string, std::string>> fields =
+      runRecordFields(game, scriptPath, script, result);
+  if (game.segment()) fields.emplace_back("segment", segmentName(*game.segment()));
   std::vector<std::string> members;
-  if (pixels) members.push_back(pixelCheckJson(comparePixelCheck(game.telemetry())));
+  if (pixels) members.push_back(pixelCheckJson(comparePixelCheck(rows)));
+  if (result.interruptedBy != 0) members.push_back(interruptedJson(result, rows));
   render::writeFileAtomically(result.summaryPath, summaryJson(result.summary, fields, members));
 }
 

@@ -53,6 +53,12 @@ class DemoGame : public Game {
   const std::vector<std::string>& screenshots() const { return screenshots_; }
   const FrameTimings& timings() const { return timings_; }
   double loadSeconds() const { return loadSeconds_; }
+  /// --segment, when given.
+  const std::optional<Segment>& segment() const { return options_.segment; }
+  /// The frame after the last one played: the segment's end, else the script's frame count.
+  std::int64_t endFrame() const { return frames_.end; }
+  /// The first frame drawn and recorded: the segment's first (PlayOptions::segment), else 0.
+  std::int64_t firstFrame() const { return frames_.first; }
   /// Whether each frame's player pixels are counted (--pixel-check).
   bool pixelCheck() const { return options_.pixelCheck; }
   /// Ends the progress line (if one was shown).
@@ -79,6 +85,7 @@ class DemoGame : public Game {
 
   const Script& script_;
   PlayOptions options_;
+  FrameRange frames_;  // the frames played to (end) and of them those drawn (from first)
   ScriptEvents events_;
   render::SceneData scene_;
   std::unique_ptr<CollisionWorld> world_;
@@ -104,9 +111,26 @@ constexpr float kSettleSeconds = 1.0f;
 /// The script's camera mode name for a camera mode.
 const char* modeName(CamMode mode);
 
-/// Writes what a finished run leaves in result.outDir: telemetry.csv (every frame) and
+/// Finishes `out`'s video into result.videoPath; when result.interruptedBy is set and that
+/// fails, notes why in result.videoLost (the temporary file is gone) instead of throwing.
+void finishVideo(FrameOutput& out, PlayResult& result);
+/// The last line telemetry.csv of an interrupted run gets: "# interrupted by SIGTERM: frames
+/// 361 of 4320 played".
+std::string interruptedComment(const PlayResult& result, std::size_t framesPlayed);
+/// summary.json's "interrupted" member: signal, frames played and planned, video_removed.
+std::string interruptedJson(const PlayResult& result, const std::vector<TelemetryRow>& rows);
+
+/// summary.json's string fields: script, level, avoidance, backend ("none" when empty).
+std::vector<std::pair<std::string, std::string>> runRecordFields(const DemoGame& game,
+                                                                 const std::string& scriptPath,
+                                                                 const Script& script,
+                                                                 const PlayResult& result);
+
+/// Writes what a finished run leaves in result.outDir: telemetry.csv (every frame from
+/// game.firstFrame()) and
 /// summary.json (its metrics, the script, level, avoidance and result.backendName, "none"
-/// when empty); fills result's paths and summary. wallTime: s the run took.
+/// when empty); fills result's paths and summary. wallTime: s the run took. With
+/// result.interruptedBy set, both say the run was interrupted (interruptedComment/Json).
 void writeRunRecord(const DemoGame& game, const std::string& scriptPath, const Script& script,
                     double wallTime, PlayResult& result);
 

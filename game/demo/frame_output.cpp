@@ -7,6 +7,8 @@
 #include <gamecam/render/renderer.h>
 #include <gamecam/render/video_writer.h>
 
+#include "segment.h"
+
 namespace gamecam::game {
 
 namespace {
@@ -36,10 +38,12 @@ FrameOutput::FrameOutput(const render::SceneData& scene, const FrameOutputOption
     vs.width = options.width;
     vs.height = options.height;
     vs.framesPerSecond = options.frameRate;
+    vs.keyframeInterval = keyframeInterval(options.frameRate);  // segments cut on key frames
     video_ = std::make_unique<render::VideoWriter>(options.video, vs);
   }
   if (!options.framesDir.empty()) {
     frames_ = std::make_unique<render::FrameSequence>(options.framesDir);
+    frames_->startAt(options.firstFrameIndex);
   }
 }
 

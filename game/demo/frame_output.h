@@ -34,6 +34,7 @@ struct FrameOutputOptions {
   bool overlay = false;          ///< HUD + director's view
   std::string video;             ///< MP4 path; empty: none
   std::string framesDir;         ///< PNG sequence folder; empty: none
+  int firstFrameIndex = 0;       ///< the sequence's first file is frame_<this>.png (segments)
   double trailSeconds = 3.0;     ///< s of camera trail in the director's view
 };
 

@@ -1,6 +1,7 @@
 // gamecam: the demo program. Subcommands: play (a scripted playthrough,
 // headless, with screenshots, video and telemetry; --compare plays it under several
-// avoidance strategies as a split screen), compare (the golden-image comparator), random
+// avoidance strategies as a split screen; --segment K/N one part of it), join (segments put
+// back together), compare (the golden-image comparator), random
 // (generated levels played with random scripts), bench, golden. With no arguments
 // it plays the tour with the overlay and writes out/tour/tour.mp4, its screenshots, telemetry and
 // summary.
@@ -18,6 +19,7 @@
 #include <gamecam/game/script_error.h>
 #include <gamecam/render/backend.h>
 #include <gamecam/render/compare_cli.h>
+#include <gamecam/render/interrupt.h>
 #include <gamecam/render/llvmpipe_tuning.h>
 
 #include "bench.h"
@@ -26,6 +28,8 @@
 #include "golden.h"
 #include "play_options.h"
 #include "random_cli.h"
+#include "segment.h"
+#include "segment_join.h"
 #include "shot_times.h"
 
 #ifndef GAMECAM_SOURCE_DIR
@@ -42,8 +46,25 @@ std::string tourScript() {
   return std::string(GAMECAM_SOURCE_DIR) + "/scripts/tour.yaml";
 }
 
+// What an interrupted run says, and its exit code (128 + the signal: 130 SIGINT, 143 SIGTERM);
+// 0 when it was not interrupted.
+int reportInterrupt(int signal, int played, int planned, const std::string& videoLost) {
+  if (signal == 0) return 0;
+  std::fprintf(stderr,
+               "gamecam play: interrupted by %s: %d of %d frames played; telemetry, summary and "
+               "pictures cover them\n",
+               gamecam::render::signalName(signal).c_str(), played, planned);
+  if (!videoLost.empty()) {
+    std::fprintf(stderr,
+                 "gamecam play: the video so far could not be finished and was removed: %s\n",
+                 videoLost.c_str());
+  }
+  return 128 + signal;
+}
+
 int runPlay(PlayOptions options) {
   gamecam::render::tuneMallocForLlvmpipe();
+  const gamecam::render::InterruptHandling interrupts;  // SIGINT/SIGTERM: stop at the next frame
   try {
     const gamecam::game::PlayResult r = gamecam::game::play(options);
     if (!options.quiet) {
@@ -60,7 +81,8 @@ int runPlay(PlayOptions options) {
       for (const auto& p : r.screenshots) std::printf("      %s\n", p.c_str());
       if (!r.videoPath.empty()) std::printf("      %s\n", r.videoPath.c_str());
     }
-    return 0;
+    std::fflush(stdout);
+    return reportInterrupt(r.interruptedBy, r.summary.frames, r.framesPlanned, r.videoLost);
   } catch (const gamecam::game::ScriptError& e) {
     std::fprintf(stderr, "%s\n", e.what());
   } catch (const gamecam::game::LevelError& e) {
@@ -76,6 +98,7 @@ int runPlay(PlayOptions options) {
 // `gamecam play SCRIPT --compare A,B,...`: the split screen, then each strategy's figures.
 int runCompare(const PlayOptions& options, const std::vector<std::string>& strategies) {
   gamecam::render::tuneMallocForLlvmpipe();
+  const gamecam::render::InterruptHandling interrupts;  // SIGINT/SIGTERM: stop at the next frame
   try {
     const gamecam::game::CompareResult r = gamecam::game::comparePlay(options, strategies);
     if (!options.quiet) {
@@ -99,7 +122,10 @@ int runCompare(const PlayOptions& options, const std::vector<std::string>& strat
       if (!r.framesDir.empty()) std::printf("      %s/frame_*.png\n", r.framesDir.c_str());
       if (!r.videoPath.empty()) std::printf("      %s\n", r.videoPath.c_str());
     }
-    return 0;
+    std::fflush(stdout);
+    const int played = r.plays.empty() ? 0 : r.plays.front().summary.frames;
+    const int planned = r.plays.empty() ? 0 : r.plays.front().framesPlanned;
+    return reportInterrupt(r.interruptedBy, played, planned, r.videoLost);
   } catch (const gamecam::game::ScriptError& e) {
     std::fprintf(stderr, "%s\n", e.what());
   } catch (const std::exception& e) {
@@ -123,6 +149,7 @@ int main(int argc, char** argv) {
   if (std::string(argv[1]) == "bench") {
     return gamecam::game::benchMain(argc - 1, argv + 1, tourScript().c_str());
   }
+  if (std::string(argv[1]) == "join") return gamecam::game::joinMain(argc - 1, argv + 1);
   if (std::string(argv[1]) == "random") {
     return gamecam::game::randomMain(argc - 1, argv + 1, tourScript());
   }
@@ -170,6 +197,12 @@ int main(int argc, char** argv) {
   play->add_flag("--pixel-check", o.pixelCheck,
                  "Also count the player's rendered pixels every frame: telemetry gets "
                  "pixel_seen_fraction, summary.json pixel_check (README 'The pixel check')");
+  std::string segment;
+  play->add_option("--segment", segment,
+                   "K/N: render only the K-th of N equal parts of the timeline (from 1; the frames "
+                   "before it are simulated without drawing); auto: K and N from a CI matrix "
+                   "(GAMECAM_SEGMENT), a Kubernetes Indexed Job or a Slurm job array. `gamecam "
+                   "join` puts the parts together (README 'Splitting a video across machines')");
   play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
   app.add_subcommand("bench",
                      "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
@@ -180,6 +213,9 @@ int main(int argc, char** argv) {
   app.add_subcommand("golden",
                      "Golden-image checks: gamecam golden check|update SCRIPT... (see gamecam "
                      "golden --help)");
+  app.add_subcommand("join",
+                     "Put the segments of a playthrough back together: gamecam join OUT "
+                     "SEGMENT_DIR... (see gamecam join --help)");
   app.add_subcommand("compare",
                      "Compare two PNGs with the golden tolerance: gamecam compare ACTUAL EXPECTED "
                      "[--diff DIFF] (see gamecam compare --help)");
@@ -214,6 +250,21 @@ int main(int argc, char** argv) {
         o.shotsAt = gamecam::game::parseShotTimes(shotsAt);
       } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "gamecam play: %s\n", e.what());
+        return 2;
+      }
+    }
+    if (play->count("--segment") > 0) {
+      try {
+        o.segment = segment == "auto" ? gamecam::game::segmentFromEnvironment()
+                                      : gamecam::game::parseSegment(segment);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "gamecam play: %s\n", e.what());
+        return 2;
+      }
+      if (play->count("--compare") > 0) {
+        std::fprintf(stderr,
+                     "gamecam play: --segment does not combine with --compare; split a "
+                     "comparison by running --avoidance NAME --segment K/N per strategy\n");
         return 2;
       }
     }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "segment.h"
 #include "telemetry.h"
 
 namespace gamecam::game {
@@ -26,6 +27,9 @@ struct PlayOptions {
   std::vector<double> shotsAt;           ///< --shots-at: extra screenshots at these times, s
   bool pixelCheck = false;               ///< --pixel-check: count the player's pixels each frame
   bool profile = false;                  ///< time the parts of each frame (gamecam bench)
+  /// --segment K/N: render, encode and record only segment K of N of the timeline; the frames
+  /// before it are simulated without drawing (README 'Splitting a video across machines').
+  std::optional<Segment> segment;
 };
 
 /// Wall time spent in each part of the frames, s (PlayOptions::profile).
@@ -52,6 +56,12 @@ struct PlayResult {
   Summary summary;
   FrameTimings timings;      ///< filled when PlayOptions::profile
   double loadSeconds = 0.0;  ///< s, loading the level and building the world
+  /// The SIGINT / SIGTERM that stopped the run after the frames in the telemetry
+  /// (render::interruptSignal()); 0: it ran to its end.
+  int interruptedBy = 0;
+  int framesPlanned = 0;  ///< frames the run was to play (with --segment, the segment's)
+  /// Set when the video of an interrupted run could not be finished (it was removed): why.
+  std::string videoLost;
 };
 
 /// Runs the playthrough. Throws ScriptError, LevelError, render::BackendError or

@@ -37,15 +37,15 @@ std::string telemetryLine(const TelemetryRow& r, bool pixelCheck) {
   return std::string(buf) + pixel;
 }
 
-namespace {
-
-std::uint64_t fnv1a(std::uint64_t h, const std::string& s) {
-  for (unsigned char c : s) {
+std::uint64_t stateHashStep(std::uint64_t h, const std::string& line) {
+  for (unsigned char c : line) {
     h ^= c;
     h *= 1099511628211ull;
   }
   return h;
 }
+
+namespace {
 
 // Counts reversals of x with hysteresis: a reversal is a change between rising
 // and falling, each move at least `amplitude` long (smaller wiggles are noise).
@@ -147,14 +147,14 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   Summary s;
   s.frames = static_cast<int>(rows.size());
   s.duration = s.frames * dt;
-  s.stateHash = 14695981039346656037ull;
+  s.stateHash = kStateHashStart;
   int run = 0, longestRun = 0, badRun = 0, longestBadRun = 0;
   double seenSum = 0.0;
   std::vector<double> distances;
   distances.reserve(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     const TelemetryRow& r = rows[i];
-    s.stateHash = fnv1a(s.stateHash, telemetryLine(r));
+    s.stateHash = stateHashStep(s.stateHash, telemetryLine(r));
     if (r.occluded) {
       ++s.occludedFrames;
       longestRun = std::max(longestRun, ++run);

@@ -90,6 +90,12 @@ struct Summary {
   std::uint64_t stateHash = 0;         ///< FNV-1a over every row's line: the determinism gate
 };
 
+/// The state hash before any row (FNV-1a's offset basis).
+constexpr std::uint64_t kStateHashStart = 14695981039346656037ull;
+/// The state hash `hash` continued over one row's telemetryLine() (no newline): Summary's
+/// stateHash is this over every row from kStateHashStart, so hashes of consecutive parts chain.
+std::uint64_t stateHashStep(std::uint64_t hash, const std::string& line);
+
 /// Computes the summary of rows taken at a fixed step `dt` (s).
 Summary summarize(const std::vector<TelemetryRow>& rows, double dt,
                   const MetricThresholds& thresholds = MetricThresholds{});

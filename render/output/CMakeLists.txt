@@ -6,6 +6,7 @@ find_path(GAMECAM_STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED
 
 add_library(gamecam_output STATIC
   atomic_file.cpp
+  interrupt.cpp
   png_io.cpp
   png_encode_zlib.cpp
   png_encode_stb_deflate.cpp

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <gamecam/render/atomic_file.h>
+#include <gamecam/render/interrupt.h>
 
 namespace gamecam::render {
 namespace {
@@ -70,10 +71,12 @@ void writeFileAtomically(const std::string& path, const void* data, std::size_t 
     if (fd < 0 && errno != EEXIST) throwCreateError(path, errno);
   }
   if (fd < 0) throwCreateError(path, EEXIST);
+  const int registered = registerTemporaryFile(temp);  // a second SIGINT/SIGTERM removes it
 
   auto fail = [&](const char* step, int err) {
     if (fd >= 0) ::close(fd);
     ::unlink(temp.c_str());
+    unregisterTemporaryFile(registered);
     throw std::runtime_error("cannot write '" + path + "': " + step + " failed (" +
                              std::strerror(err) + ")");
   };
@@ -96,10 +99,12 @@ void writeFileAtomically(const std::string& path, const void* data, std::size_t 
   if (::rename(temp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(temp.c_str());
+    unregisterTemporaryFile(registered);
     throw std::runtime_error("cannot write '" + path + "': renaming the temporary file '" + temp +
                              "' over it failed (" + std::strerror(err) + ")" +
                              (err == EISDIR ? "; a folder of that name exists" : ""));
   }
+  unregisterTemporaryFile(registered);
 }
 
 void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {

@@ -45,7 +45,7 @@ std::string FrameSequence::framePath(int index) const {
 }
 
 std::string FrameSequence::addFrame(const Image& frame) {
-  std::string path = framePath(count_);
+  std::string path = framePath(first_ + count_);
   writePng(path, frame, options_);
   ++count_;
   return path;

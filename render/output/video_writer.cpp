@@ -26,6 +26,7 @@
 #include <vector>
 
 #include <gamecam/render/atomic_file.h>
+#include <gamecam/render/interrupt.h>
 #include <gamecam/render/video_writer.h>
 
 #include "yuv420.h"
@@ -387,6 +388,10 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
                                 std::to_string(settings.threads));
   }
   if (settings.ffmpeg.empty()) throw std::invalid_argument("VideoWriter: empty ffmpeg program");
+  if (settings.keyframeInterval < 0) {
+    throw std::invalid_argument("VideoWriter: keyframeInterval must be >= 0, got " +
+                                std::to_string(settings.keyframeInterval));
+  }
 
   // Reserve the temporary name ourselves: this reports an unwritable folder now, with a
   // clear message, instead of through ffmpeg after the first frames.
@@ -405,6 +410,7 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
     }
     ::close(fd);
   }
+  tempSlot_ = registerTemporaryFile(tempPath_);  // a second SIGINT/SIGTERM removes it
 
   const bool yuv = settings.pipeFormat == VideoPipeFormat::Yuv420;
   const detail::Yuv420Layout layout = detail::yuv420LayoutFor(settings.width, settings.height);
@@ -438,6 +444,10 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
     args.insert(args.end(), {"-crf", std::to_string(settings.crf)});
   }
   if (settings.threads > 0) args.insert(args.end(), {"-threads", std::to_string(settings.threads)});
+  if (settings.keyframeInterval > 0) {
+    args.insert(args.end(),
+                {"-g", std::to_string(settings.keyframeInterval), "-sc_threshold", "0"});
+  }
   args.insert(args.end(), {"-pix_fmt", "yuv420p"});
   if (yuv) {  // what convertRgbaToYuv420() produces, from sRGB frames
     args.insert(args.end(), {"-colorspace", "smpte170m", "-color_range", "tv", "-color_primaries",
@@ -453,7 +463,7 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
   int pipeFds[2];
   if (::pipe2(pipeFds, O_CLOEXEC) != 0) {
     const int err = errno;
-    ::unlink(tempPath_.c_str());
+    removeTemp();
     throw std::runtime_error("cannot write video '" + path_ + "': pipe() failed (" +
                              std::strerror(err) + ")");
   }
@@ -473,7 +483,11 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
   sigaddset(&defaults, SIGPIPE);
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  // Its own process group: a terminal's Ctrl-C (SIGINT to the foreground group) reaches this
+  // process, which then finishes the video, and not ffmpeg, which would end it first.
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr,
+                           POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
 
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -492,7 +506,7 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
     ::close(pipeFds[1]);
     if (stderrFd_ >= 0) ::close(stderrFd_);
     stderrFd_ = -1;
-    ::unlink(tempPath_.c_str());
+    removeTemp();
     const bool onPath = settings.ffmpeg.find('/') == std::string::npos;
     if (rc == ENOENT) {
       throw std::runtime_error(
@@ -506,6 +520,7 @@ VideoWriter::VideoWriter(std::string path, const VideoSettings& settings)
                              settings.ffmpeg + "' (" + std::strerror(rc) + ")");
   }
   pipeFd_ = pipeFds[1];
+  childSlot_ = registerChildProcess(pid_);  // a second SIGINT/SIGTERM kills and reaps it
   // In the background ffmpeg runs under SCHED_IDLE, only where that can be undone (see
   // EncoderPriority). posix_spawn() takes no SCHED_IDLE, so it is set here: posix_spawnp()
   // returns once the child has exec'd, before ffmpeg has made any thread (threads inherit it).
@@ -546,9 +561,15 @@ void VideoWriter::raiseEncoderPriority() {
 VideoWriter::~VideoWriter() {
   if (!finished_) {
     stopChild();
-    ::unlink(tempPath_.c_str());
+    removeTemp();
   }
   if (stderrFd_ >= 0) ::close(stderrFd_);
+}
+
+void VideoWriter::removeTemp() {
+  ::unlink(tempPath_.c_str());
+  unregisterTemporaryFile(tempSlot_);
+  tempSlot_ = -1;
 }
 
 void VideoWriter::stopWriter() {
@@ -565,6 +586,8 @@ void VideoWriter::stopChild() {
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
     pid_ = -1;
+    unregisterChildProcess(childSlot_);
+    childSlot_ = -1;
   }
 }
 
@@ -578,13 +601,15 @@ int VideoWriter::reap() {
   while ((r = ::waitpid(pid_, &raw, 0)) < 0 && errno == EINTR) {
   }
   pid_ = -1;
+  unregisterChildProcess(childSlot_);
+  childSlot_ = -1;
   return r > 0 ? raw : -1;
 }
 
 void VideoWriter::fail(const std::string& what, int rawStatus) {
   failed_ = true;
   finished_ = true;
-  ::unlink(tempPath_.c_str());
+  removeTemp();
   std::string status = "failed";
   if (rawStatus >= 0 && WIFEXITED(rawStatus)) {
     status = "exited with code " + std::to_string(WEXITSTATUS(rawStatus));
@@ -645,7 +670,7 @@ void VideoWriter::finish() {
     failed_ = true;
     finished_ = true;
     stopChild();
-    ::unlink(tempPath_.c_str());
+    removeTemp();
     throw std::runtime_error("cannot write video '" + path_ + "': no frames were added");
   }
   const int raw = reap();
@@ -656,9 +681,12 @@ void VideoWriter::finish() {
          raw);
   }
   finished_ = true;
-  if (::rename(tempPath_.c_str(), path_.c_str()) != 0) {
+  if (::rename(tempPath_.c_str(), path_.c_str()) == 0) {
+    unregisterTemporaryFile(tempSlot_);
+    tempSlot_ = -1;
+  } else {
     const int e = errno;
-    ::unlink(tempPath_.c_str());
+    removeTemp();
     failed_ = true;
     throw std::runtime_error("cannot write video '" + path_ + "': renaming '" + tempPath_ +
                              "' failed (" + std::strerror(e) + ")");

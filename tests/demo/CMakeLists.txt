@@ -5,6 +5,7 @@ add_executable(demo_tests
   camera_glue_test.cpp
   compare_test.cpp
   frame_composer_test.cpp
+  interrupt_test.cpp
   pixel_agreement_test.cpp
   pixel_check_test.cpp
   shot_quality_test.cpp
@@ -13,6 +14,7 @@ add_executable(demo_tests
   playthrough_test.cpp
   random_play_test.cpp
   random_run_test.cpp
+  segment_test.cpp
   situation_scripts_test.cpp
   situations_test.cpp
   summary_fields_test.cpp

@@ -19,12 +19,15 @@ class FrameSequence {
   /// or is not a folder.
   explicit FrameSequence(std::string folder, const PngWriteOptions& options = {});
 
+  /// Numbers the frames from `index` instead of 0 (a segment of a longer run: its frame_NNNNN.png
+  /// names are the whole run's). Call before the first addFrame().
+  void startAt(int index) { first_ = index; }
   /// Writes the next frame and returns its path. Throws std::runtime_error on failure.
   std::string addFrame(const Image& frame);
 
   /// The path frame `index` has (or will have).
   std::string framePath(int index) const;
-  /// Frames written so far.
+  /// Frames written so far (from the startAt() index).
   int frameCount() const { return count_; }
   /// The folder.
   const std::string& folder() const { return folder_; }
@@ -32,6 +35,7 @@ class FrameSequence {
  private:
   std::string folder_;
   PngWriteOptions options_;
+  int first_ = 0;
   int count_ = 0;
 };
 

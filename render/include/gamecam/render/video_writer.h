@@ -63,6 +63,10 @@ struct VideoSettings {
   /// did not move the tour's 720p throughput against one (bench_render, rows interleaved in one
   /// process, 12-20 runs each: -3 % to +11 %, inside this machine's run-to-run noise).
   int threads = 1;
+  /// Frames from one key frame to the next (x264 keyint, scene cuts off); 0: x264's default
+  /// (250, key frames also at scene cuts). `gamecam play` gives one second, so a segment
+  /// (`--segment`) cut on a second starts on a key frame and encodes to the same pictures.
+  int keyframeInterval = 0;
   /// What is piped to ffmpeg (see VideoPipeFormat).
   VideoPipeFormat pipeFormat = VideoPipeFormat::Yuv420;
   /// How ffmpeg is scheduled (see EncoderPriority).
@@ -139,6 +143,7 @@ class VideoWriter {
   void stopWriter();  // lets the writer thread send what is queued, then joins it
   int reap();         // stops the writer, closes the pipe, waits for ffmpeg; its status or -1
   void stopChild();   // kills and reaps ffmpeg
+  void removeTemp();  // removes the temporary file (and its interrupt registration)
   void raiseEncoderPriority();                // every ffmpeg thread from SCHED_IDLE to SCHED_OTHER
   void checkFrame(const Image& frame) const;  // throws for a finished video or a wrong size
   void queued(int err);  // counts a queued frame, or fails with the queue's error
@@ -149,8 +154,10 @@ class VideoWriter {
   std::string commandLine_;
   VideoSettings settings_;
   pid_t pid_ = -1;
-  int pipeFd_ = -1;    // write end of ffmpeg's stdin
-  int stderrFd_ = -1;  // memfd holding ffmpeg's stderr
+  int pipeFd_ = -1;     // write end of ffmpeg's stdin
+  int stderrFd_ = -1;   // memfd holding ffmpeg's stderr
+  int tempSlot_ = -1;   // registerTemporaryFile handle of tempPath_
+  int childSlot_ = -1;  // registerChildProcess handle of pid_
   int frames_ = 0;
   bool finished_ = false;
   bool failed_ = false;
