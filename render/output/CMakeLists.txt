@@ -9,6 +9,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET GLOBAL spng)  # Debian: libspng-
 add_library(gamecam_output STATIC
   atomic_file.cpp
   json_file.cpp
+  interrupt.cpp
   png_io.cpp
   png_chunk_check.cpp
   video_writer.cpp
