@@ -21,6 +21,7 @@ add_library(gamecam_demo
   split_screen.cpp
   summary_fields.cpp
   telemetry.cpp
+  view_distances.cpp
 )
 target_include_directories(gamecam_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gamecam_demo PUBLIC gamecam::camera gamecam_framework gamecam_level

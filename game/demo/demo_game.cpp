@@ -16,6 +16,7 @@
 #include "ground_truth.h"
 #include "level_assets.h"
 #include "pixel_check.h"
+#include "view_distances.h"
 
 namespace gamecam::game {
 
@@ -111,8 +112,22 @@ void DemoGame::Initialize() {
 
 void DemoGame::LoadContent() {
   const Clock::time_point start = Clock::now();
+  // Without rendering no texture is read (nothing would draw it); --strict-assets or the
+  // script's strict_assets turns a texture that cannot be used into an error.
+  const TextureLoading textures = !options_.render ? TextureLoading::Skip
+                                  : options_.strictAssets || script_.strictAssets
+                                      ? TextureLoading::Strict
+                                      : TextureLoading::Lenient;
+  const bool quiet = options_.quiet;
   scene_ = loadLevelFile(script_.level, script_.levelUpAxis == UpAxis::Z,
-                         static_cast<float>(script_.levelScale));
+                         static_cast<float>(script_.levelScale), textures,
+                         [quiet](const std::string& message) {
+                           if (!quiet) std::fprintf(stderr, "warning: %s\n", message.c_str());
+                         });
+  // a kilometre-scale level pushes the far plane out to its size (viewDistancesFor)
+  CameraSettings settings = camera_.settings();
+  settings.farPlane = viewDistancesFor(scene_).farPlane;
+  camera_.setSettings(settings);
   world_ = std::make_unique<CollisionWorld>(scene_);
   player_ = std::make_unique<PlayerController>(world_->bulletWorld(), PlayerSettings{},
                                                script_.player.position, script_.player.yawDeg);

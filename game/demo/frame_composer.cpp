@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "view_distances.h"
+
 namespace gamecam::game {
 
 namespace {
@@ -51,6 +53,12 @@ render::HudLine shotLine(const FrameState& s) {
 FrameComposer::FrameComposer(const render::SceneData& scene, const FrameComposerOptions& options)
     : options_(options) {
   environment_.ground.height = scene.boundsMin.y() - 0.02f;  // under the level's own floors
+  // fog and ground reach as far as the level does (viewDistancesFor)
+  const ViewDistances distances = viewDistancesFor(scene);
+  environment_.fog.start = distances.fogStart;
+  environment_.fog.end = distances.fogEnd;
+  environment_.ground.radius = distances.groundRadius;
+  directorFarPlane_ = distances.directorFarPlane;
   trailLength_ = std::max<std::size_t>(2, std::size_t(options.trailSeconds * options.frameRate));
 }
 
@@ -124,7 +132,8 @@ render::Frame FrameComposer::compose(const FrameState& s) const {
       mid + (0.55f * back + 0.8f * Eigen::Vector3f::UnitY() + 0.45f * side).normalized() *
                 (1.6f * span + 6.0f);
   d.view.view = render::lookAt(eye, mid);
-  d.view.projection = render::perspective(50.0f, float(vp.width) / float(vp.height), 0.2f, 2000.0f);
+  d.view.projection =
+      render::perspective(50.0f, float(vp.width) / float(vp.height), 0.2f, directorFarPlane_);
 
   render::DebugPrimitives& dbg = d.debug;
   // the trail: the camera's last seconds, fading out

@@ -54,7 +54,8 @@ render::HudLine shotLine(const FrameState& state);
 
 class FrameComposer {
  public:
-  /// Takes the ground height from `scene`'s bounds (the scene is not kept).
+  /// Takes the ground height, fog and ground extent and the director's far plane from
+  /// `scene`'s bounds (viewDistancesFor; the scene is not kept).
   FrameComposer(const render::SceneData& scene, const FrameComposerOptions& options);
 
   /// Records this frame's camera position for the trail (call every frame).
@@ -69,6 +70,7 @@ class FrameComposer {
   std::deque<Eigen::Vector3f> trail_;
   std::size_t trailLength_ = 180;
   render::Environment environment_;
+  float directorFarPlane_ = 2000.0f;  // m
 };
 
 }  // namespace gamecam::game

@@ -170,7 +170,10 @@ int main(int argc, char** argv) {
   play->add_flag("--pixel-check", o.pixelCheck,
                  "Also count the player's rendered pixels every frame: telemetry gets "
                  "pixel_seen_fraction, summary.json pixel_check (README 'The pixel check')");
-  play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines");
+  play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines, no warnings");
+  play->add_flag("--strict-assets", o.strictAssets,
+                 "A missing or unreadable texture is an error (exit 2), not a warning (as the "
+                 "script's strict_assets: true)");
   app.add_subcommand("bench",
                      "Simulation speed (no rendering): gamecam bench [SCRIPT] [--repeat N]");
   app.add_subcommand("random",

@@ -23,6 +23,7 @@ struct PlayOptions {
   bool overlay = false;                  ///< --overlay: HUD and director's view
   std::optional<std::string> avoidance;  ///< --avoidance, overrides the script's
   bool quiet = false;                    ///< --quiet: no progress line, no info lines
+  bool strictAssets = false;             ///< --strict-assets: a texture warning is an error
   std::vector<double> shotsAt;           ///< --shots-at: extra screenshots at these times, s
   bool pixelCheck = false;               ///< --pixel-check: count the player's pixels each frame
   bool profile = false;                  ///< time the parts of each frame (gamecam bench)

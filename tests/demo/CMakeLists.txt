@@ -16,6 +16,7 @@ add_executable(demo_tests
   situation_scripts_test.cpp
   situations_test.cpp
   summary_fields_test.cpp
+  view_distances_test.cpp
 )
 target_link_libraries(demo_tests PRIVATE gamecam_demo GTest::gtest_main)
 target_compile_definitions(demo_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

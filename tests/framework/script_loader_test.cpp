@@ -88,6 +88,29 @@ TEST(ScriptLoader, ReadsEveryFieldOfAFullScript) {
   EXPECT_DOUBLE_EQ(s.frameTime(15), 0.5);
 }
 
+TEST(ScriptLoader, ReadsStrictAssetsAsTrueOrFalseOnly) {
+  TempDir dir;
+  dir.write("level.obj", "placeholder");
+  const auto load = [&](const std::string& value) {
+    return LoadScript(dir.write(
+        "s.yaml", "level: level.obj\nstrict_assets: " + value + "\nduration: 1\ntimeline: []\n"));
+  };
+  EXPECT_TRUE(load("true").strictAssets);
+  EXPECT_FALSE(load("false").strictAssets);
+  EXPECT_FALSE(
+      LoadScript(dir.write("d.yaml", "level: level.obj\nduration: 1\ntimeline: []\n")).strictAssets)
+      << "lenient by default";
+  for (const char* bad : {"yes", "\"true\"", "1", "[true]"}) {
+    try {
+      load(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const ScriptError& e) {
+      EXPECT_NE(std::string(e.what()).find("strict_assets"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ScriptLoader, GivesDefaultsForEveryOptionalKey) {
   TempDir dir;
   dir.write("level.obj", "placeholder");

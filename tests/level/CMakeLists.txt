@@ -7,6 +7,7 @@ add_executable(level_tests
   level_loader_test.cpp
   random_level_test.cpp
   seeded_random_test.cpp
+  texture_loading_test.cpp
 )
 target_link_libraries(level_tests PRIVATE gamecam_level gamecam_levelgen gamecam_player GTest::gmock
                                           GTest::gtest_main)

@@ -148,6 +148,28 @@ void BM_LoadTourSceneOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadTourSceneOnly)->Unit(benchmark::kMillisecond);
 
+/// Loading a level with its textures decoded (arg 0, Lenient: what rendering loads) or none
+/// read (arg 1, Skip: what --no-render loads), the tour and TORCS's alpine-1 (torcs-data).
+void LoadWithTextures(benchmark::State& state, const std::string& path) {
+  gamecam::game::LevelLoadOptions options;
+  options.textures = state.range(0) == 0 ? gamecam::game::TextureLoading::Lenient
+                                         : gamecam::game::TextureLoading::Skip;
+  options.warn = [](const std::string&) {};
+  std::size_t textures = 0;
+  for (auto _ : state) {
+    const gamecam::render::SceneData scene = gamecam::game::LoadLevel(path, options);
+    textures = scene.textures.size();
+    benchmark::DoNotOptimize(scene.meshes.data());
+  }
+  state.counters["textures"] = static_cast<double>(textures);
+}
+void BM_LoadTourTextures(benchmark::State& state) { LoadWithTextures(state, kTour); }
+BENCHMARK(BM_LoadTourTextures)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+void BM_LoadAlpine1Textures(benchmark::State& state) {
+  LoadWithTextures(state, "/usr/share/games/torcs/tracks/road/alpine-1/alpine-1.acc");
+}
+BENCHMARK(BM_LoadAlpine1Textures)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 /// Building the Bullet world for 1M triangles (BVH construction).
 void BM_BuildWorld1M(benchmark::State& state) {
   const gamecam::render::SceneData scene = gamecam::game::BuildDenseTour(1000000).toSceneData();

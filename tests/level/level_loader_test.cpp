@@ -204,19 +204,23 @@ TEST(LevelLoader, ReadsTexturedObjWithMaterials) {
   }
 }
 
-TEST(LevelLoader, NamesAMissingTextureAndCanDropIt) {
+TEST(LevelLoader, NamesAMissingTextureStrictlyAndDropsItLeniently) {
   const fs::path dir = TempDir("missing_texture");
   const fs::path source = Models("glTF2/BoxTextured-glTF");
   fs::copy_file(source / "BoxTextured.gltf", dir / "BoxTextured.gltf");
   fs::copy_file(source / "BoxTextured0.bin", dir / "BoxTextured0.bin");
   const std::string path = (dir / "BoxTextured.gltf").string();
-  const std::string error = ErrorOf([&] { LoadLevel(path); });
+  LevelLoadOptions strict;
+  strict.textures = TextureLoading::Strict;
+  const std::string error = ErrorOf([&] { LoadLevel(path, strict); });
   EXPECT_THAT(error, HasSubstr(path));
   EXPECT_THAT(error, HasSubstr("CesiumLogoFlat.png"));
   EXPECT_THAT(error, HasSubstr("not found"));
   LevelLoadOptions lenient;
-  lenient.allowMissingTextures = true;
+  int warnings = 0;
+  lenient.warn = [&warnings](const std::string&) { ++warnings; };
   const render::SceneData box = LoadLevel(path, lenient);
+  EXPECT_EQ(warnings, 1);
   EXPECT_TRUE(box.textures.empty());
   for (const auto& material : box.materials) EXPECT_EQ(material.textureIndex, -1);
   fs::remove_all(dir);
@@ -233,7 +237,9 @@ class LevelLoaderRejects : public testing::TestWithParam<BadAsset> {};
 
 TEST_P(LevelLoaderRejects, TheAssetWithAnErrorNamingFileAndProblem) {
   const std::string path = std::string(kTestData) + "/" + GetParam().file;
-  const std::string error = ErrorOf([&] { LoadLevel(path); });
+  LevelLoadOptions strict;
+  strict.textures = TextureLoading::Strict;
+  const std::string error = ErrorOf([&] { LoadLevel(path, strict); });
   EXPECT_THAT(error, HasSubstr(path));
   EXPECT_THAT(error, HasSubstr(GetParam().mentions));
 }

@@ -175,9 +175,9 @@ struct Range {
 // ---------------------------------------------------------------------------------------------
 // Schema
 
-const std::vector<std::string_view> kTopKeys = {"level",      "level_up_axis", "level_scale",
-                                                "frame_rate", "duration",      "resolution",
-                                                "player",     "camera",        "timeline"};
+const std::vector<std::string_view> kTopKeys = {
+    "level",    "level_up_axis", "level_scale", "strict_assets", "frame_rate",
+    "duration", "resolution",    "player",      "camera",        "timeline"};
 const std::vector<std::string_view> kPlayerKeys = {"position", "yaw"};
 const std::vector<std::string_view> kCameraKeys = {
     "mode", "tpc_angle", "tpc_distance", "ic_distance", "ic_look_dir", "fpc_offset", "avoidance"};
@@ -258,6 +258,8 @@ class Loader {
           } else if (key == "level_scale") {
             script.levelScale =
                 Number(v, p, "level_scale", Range{1e-6, 1e6}, "metres per level unit");
+          } else if (key == "strict_assets") {
+            script.strictAssets = Boolean(v, p, "strict_assets");
           } else if (key == "frame_rate") {
             script.frameRate = WholeNumber(v, p, "frame_rate", 1, 1000, "frames per second");
           } else if (key == "duration") {
@@ -415,6 +417,14 @@ class Loader {
     if (v.kind != Kind::Scalar) Fail(p, label + " " + Is(v), what);
     if (v.value.empty()) Fail(p, label + " is empty", what);
     return v.value;
+  }
+
+  bool Boolean(const YamlNode& v, Pos p, const std::string& label) const {
+    const std::string expected = "true or false, without quotes";
+    if (v.kind != Kind::Scalar || v.quoted) Fail(p, label + " " + Is(v), expected);
+    if (v.value == "true") return true;
+    if (v.value == "false") return false;
+    Fail(p, label + " '" + Shown(v.value) + "' is not true or false", expected);
   }
 
   std::string Name(const YamlNode& v, Pos p, const std::string& label,

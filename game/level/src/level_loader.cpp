@@ -1,9 +1,11 @@
 // LoadLevel: assimp scene -> validated, world-space render::SceneData.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -17,6 +19,7 @@
 
 #include <gamecam/game/level_loader.h>
 
+#include "ac3d_textures.h"
 #include "texture_loader.h"
 
 namespace gamecam::game {
@@ -110,10 +113,19 @@ std::string TextureReference(const aiMaterial& material) {
   return {};
 }
 
+/// Where texture warnings go: the options' callback, else stderr.
+std::function<void(const std::string&)> Warner(const LevelLoadOptions& options) {
+  if (options.warn) return options.warn;
+  return [](const std::string& message) { std::fprintf(stderr, "warning: %s\n", message.c_str()); };
+}
+
 class SceneConverter {
  public:
   SceneConverter(const std::string& path, const aiScene& scene, const LevelLoadOptions& options)
-      : path_(path), scene_(scene), options_(options), textures_(scene, path) {}
+      : path_(path),
+        scene_(scene),
+        options_(options),
+        textures_(scene, path, options.textures == TextureLoading::Strict, Warner(options)) {}
 
   render::SceneData convert() {
     render::SceneData out;
@@ -138,13 +150,12 @@ class SceneConverter {
       render::Material material;
       material.name = source.GetName().C_Str();
       material.baseColor = BaseColor(source);
-      const std::string reference = TextureReference(source);
+      const std::string reference =
+          options_.textures == TextureLoading::Skip ? std::string() : TextureReference(source);
       if (!reference.empty()) {
-        try {
-          material.textureIndex = textures_.load(reference);
-        } catch (const LevelError&) {
-          if (!options_.allowMissingTextures) throw;
-        }
+        const std::string label =
+            material.name.empty() ? "#" + std::to_string(i) : "'" + material.name + "'";
+        material.textureIndex = textures_.load(reference, label);
       }
       out.materials.push_back(std::move(material));
     }
@@ -341,7 +352,10 @@ render::SceneData LoadLevel(const std::string& path, const LevelLoadOptions& opt
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_GenSmoothNormals | aiProcess_SortByPType |
                          aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // TORCS tracks: assimp 5.2 reads an AC3D object's last texture line, not its first
+  const std::optional<std::string> ac3d = Ac3dFirstTextures(path);
+  const aiScene* scene = ac3d ? importer.ReadFileFromMemory(ac3d->data(), ac3d->size(), flags, "ac")
+                              : importer.ReadFile(path, flags);
   if (!scene) {
     const std::string error = importer.GetErrorString();
     throw LevelError(path + ": assimp cannot import it: " + error + "; " + RejectionHint(error));

@@ -1,53 +1,52 @@
-// TextureLoader: embedded (compressed or raw BGRA texel) and external textures -> RGBA8.
+// TextureLoader: embedded (encoded or raw BGRA texel) and external textures -> RGBA8; what
+// cannot be used is one warning per reference, or a LevelError when strict.
 #include "texture_loader.h"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
-#include <memory>
 #include <system_error>
 
 #include <assimp/scene.h>
 #include <assimp/texture.h>
-#include <stb/stb_image.h>
 
 #include <gamecam/game/level_error.h>
+
+#include "image_decoder.h"
 
 namespace gamecam::game {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct StbFree {
-  void operator()(stbi_uc* p) const { stbi_image_free(p); }
+/// A texture that cannot be used: `problem` says what, `fix` what to do about it.
+struct Unusable {
+  std::string problem;
+  std::string fix;
 };
-
-render::Image FromStb(stbi_uc* pixels, int width, int height, const std::string& source) {
-  std::unique_ptr<stbi_uc, StbFree> owner(pixels);
-  render::Image image;
-  image.width = width;
-  image.height = height;
-  image.source = source;
-  image.rgba.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
-  return image;
-}
-
-std::string Reason() {
-  const char* reason = stbi_failure_reason();
-  return reason ? reason : "unknown reason";
-}
 
 }  // namespace
 
-TextureLoader::TextureLoader(const aiScene& scene, std::string modelPath)
-    : scene_(scene), modelPath_(std::move(modelPath)) {}
+TextureLoader::TextureLoader(const aiScene& scene, std::string modelPath, bool strict,
+                             std::function<void(const std::string&)> warn)
+    : scene_(scene), modelPath_(std::move(modelPath)), strict_(strict), warn_(std::move(warn)) {}
 
-int TextureLoader::load(const std::string& reference) {
+int TextureLoader::load(const std::string& reference, const std::string& material) {
   auto found = byReference_.find(reference);
   if (found != byReference_.end()) return found->second;
   const bool embedded = scene_.GetEmbeddedTexture(reference.c_str()) != nullptr;
-  textures_.push_back(embedded ? decodeEmbedded(reference) : decodeFile(reference));
-  const int index = static_cast<int>(textures_.size()) - 1;
+  int index = -1;
+  try {
+    textures_.push_back(embedded ? decodeEmbedded(reference) : decodeFile(reference));
+    index = static_cast<int>(textures_.size()) - 1;
+  } catch (const Unusable& u) {
+    const std::string where = modelPath_ + ": material " + material + ": " + u.problem;
+    if (strict_) {
+      throw LevelError(where + "; " + u.fix +
+                       " (or drop strict_assets / --strict-assets to draw it in its material's "
+                       "colour)");
+    }
+    if (warn_) warn_(where + "; drawn in the material's colour (" + u.fix + ")");
+  }
   byReference_.emplace(reference, index);
   return index;
 }
@@ -55,21 +54,20 @@ int TextureLoader::load(const std::string& reference) {
 render::Image TextureLoader::decodeEmbedded(const std::string& reference) const {
   const aiTexture* texture = scene_.GetEmbeddedTexture(reference.c_str());
   if (texture->mHeight == 0) {
-    // Compressed (PNG, JPEG, ...): mWidth is the byte count.
-    if (texture->mWidth == 0 || texture->mWidth > static_cast<unsigned>(INT32_MAX)) {
-      throw LevelError(modelPath_ + ": embedded texture '" + reference +
-                       "' is empty; re-export the model with its images embedded or as files");
+    // Encoded (PNG, JPEG, DDS, ...): mWidth is the byte count.
+    if (texture->mWidth == 0) {
+      throw Unusable{"embedded texture '" + reference + "' is empty",
+                     "re-export the model with its images embedded or as files"};
     }
-    int w = 0, h = 0, channels = 0;
-    stbi_uc* pixels =
-        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(texture->pcData),
-                              static_cast<int>(texture->mWidth), &w, &h, &channels, 4);
-    if (!pixels) {
-      throw LevelError(modelPath_ + ": embedded texture '" + reference + "' (format hint '" +
-                       texture->achFormatHint + "') cannot be decoded: " + Reason() +
-                       "; re-export it as PNG or JPEG");
+    try {
+      return DecodeImageMemory(reinterpret_cast<const unsigned char*>(texture->pcData),
+                               texture->mWidth, reference);
+    } catch (const ImageDecodeError& e) {
+      throw Unusable{
+          "embedded texture '" + reference + "' (format hint '" + texture->achFormatHint +
+              "') cannot be decoded: " + e.reason,
+          std::string("re-export it as PNG or JPEG; readable: ") + ReadableImageFormats()};
     }
-    return FromStb(pixels, w, h, reference);
   }
   // Raw texels, BGRA8, row 0 at the top.
   render::Image image;
@@ -103,21 +101,17 @@ render::Image TextureLoader::decodeFile(const std::string& reference) const {
   for (const fs::path& candidate : candidates) {
     std::error_code ec;
     if (!fs::is_regular_file(candidate, ec)) continue;
-    int w = 0, h = 0, channels = 0;
-    stbi_uc* pixels = stbi_load(candidate.string().c_str(), &w, &h, &channels, 4);
-    if (!pixels) {
-      throw LevelError(modelPath_ + ": texture '" + candidate.string() +
-                       "' cannot be decoded: " + Reason() +
-                       "; convert it to PNG or JPEG (stb_image reads PNG, JPEG, TGA, BMP, PSD, "
-                       "GIF, HDR, PIC, PNM)");
+    try {
+      return DecodeImageFile(candidate.string());
+    } catch (const ImageDecodeError& e) {
+      throw Unusable{"texture '" + candidate.string() + "' cannot be decoded: " + e.reason,
+                     std::string("convert it to PNG or JPEG; readable: ") + ReadableImageFormats()};
     }
-    return FromStb(pixels, w, h, candidate.string());
   }
-  throw LevelError(modelPath_ + ": texture '" + reference + "' not found (looked for '" +
-                   candidates.front().string() + "'" +
-                   (candidates.size() > 1 ? " and '" + candidates.back().string() + "'" : "") +
-                   "); copy the image next to the model or fix the path in the model's "
-                   "material, or load with allowMissingTextures");
+  throw Unusable{
+      "texture '" + reference + "' not found (looked for '" + candidates.front().string() + "'" +
+          (candidates.size() > 1 ? " and '" + candidates.back().string() + "'" : "") + ")",
+      "copy the image next to the model or fix the path in the model's material"};
 }
 
 }  // namespace gamecam::game

@@ -1,7 +1,9 @@
 // TextureLoader: decodes a material's texture (a file next to the model or an image embedded
-// in it) to RGBA8, once per distinct texture, for the level loader.
+// in it) to RGBA8, once per distinct texture, for the level loader; a texture that cannot be
+// used is one warning (or, strict, a LevelError).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,12 +18,17 @@ namespace gamecam::game {
 class TextureLoader {
  public:
   /// `modelPath` is the model file: external texture paths resolve relative to its folder.
-  TextureLoader(const aiScene& scene, std::string modelPath);
+  /// strict: a texture that cannot be used throws; otherwise `warn` gets one message per
+  /// texture reference (the first material using it is named).
+  TextureLoader(const aiScene& scene, std::string modelPath, bool strict,
+                std::function<void(const std::string&)> warn);
 
   /// The index in textures() of the texture assimp names `reference` ("*N" or a file name,
-  /// embedded or external), decoding it on first use. Throws LevelError when it is missing or
-  /// cannot be decoded; the message names the model, the texture and what to do.
-  int load(const std::string& reference);
+  /// embedded or external) for `material` (its label in messages: "'name'" or "#3"), decoding
+  /// it on first use; -1 when it is
+  /// missing or cannot be decoded (warned once). Strict: throws LevelError instead, the
+  /// message naming the model, the material, the texture and what to do.
+  int load(const std::string& reference, const std::string& material);
 
   /// Every texture decoded so far, in first-use order.
   std::vector<render::Image>& textures() { return textures_; }
@@ -32,7 +39,9 @@ class TextureLoader {
 
   const aiScene& scene_;
   std::string modelPath_;
-  std::map<std::string, int> byReference_;
+  bool strict_;
+  std::function<void(const std::string&)> warn_;
+  std::map<std::string, int> byReference_;  // -1: could not be used (warned)
   std::vector<render::Image> textures_;
 };
 
