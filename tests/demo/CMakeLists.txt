@@ -34,3 +34,13 @@ target_compile_definitions(random_ci_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT
                                                   GAMECAM_EXE="$<TARGET_FILE:gamecam>")
 gamecam_warnings(random_ci_tests)
 gtest_discover_tests(random_ci_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS random TIMEOUT 600)
+
+# The corpus of real levels (TORCS tracks, the FZK house, assimp-testmodels' textured glTF
+# and FBX samples): loading, and a minute of random play on the walkable ones; ctest -L corpus.
+add_executable(corpus_tests corpus_test.cpp)
+target_link_libraries(corpus_tests PRIVATE gamecam_demo gamecam_level GTest::gtest_main)
+target_compile_definitions(corpus_tests PRIVATE GAMECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              GAMECAM_EXE="$<TARGET_FILE:gamecam>")
+add_dependencies(corpus_tests gamecam)
+gamecam_warnings(corpus_tests)
+gtest_discover_tests(corpus_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS corpus TIMEOUT 600)

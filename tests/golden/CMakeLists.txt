@@ -39,6 +39,12 @@ foreach(strategy ${GAMECAM_GOLDEN_SITUATION_STRATEGIES})
 endforeach()
 set_tests_properties(${golden_tests} PROPERTIES LABELS golden TIMEOUT 600
                                                 FIXTURES_REQUIRED golden_report)
+# The corpus of real levels (scripts/corpus/ and the FZK house) also carries the corpus label.
+foreach(test ${golden_tests})
+  if(test MATCHES "^golden/(corpus/|house$)")
+    set_tests_properties(${test} PROPERTIES LABELS "golden;corpus")
+  endif()
+endforeach()
 
 # A clean report folder per run: the first golden test clears it (fixture)...
 add_test(NAME golden.clear-report COMMAND ${CMAKE_COMMAND} -E rm -rf ${report})
