@@ -21,7 +21,8 @@ if(GAMECAM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   find_package(nlohmann_json 3.10 REQUIRED)  # its imported target is local to a folder
   add_executable(fuzz_failure_json fuzz_failure_json.cpp
                  ${PROJECT_SOURCE_DIR}/render/output/json_file.cpp
-                 ${PROJECT_SOURCE_DIR}/render/output/atomic_file.cpp)
+                 ${PROJECT_SOURCE_DIR}/render/output/atomic_file.cpp
+                 ${PROJECT_SOURCE_DIR}/render/output/interrupt.cpp)
   target_include_directories(fuzz_failure_json PRIVATE ${PROJECT_SOURCE_DIR}/render/include)
   target_link_libraries(fuzz_failure_json PRIVATE nlohmann_json::nlohmann_json)
   if(GAMECAM_SANITIZE)
