@@ -53,9 +53,10 @@ if(GAMECAM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   find_package(Bullet REQUIRED)
   add_executable(fuzz_level fuzz_level.cpp ${_lvl_sources})
   target_include_directories(fuzz_level PRIVATE ${_lvl_dir}/include ${_lvl_dir}/src)
-  target_include_directories(fuzz_level SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+  target_include_directories(fuzz_level SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS}
+                                                        ${FREEIMAGE_INCLUDE_DIR})
   target_link_libraries(fuzz_level PRIVATE gamecam_scene gamecam::bullet assimp::assimp
-                                           ${BULLET_LIBRARIES})
+                                           ${BULLET_LIBRARIES} ${FREEIMAGE_LIBRARY})
   if(GAMECAM_SANITIZE)
     set(_fuzz_flags -fsanitize=fuzzer)  # on top of the root's address,undefined flags
   else()

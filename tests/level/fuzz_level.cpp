@@ -48,7 +48,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
   LevelLoadOptions options;
-  options.allowMissingTextures = size > 0 && (data[size - 1] & 1) != 0;
+  options.textures =
+      size > 0 && (data[size - 1] & 1) != 0 ? TextureLoading::Lenient : TextureLoading::Strict;
+  options.warn = [](const std::string&) {};  // a lenient load's warnings are not findings
   if (size > 1 && (data[size - 2] & 1) != 0) options.upAxis = UpAxis::Z;
   try {
     const gamecam::render::SceneData scene = LoadLevel(path.string(), options);
