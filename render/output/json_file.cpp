@@ -48,6 +48,10 @@ Json parseJson(const std::string& text, const std::string& file) {
     // e.byte counts the bytes read, the offending one included: it is at byte - 1.
     const TextPosition p = positionOf(text, e.byte > 0 ? e.byte - 1 : 0);
     throw JsonError(file, p.line, p.column, problemOf(e));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // a number too large for a double (e.g. 999E9992): nlohmann gives no position
+    const TextPosition p = positionOf(text, text.size());
+    throw JsonError(file, p.line, p.column, e.what());
   }
 }
 

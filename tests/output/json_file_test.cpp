@@ -140,3 +140,13 @@ TEST(JsonFile, ReadsAFileAndNamesItInTheError) {
 
 }  // namespace
 }  // namespace gamecam::render
+
+namespace gamecam::render {
+namespace {
+// A number beyond a double's range (found by fuzz_failure_json) is a JsonError with a position,
+// not nlohmann's out_of_range escaping to the caller.
+TEST(JsonFile, ANumberTooLargeForADoubleIsAJsonError) {
+  EXPECT_THROW(parseJson("999E9992", "big.json"), JsonError);
+}
+}  // namespace
+}  // namespace gamecam::render
