@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
                    "before it are simulated without drawing); auto: K and N from a CI matrix "
                    "(GAMECAM_SEGMENT), a Kubernetes Indexed Job or a Slurm job array. `gamecam "
                    "join` puts the parts together (README 'Splitting a video across machines')");
-    play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines, no warnings");
+  play->add_flag("-q,--quiet", o.quiet, "No progress line, no summary lines, no warnings");
   play->add_flag("--strict-assets", o.strictAssets,
                  "A missing or unreadable texture is an error (exit 2), not a warning (as the "
                  "script's strict_assets: true)");

@@ -135,10 +135,10 @@ struct ViewpointSearchSettings {
                                      ///< starts) the planned distance blends to the new mode's
                                      ///< over this time (smootherstep); typical 0.3 .. 2
   float exitTime = 0.2f;             ///< s: leaving first person, the camera moves out of the
-                           ///< player's head (from wherever first person's spring left it)
-                           ///< to the planned viewpoint on a smootherstep path
-                           ///< this long, followed exactly (not by the spring); 0: the
-                           ///< spring takes it; typical 0.2 .. 1
+                          ///< player's head (from wherever first person's spring left it)
+                          ///< to the planned viewpoint on a smootherstep path
+                          ///< this long, followed exactly (not by the spring); 0: the
+                          ///< spring takes it; typical 0.2 .. 1
   float enterTime = 0.8f;  ///< s: switching to first person, the camera flies from where it
                            ///< is into the player's head on a smootherstep path this long,
                            ///< followed exactly; 0: the spring takes it; typical 0.3 .. 2
