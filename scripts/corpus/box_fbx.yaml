@@ -1,5 +1,6 @@
 # The corpus: assimp-testmodels' textured FBX sample (an ASCII FBX cube whose texture is
-# embedded in fragments), scaled to a 10 m block the player stands on. A model,
+# embedded in fragments), scaled to a 10 m block the player stands on (its top at y = 10 m:
+# assimp puts the FBX cube on y = 0 after its 100 cm unit scale). A model,
 # not a level: there is no ground around it, so it has a golden shot and no random play.
 level: /usr/share/assimp/models/FBX/embedded_ascii/box_embedded_texture_fragmented.fbx
 level_up_axis: y
@@ -7,7 +8,7 @@ level_scale: 10.0
 frame_rate: 60
 duration: 1.5
 resolution: [1280, 720]
-player: {position: [0, 5.05, 0], yaw: 0}
+player: {position: [0, 10.05, 0], yaw: 0}
 camera:
   mode: third_person
   tpc_angle: 35
