@@ -1,6 +1,6 @@
 # The corpus: assimp-testmodels' textured FBX sample (an ASCII FBX cube whose texture is
-# embedded in fragments), scaled to a 10 m block the player stands on (its top at y = 10 m:
-# assimp puts the FBX cube on y = 0 after its 100 cm unit scale). A model,
+# embedded in fragments), scaled to a 10 m block the player stands on (its top at y = 10 m
+# as assimp imports it: a start at 5.05 fell inside the block). A model,
 # not a level: there is no ground around it, so it has a golden shot and no random play.
 level: /usr/share/assimp/models/FBX/embedded_ascii/box_embedded_texture_fragmented.fbx
 level_up_axis: y
