@@ -233,12 +233,11 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
     search_.abandonExit(context);
   }
   motionLimit_.begin(body_);
-  const std::uint64_t contacts = diagnostics_.guardContacts;
   integrate(f, target, sphere_.takePenalty(settings_.sphere), retracing);  // 5
-  constrain(f, context, target, retracing);                                // 6
+  const bool guarded = constrain(f, context, target, retracing);           // 6
   // a flight into the head that meets geometry ends in the head at once (first person is not
   // judged for cuts; followed on, the path would go through)
-  if (searching && search_.entering() && diagnostics_.guardContacts != contacts) {
+  if (guarded && searching && search_.entering()) {
     search_.finishEnter();
     putAt(routine);
   }
@@ -497,7 +496,7 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
   }
 }
 
-void CameraCore::constrain(const Frame& f, const SearchContext& context, const Target& target,
+bool CameraCore::constrain(const Frame& f, const SearchContext& context, const Target& target,
                            bool retracing) {
   if (aiming(f)) {  // the search: never nearer the subject than a framed shot
     Eigen::Vector3d out;
@@ -511,7 +510,7 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
   }
   if (!uses(Avoidance::Guard)) {  // the line of sight's clamp
     lineOfSight_.clamp(body_, diagnostics_);
-    return;
+    return false;
   }
   // the guard keeps the camera out of geometry and moves it out gradually should it be near; a
   // camera off the space the sweeps proved free goes back there, as gradually, but not across
@@ -535,6 +534,7 @@ void CameraCore::constrain(const Frame& f, const SearchContext& context, const T
     // go on through)
     search_.abandonExit(context);
   }
+  return guarded;
 }
 
 Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const {

@@ -87,7 +87,8 @@ class CameraCore {
                  bool retracing);
   void publish(const Frame& frame, const Pose& uncorrected, const SearchContext& context);
   Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
-  void constrain(const Frame& frame, const SearchContext& context, const Target& target,
+  /// The constraints after the integration; whether the guard moved the camera.
+  bool constrain(const Frame& frame, const SearchContext& context, const Target& target,
                  bool retracing);
   /// Puts the camera at `pose`, at rest; the stages that track its motion start afresh there.
   void putAt(const Pose& pose);
