@@ -34,14 +34,13 @@ def run_report(args, *extra):
     return proc
 
 
-def table(md_path, raw=False):
-    """The metrics table of report.md: header cells and the rows, as lists of cells (bold
-    markers stripped unless `raw`)."""
+def markdown_table(md_path, starts, what, raw=False):
+    """The table of `md_path` whose header line starts with `starts`: header cells and the rows,
+    as lists of cells (bold markers stripped unless `raw`); `what` names it when missing."""
     lines = open(md_path).read().splitlines()
-    start = next((i for i, l in enumerate(lines) if l.startswith("| situation | strategy |")),
-                 None)
+    start = next((i for i, l in enumerate(lines) if l.startswith(starts)), None)
     if start is None:
-        fail(f"{md_path}: no table starting with '| situation | strategy |'")
+        fail(f"{md_path}: no {what} starting with '{starts}'")
     header = [c.strip() for c in lines[start].strip("|").split("|")]
     rows = []
     for line in lines[start + 2:]:
@@ -50,6 +49,11 @@ def table(md_path, raw=False):
         rows.append([c.strip() if raw else c.strip().strip("*")
                      for c in line.strip().strip("|").split("|")])
     return header, rows
+
+
+def table(md_path, raw=False):
+    """The metrics table of report.md."""
+    return markdown_table(md_path, "| situation | strategy |", "table", raw)
 
 
 def png_size(path):
@@ -241,18 +245,8 @@ RANDOM_GROUPS = [("CI set, generated levels", "ci", False), ("CI set, tour level
 
 
 def random_table(md_path, raw=False):
-    lines = open(md_path).read().splitlines()
-    start = next((i for i, l in enumerate(lines) if l.startswith("| set | strategy |")), None)
-    if start is None:
-        fail(f"{md_path}: no random-play table starting with '| set | strategy |'")
-    header = [c.strip() for c in lines[start].strip("|").split("|")]
-    rows = []
-    for line in lines[start + 2:]:
-        if not line.startswith("|"):
-            break
-        rows.append([c.strip() if raw else c.strip().strip("*")
-                     for c in line.strip().strip("|").split("|")])
-    return header, rows
+    """The random-play table of report.md."""
+    return markdown_table(md_path, "| set | strategy |", "random-play table", raw)
 
 
 def expected_random_row(runs, ray_runs, strategy):
