@@ -47,6 +47,7 @@ add_library(gamecam_render STATIC
   renderer.cpp
   shader_program.cpp
   shaders.cpp
+  srgb.cpp
   stream_buffer.cpp
   view.cpp)
 target_include_directories(gamecam_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)

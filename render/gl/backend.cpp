@@ -73,7 +73,9 @@ void Backend::initGl(GlProcLoader loader) {
   packInvert_ = packInvertAvailable_;
   glGenRenderbuffers(1, &colorBuffer_);
   glBindRenderbuffer(GL_RENDERBUFFER, colorBuffer_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, width_, height_);
+  // Plain RGBA8 holding sRGB-encoded values, which the shaders write (no sRGB framebuffer:
+  // llvmpipe's encode of every written pixel was a fifth of the tour's frame).
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
   glGenRenderbuffers(1, &depthBuffer_);
   glBindRenderbuffer(GL_RENDERBUFFER, depthBuffer_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
@@ -86,7 +88,7 @@ void Backend::initGl(GlProcLoader loader) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     std::ostringstream msg;
-    msg << "the sRGB colour + depth framebuffer is incomplete (status 0x" << std::hex << status
+    msg << "the RGBA8 colour + depth framebuffer is incomplete (status 0x" << std::hex << status
         << ")";
     throw BackendError(msg.str());
   }

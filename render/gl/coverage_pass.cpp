@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "generated_meshes.h"
+#include "srgb.h"
 
 namespace gamecam::render::detail {
 namespace {
@@ -141,7 +142,8 @@ PlayerCoverage CoveragePass::count(const GpuScene& scene, const View& view, cons
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
   glUniformMatrix4fv(mvp_, 1, GL_FALSE, viewProj.data());
-  glUniform4f(color_, 0.05f, 0.05f, 0.05f, 1.0f);
+  const float dark = srgbEncode(0.05f);  // the mask picture: linear 0.05 grey, encoded
+  glUniform4f(color_, dark, dark, dark, 1.0f);
   for (const MaterialBatch& b : scene.batches()) {
     glBindVertexArray(b.vao);
     glDrawElements(GL_TRIANGLES, b.indexCount, GL_UNSIGNED_INT, nullptr);

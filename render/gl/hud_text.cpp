@@ -8,19 +8,11 @@
 
 #include <gamecam/render/hud_font.h>
 
+#include "srgb.h"
+
 namespace gamecam::render {
 
 namespace detail {
-
-Eigen::Vector4f displayColor(const Eigen::Vector4f& linear) {
-  Eigen::Vector4f out = linear;
-  for (int c = 0; c < 3; ++c) {
-    const float v = std::clamp(linear[c], 0.0f, 1.0f);
-    out[c] = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-  }
-  out[3] = std::clamp(linear[3], 0.0f, 1.0f);
-  return out;
-}
 
 void appendRect(const PixelRect& r, const Eigen::Vector4f& linear, std::vector<ScreenVertex>& out) {
   if (r.empty()) return;

@@ -12,10 +12,8 @@
 
 namespace gamecam::render::detail {
 
-/// Screen-space geometry is blended in display (sRGB) space, so a 60 % black
-/// backdrop darkens the way it looks: colours are encoded on the CPU here and the
-/// pass runs with GL_FRAMEBUFFER_SRGB off. Returns sRGB-encoded RGB, alpha as is.
-Eigen::Vector4f displayColor(const Eigen::Vector4f& linear);
+// Screen-space geometry is blended in display (sRGB) space, so a 60 % black backdrop darkens
+// the way it looks: its colours are encoded on the CPU (displayColor()) as they are appended.
 
 /// Appends two triangles covering `rect` (colour linear RGBA).
 void appendRect(const PixelRect& rect, const Eigen::Vector4f& color,

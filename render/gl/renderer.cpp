@@ -18,6 +18,7 @@
 #include "hud_text.h"
 #include "shader_program.h"
 #include "shaders.h"
+#include "srgb.h"
 #include "stream_buffer.h"
 #include "vertex_formats.h"
 
@@ -71,6 +72,13 @@ struct StaticMesh {
   }
 };
 
+/// A grid line's strength s darkens a surface to (1 - s) of its linear light; the shader
+/// multiplies encoded values, where that is about (1 - s)^(1/2.2) (sRGB's curve as a power
+/// law): the strength the shader is given.
+float encodedStrength(float linear) {
+  return 1.0f - std::pow(1.0f - std::clamp(linear, 0.0f, 1.0f), 1.0f / 2.2f);
+}
+
 void requireFinite(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("Frame: ") + what + " is not finite");
 }
@@ -94,6 +102,7 @@ struct SurfaceProgram {
     if (features & kVertexColor) defines += "#define VERTEX_COLOR 1\n";
     if (features & kModel) defines += "#define MODEL 1\n";
     if (features & kDepthOnly) defines += "#define DEPTH_ONLY 1\n";
+    if (features & kTexture) defines += "#define PIXEL_ENCODE 1\n";  // see shaders.cpp
     const std::string vs = defines + detail::shaders::kSurfaceVertex;
     const std::string fs = defines + detail::shaders::kSurfaceFragment;
     program = ShaderProgram("surface variant " + std::to_string(features), vs.c_str(), nullptr,
@@ -271,8 +280,13 @@ struct Renderer::Impl {
       const float major = grid->majorEvery > 0
                               ? 1.0f / (grid->spacing * static_cast<float>(grid->majorEvery))
                               : 1.0f;
-      glUniform4f(su->grid, 1.0f / grid->spacing, major, grid->minorStrength,
-                  grid->majorEvery > 0 ? grid->majorStrength : 0.0f);
+      // Strengths for the values the variant multiplies: linear where it encodes per pixel.
+      const bool linear = (features & kTexture) != 0;
+      const float minor = linear ? grid->minorStrength : encodedStrength(grid->minorStrength);
+      const float majorStrength =
+          linear ? grid->majorStrength : encodedStrength(grid->majorStrength);
+      glUniform4f(su->grid, 1.0f / grid->spacing, major, minor,
+                  grid->majorEvery > 0 ? majorStrength : 0.0f);
       // The spacings themselves too: the shader multiplies instead of dividing per pixel.
       glUniform2f(
           su->gridSpacing, grid->spacing,
@@ -512,11 +526,10 @@ struct Renderer::Impl {
   }
 
   /// Screen-space triangles in screenScratch over the whole framebuffer, blended in
-  /// display space (their colours are sRGB-encoded already).
+  /// display space (their colours are sRGB-encoded already, as the framebuffer's are).
   void drawScreen() {
     if (screenScratch.empty()) return;
     setViewport({0, 0, width, height});
-    glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
@@ -527,18 +540,17 @@ struct Renderer::Impl {
     drawCall(GL_TRIANGLES, static_cast<GLsizei>(screenScratch.size()), false, 3);
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
-    glEnable(GL_FRAMEBUFFER_SRGB);
   }
 
   void draw(const Frame& frame) {
     stats = {};
     const PixelRect full{0, 0, width, height};
     glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_FRAMEBUFFER_SRGB);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
     setViewport(full);
-    const Eigen::Vector3f& clear = frame.environment.sky.horizonColor;
+    // The framebuffer holds encoded values (see shaders.cpp): so do the clear colours.
+    const Eigen::Vector3f clear = detail::srgbEncode(frame.environment.sky.horizonColor);
     glClearColor(clear[0], clear[1], clear[2], 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -557,7 +569,8 @@ struct Renderer::Impl {
       glEnable(GL_SCISSOR_TEST);
       setScissor(outer);
       const Eigen::Vector4f& bc = director.borderColor;
-      glClearColor(bc[0], bc[1], bc[2], 1.0f);
+      const Eigen::Vector3f edge = detail::srgbEncode(Eigen::Vector3f(bc.head<3>()));
+      glClearColor(edge[0], edge[1], edge[2], 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
       setScissor(rect);
       glClear(GL_DEPTH_BUFFER_BIT);

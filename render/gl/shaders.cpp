@@ -4,18 +4,48 @@
 
 namespace gamecam::render::detail::shaders {
 
+// The framebuffer is plain RGBA8 holding sRGB-encoded values (an sRGB framebuffer's encode on
+// every written pixel was a fifth of llvmpipe's work on the tour): the shaders encode, and
+// where a colour is a per-vertex value they encode it per vertex, so those fragment shaders do
+// no more than before (encoding every pixel instead, with the cheap curve below, cost the
+// tour's 720p frame 11 M instructions more under callgrind: 234 against 224 M). The sRGB
+// curve, exact (IEC 61966-2-1), for linear values >= 0; values above 1 follow the curve on
+// (the framebuffer clamps). Pasted into the vertex shaders that use it.
+#define GAMECAM_SRGB_ENCODE_GLSL                                                        \
+  "vec3 srgbEncode(vec3 linear) {\n"                                                    \
+  "  vec3 v = max(linear, vec3(0.0));\n"                                                \
+  "  return mix(1.055 * pow(max(v, vec3(1e-6)), vec3(1.0 / 2.4)) - 0.055, 12.92 * v,\n" \
+  "             lessThanEqual(v, vec3(0.0031308)));\n"                                  \
+  "}\n"
+
+// The same curve for a fragment shader, cheap: three square roots and a multiply-add per
+// channel above the linear toe (Ian Taylor's fit, popularised by chilliant.com), within 0.4 of
+// an 8-bit level of the exact curve over [0, 1], so at most one level off once rounded.
+#define GAMECAM_SRGB_ENCODE_FAST_GLSL                                                 \
+  "vec3 srgbEncodeFast(vec3 linear) {\n"                                              \
+  "  vec3 v = clamp(linear, 0.0, 1.0);\n"                                             \
+  "  vec3 s1 = sqrt(v), s2 = sqrt(s1), s3 = sqrt(s2);\n"                              \
+  "  return mix(0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, 12.92 * v,\n" \
+  "             lessThan(v, vec3(0.0031308)));\n"                                     \
+  "}\n"
+
 // Compiled with a "#version 330 core" line and #defines for the variant:
 // TEXTURE (sample uTexture at vUv), GRID (world-space grid lines), VERTEX_COLOR
 // (attribute 3 multiplies the colour: the level's material colours, debug boxes), MODEL
 // (uModel places the mesh; without it positions are world space already, as the
-// level's are), DEPTH_ONLY (positions only, no colour: the level's depth pre-pass).
+// level's are), DEPTH_ONLY (positions only, no colour: the level's depth pre-pass),
+// PIXEL_ENCODE (the colour encoded per pixel: with TEXTURE, see below).
 //
 // Lighting (Lambert + ambient, two-sided) and fog are computed and folded into the
 // colour per vertex, so the fragment shader, which llvmpipe runs for every covered
 // pixel, is cheaper than a bare lit shader (only the grid costs more): level triangles are small,
 // the ground is a ring mesh dense near the eye, and a directional light has no highlight that
-// per-pixel lighting would place better.
-const char* const kSurfaceVertex = R"(
+// per-pixel lighting would place better. Without a texture the colour is sRGB-encoded per
+// vertex too: the fragment shader's multiply-add (colour x grid + fog) works on encoded
+// values and the grid's strengths are given for encoded values (see useSurface()). A texel is
+// a value per pixel: textured variants (PIXEL_ENCODE) keep the colour linear, sample the sRGB
+// texture decoded, and encode the pixel with srgbEncodeFast(), as the sRGB framebuffer did.
+const char* const kSurfaceVertex = GAMECAM_SRGB_ENCODE_GLSL R"(
 invariant gl_Position;  // the depth pre-pass and the shading pass must agree exactly
 layout(location = 0) in vec3 aPosition;
 uniform mat4 uViewProj;
@@ -41,14 +71,16 @@ uniform vec3 uToSun;     // unit, towards the light
 uniform vec3 uSunColor;
 uniform vec3 uAmbient;
 uniform vec2 uFog;       // start (m), 1 / (end - start) (0: no fog)
-uniform vec3 uFogColor;
+uniform vec3 uFogColor;  // linear
 uniform vec4 uBaseColor;
 uniform float uAlphaScale;
-// The pixel's colour is vScale.rgb (times the texture and the grid) + vFogAdd: the
-// base colour lit and faded by the fog, plus the fog's colour, folded per vertex so
-// the fragment shader does one multiply-add.
-out vec4 vScale;         // rgb: base x (ambient + sun) x (1 - fog); a: base alpha x alpha scale
-out vec3 vFogAdd;        // fog colour x fog
+// The pixel's colour is vScale.rgb (times the texel and the grid) + vFogAdd. PIXEL_ENCODE:
+// linear, the base colour lit and faded by the fog plus the fog's colour. Otherwise encoded:
+// the lit base colour encoded, faded towards the encoded fog colour by a weight per channel
+// chosen so that at the vertex the sum is exactly the encoding of the linear fogged colour
+// (fog mixed in linear light, as before; the encoded weight differs from the fog factor).
+out vec4 vScale;         // rgb: lit base x (1 - fog weight); a: base alpha x alpha scale
+out vec3 vFogAdd;        // fog colour x fog weight
 void main() {
 #ifdef MODEL
   vec3 world = (uModel * vec4(aPosition, 1.0)).xyz;
@@ -65,8 +97,21 @@ void main() {
 #ifdef VERTEX_COLOR
   base *= aColor;
 #endif
-  vScale = vec4(base.rgb * light * (1.0 - fog), base.a * uAlphaScale);
+  vec3 lit = base.rgb * light;
+#ifdef PIXEL_ENCODE
+  vScale = vec4(lit * (1.0 - fog), base.a * uAlphaScale);
   vFogAdd = uFogColor * fog;
+#else
+  vec3 clear = srgbEncode(lit);                                    // no fog
+  vec3 fogged = srgbEncode(mix(lit, uFogColor, fog));              // fog in linear light
+  vec3 fogColor = srgbEncode(uFogColor);
+  vec3 toFog = fogColor - clear;
+  // clear + weight x toFog = fogged; where the surface has the fog's colour any weight does
+  vec3 weight = mix(vec3(fog), clamp((fogged - clear) / toFog, 0.0, 1.0),
+                    greaterThan(abs(toFog), vec3(1e-4)));
+  vScale = vec4(clear * (1.0 - weight), base.a * uAlphaScale);
+  vFogAdd = fogColor * weight;
+#endif
 #ifdef GRID
   vec3 a = abs(n);
   vGrid = (a.y >= a.x && a.y >= a.z) ? world.xz : (a.x >= a.z ? world.zy : world.xy);
@@ -79,7 +124,7 @@ void main() {
 #endif
 )";
 
-const char* const kSurfaceFragment = R"(
+const char* const kSurfaceFragment = GAMECAM_SRGB_ENCODE_FAST_GLSL R"(
 #ifdef DEPTH_ONLY
 void main() {}
 #else
@@ -117,12 +162,16 @@ void main() {
   c.rgb *= 1.0 - max(gridLine(vGrid * uGrid.x, invW * uGridSpacing.x, density * uGrid.x, uGrid.z),
                      gridLine(vGrid * uGrid.y, invW * uGridSpacing.y, density * uGrid.y, uGrid.w));
 #endif
+#ifdef PIXEL_ENCODE
+  oColor = vec4(srgbEncodeFast(c.rgb + vFogAdd), c.a);
+#else
   oColor = vec4(c.rgb + vFogAdd, c.a);
+#endif
 }
 #endif
 )";
 
-const char* const kSkyVertex = R"(#version 330 core
+const char* const kSkyVertex = "#version 330 core\n" GAMECAM_SRGB_ENCODE_GLSL R"(
 layout(location = 0) in vec3 aDirection;  // a unit direction of the sky dome, world space
 uniform mat4 uViewProjRotation;           // projection * rotation part of the view
 uniform vec3 uZenith;
@@ -130,10 +179,10 @@ uniform vec3 uHorizon;
 uniform vec3 uNadir;
 out vec3 vColor;
 void main() {
-  // The gradient per vertex (the dome's rings are dense near the horizon): the
+  // The gradient per vertex, encoded (the dome's rings are dense near the horizon): the
   // fragment shader only interpolates, so the sky costs next to nothing.
   float up = clamp(aDirection.y, -1.0, 1.0);
-  vColor = up >= 0.0 ? mix(uHorizon, uZenith, sqrt(up)) : mix(uHorizon, uNadir, sqrt(-up));
+  vColor = srgbEncode(up >= 0.0 ? mix(uHorizon, uZenith, sqrt(up)) : mix(uHorizon, uNadir, sqrt(-up)));
   vec4 p = uViewProjRotation * vec4(aDirection, 1.0);
   gl_Position = vec4(p.xy, p.w, p.w);  // on the far plane: only where nothing was drawn
 }
@@ -145,13 +194,13 @@ out vec4 oColor;
 void main() { oColor = vec4(vColor, 1.0); }
 )";
 
-const char* const kLineVertex = R"(#version 330 core
+const char* const kLineVertex = "#version 330 core\n" GAMECAM_SRGB_ENCODE_GLSL R"(
 layout(location = 0) in vec3 aPosition;
-layout(location = 3) in vec4 aColor;
+layout(location = 3) in vec4 aColor;  // linear RGBA
 uniform mat4 uViewProj;
-out vec4 vColor;
+out vec4 vColor;                      // encoded RGB, alpha
 void main() {
-  vColor = aColor;
+  vColor = vec4(srgbEncode(aColor.rgb), aColor.a);
   gl_Position = uViewProj * vec4(aPosition, 1.0);
 }
 )";

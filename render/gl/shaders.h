@@ -5,8 +5,9 @@ namespace gamecam::render::detail::shaders {
 
 /// Lit surfaces: level meshes, the ground, the player, solid debug boxes. Without
 /// a #version line: prepend "#version 330 core" and the variant's #defines
-/// (TEXTURE, GRID, VERTEX_COLOR, MODEL). Attributes: 0 position, 1 normal, 2 uv,
-/// 3 colour.
+/// (TEXTURE, GRID, VERTEX_COLOR, MODEL, DEPTH_ONLY, PIXEL_ENCODE). Attributes: 0 position,
+/// 1 normal, 2 uv, 3 colour. Every program writes sRGB-encoded colours (the framebuffer is
+/// plain RGBA8); their inputs (uniforms, attributes) are linear, except the screen program's.
 extern const char* const kSurfaceVertex;
 extern const char* const kSurfaceFragment;
 
@@ -22,7 +23,7 @@ extern const char* const kLineGeometry;
 extern const char* const kLineFragment;
 
 /// Screen-space coloured triangles in pixels (HUD backdrop and text).
-/// Attributes: 0 pixel position, 3 colour.
+/// Attributes: 0 pixel position, 3 colour (sRGB-encoded already, blended as it is).
 extern const char* const kScreenVertex;
 extern const char* const kScreenFragment;
 

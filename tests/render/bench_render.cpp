@@ -140,7 +140,7 @@ void main() {
 )";
 
 // The flat draw: the same triangles, one constant colour, nothing interpolated: what the
-// rasterizer itself costs (setup, depth test, the sRGB write), the shading left out.
+// rasterizer itself costs (setup, depth test, the colour write), the shading left out.
 constexpr const char* kFlatVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 uniform mat4 uViewProj;
@@ -275,7 +275,6 @@ struct Rig {
   void floorFrame() {
     backend->makeCurrent();
     glViewport(0, 0, backend->width(), backend->height());
-    glEnable(GL_FRAMEBUFFER_SRGB);
     glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     backend->readPixels(image);
@@ -316,7 +315,6 @@ struct Rig {
     const Frame& frame = frames[advance()];
     backend->makeCurrent();
     glViewport(0, 0, backend->width(), backend->height());
-    glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);

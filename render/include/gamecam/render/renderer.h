@@ -62,7 +62,7 @@ class Renderer {
 
   /// Validates `scene` and uploads it: one static vertex and index buffer per
   /// material (meshes sharing a material are merged), textures with mipmaps
-  /// (sRGB). Replaces any previous scene. Throws SceneDataError.
+  /// (sRGB, sampled as encoded values). Replaces any previous scene. Throws SceneDataError.
   void upload(const SceneData& scene);
 
   /// Draws `frame` into the backend's framebuffer (read it with
