@@ -176,7 +176,8 @@ CompareResult comparePlay(const PlayOptions& given, const std::vector<std::strin
     co.width = screen.tileWidth();
     co.height = screen.tileHeight();
     co.frameRate = script.frameRate;
-    co.overlay = true;  // the director's view and the occluded flag are the point
+    co.overlay = true;     // the director's view and the occluded flag are the point
+    co.directorEvery = 1;  // one renderer draws every game's picture: none is kept for the next
     co.hudDetails = options.overlay;
     // two short lines: about twice the size a single picture of this height has (2 in
     // 360-pixel tiles, 1 below 270)

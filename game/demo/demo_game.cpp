@@ -309,6 +309,7 @@ FrameState DemoGame::frameState() const {
   const TelemetryRow& row = rows_.back();
   FrameState s;
   s.time = row.time;
+  s.frame = row.frame;
   s.camera = &camera_;
   s.playerFeet = row.player;
   s.focus = row.focus;

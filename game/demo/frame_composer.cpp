@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "segment.h"
 #include "view_distances.h"
 
 namespace gamecam::game {
@@ -118,6 +119,8 @@ render::Frame FrameComposer::compose(const FrameState& s) const {
   // Director's view: above and behind the rig, framing the player and the camera.
   render::DirectorView& d = f.director;
   d.enabled = true;
+  const int every = std::max(1, options_.directorEvery);
+  d.redraw = s.frame % keyframeInterval(options_.frameRate) % every == 0;
   d.title = "director";
   const render::PixelRect vp = render::directorViewport(d, options_.width, options_.height);
   const Eigen::Vector3f camPos = cam.pose().position;

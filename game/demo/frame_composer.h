@@ -3,6 +3,7 @@
 // Plain CPU code without GL, so one renderer can draw the frames of several games.
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <string>
 
@@ -19,6 +20,7 @@ namespace gamecam::game {
 /// What one frame shows, handed over by the game after its update.
 struct FrameState {
   double time = 0.0;                    ///< s
+  std::int64_t frame = 0;               ///< the playthrough's frame index, from 0
   const GameCamera* camera = nullptr;   ///< pose, matrices, ray, sphere, mode
   Eigen::Vector3f playerFeet{0, 0, 0};  ///< m
   Eigen::Vector3f focus{0, 0, 0};       ///< m, the point the camera frames
@@ -45,6 +47,12 @@ struct FrameComposerOptions {
   bool hudDetails = true;     ///< false: the HUD shows only the occluded flag and penetration
   int hudScale = 0;           ///< HUD pixels per font unit; 0: height / 320, at least 1
   double trailSeconds = 3.0;  ///< s of camera trail in the director's view
+  /// The director's picture is drawn on every n-th frame, counted from each key frame (each
+  /// second: segments start on one, so a split run draws the same pictures), and shown again
+  /// in between (render::DirectorView::redraw): 2 draws it at 30 Hz in a 60 Hz run, which saves
+  /// half its cost (a fifth of an overlay frame) and looks the same in a corner picture. 1:
+  /// every frame (as one renderer drawing several games' frames needs).
+  int directorEvery = 2;
 };
 
 /// The HUD's shot line: "good shot" with the seen fraction and the player's height in the

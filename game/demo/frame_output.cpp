@@ -65,7 +65,11 @@ void FrameOutput::record(const FrameState& s) { composer_.record(s); }
 render::Frame FrameOutput::compose(const FrameState& s) const { return composer_.compose(s); }
 
 void FrameOutput::draw(const FrameState& s, const std::vector<std::string>& screenshots) {
-  renderer_->render(compose(s), image_);
+  render::Frame frame = compose(s);
+  // A screenshot shows its own moment in the director's picture too (and is the same picture
+  // whether or not the frames before it were drawn).
+  if (!screenshots.empty()) frame.director.redraw = true;
+  renderer_->render(frame, image_);
   if (frames_) frames_->addFrame(image_);
   for (const std::string& path : screenshots) render::writePng(path, image_);
   // Last: the video takes the pixels (converted off this thread) and leaves a spare buffer.

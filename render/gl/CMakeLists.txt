@@ -38,6 +38,7 @@ add_library(gamecam_render STATIC
   coverage_pass.cpp
   generated_meshes.cpp
   debug_geometry.cpp
+  director_picture.cpp
   egl_backend.cpp
   gl_loader.cpp
   gpu_scene.cpp

@@ -12,6 +12,7 @@
 
 #include "coverage_pass.h"
 #include "debug_geometry.h"
+#include "director_picture.h"
 #include "generated_meshes.h"
 #include "gl_loader.h"
 #include "gpu_scene.h"
@@ -146,6 +147,7 @@ struct Renderer::Impl {
   float capsuleRadius = -1.0f, capsuleHeight = -1.0f;
   StreamBuffer lines, boxes, overlay;
   std::unique_ptr<detail::CoveragePass> coverage;  // made on first use
+  detail::DirectorPicture directorPicture;         // the last director's picture drawn
 
   /// Per batch, the [first index, count) runs to draw in the current view.
   std::vector<std::vector<std::pair<GLsizei, GLsizei>>> visibleRuns;
@@ -221,6 +223,7 @@ struct Renderer::Impl {
     boxes.abandon();
     overlay.abandon();
     if (coverage) coverage->abandon();
+    directorPicture.abandon();
   }
 
   /// Top-left-origin pixel rectangle -> GL viewport / scissor (bottom-left origin).
@@ -542,6 +545,13 @@ struct Renderer::Impl {
     glEnable(GL_DEPTH_TEST);
   }
 
+  /// The director's picture with its border around it.
+  PixelRect directorOuterRect(const DirectorView& director) const {
+    const PixelRect rect = directorViewport(director, width, height);
+    const int border = std::max(0, director.borderWidth);
+    return {rect.x - border, rect.y - border, rect.width + 2 * border, rect.height + 2 * border};
+  }
+
   void draw(const Frame& frame) {
     stats = {};
     const PixelRect full{0, 0, width, height};
@@ -557,26 +567,30 @@ struct Renderer::Impl {
 
     const PlayerGlyph& player = frame.player;
     const PixelRect mainRect = frame.main.viewport.empty() ? full : frame.main.viewport;
+    const DirectorView& director = frame.director;
     drawScene(frame.main, mainRect, frame, player.visible && player.inMainView,
               settings.depthPrepass);
 
-    const DirectorView& director = frame.director;
     if (director.enabled) {
       const PixelRect rect = directorViewport(director, width, height);
-      const int border = std::max(0, director.borderWidth);
-      const PixelRect outer{rect.x - border, rect.y - border, rect.width + 2 * border,
-                            rect.height + 2 * border};
       glEnable(GL_SCISSOR_TEST);
-      setScissor(outer);
+      setScissor(directorOuterRect(director));
       const Eigen::Vector4f& bc = director.borderColor;
       const Eigen::Vector3f edge = detail::srgbEncode(Eigen::Vector3f(bc.head<3>()));
       glClearColor(edge[0], edge[1], edge[2], 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
+      if (!director.redraw && directorPicture.holds(rect)) {
+        directorPicture.show(rect, height);
+      } else {
+        setScissor(rect);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        // No pre-pass in the small picture: its shading is cheap, its vertices are not.
+        drawScene(director.view, rect, frame, player.visible && director.showPlayer, false);
+        drawDebug(director.view, rect, frame);
+        directorPicture.keep(rect, height);  // before the title, which is drawn every frame
+        stats.directorDrawn = true;
+      }
       setScissor(rect);
-      glClear(GL_DEPTH_BUFFER_BIT);
-      // No pre-pass in the small picture: its shading is cheap, its vertices are not.
-      drawScene(director.view, rect, frame, player.visible && director.showPlayer, false);
-      drawDebug(director.view, rect, frame);
       if (!director.title.empty()) {
         screenScratch.clear();
         const int s = std::max(1, (layoutHud(frame.hud, width, height).scale + 1) / 2);

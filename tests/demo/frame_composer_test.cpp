@@ -1,5 +1,6 @@
 // The demo game's frame composition: when the player is hidden from the main view
-// (first person, or a camera pushed into the player's capsule).
+// (first person, or a camera pushed into the player's capsule), the HUD's shot line, and
+// when the director's picture is drawn anew.
 #include "frame_composer.h"
 
 #include <gtest/gtest.h>
@@ -120,6 +121,33 @@ TEST(FrameComposer, ShowsTheShotsJudgementAsTheHudsLastLine) {
             "BAD SHOT: player unseen  seen   0 %  height 999 %");
   s.shotJudged = false;
   EXPECT_EQ(composer.compose(s).hud.lines.back().text, "first person: shot not judged");
+}
+
+TEST(FrameComposer, RedrawsTheDirectorsPictureEverySecondFrameFromEachKeyFrame) {
+  const render::SceneData scene;
+  FrameComposerOptions options;
+  options.overlay = true;
+  options.frameRate = 25.0;  // one second: 25 frames, odd, so the count restarts at each
+  FrameComposer composer(scene, options);
+  GameCamera camera = flatCamera();
+  FrameState s;
+  s.camera = &camera;
+  auto redraws = [&](std::int64_t frame) {
+    s.frame = frame;
+    return composer.compose(s).director.redraw;
+  };
+  EXPECT_TRUE(redraws(0));
+  EXPECT_FALSE(redraws(1));
+  EXPECT_TRUE(redraws(2));
+  EXPECT_TRUE(redraws(24));
+  EXPECT_TRUE(redraws(25)) << "a key frame, where a segment may start";
+  EXPECT_FALSE(redraws(26));
+  EXPECT_TRUE(redraws(25 * 101));
+  EXPECT_FALSE(redraws(25 * 101 + 3));
+  options.directorEvery = 1;  // as one renderer drawing several games' frames needs
+  FrameComposer every(scene, options);
+  s.frame = 1;
+  EXPECT_TRUE(every.compose(s).director.redraw);
 }
 
 }  // namespace

@@ -13,10 +13,12 @@
 //                [--no-culling] [--back-to-front]
 //                [--without=grid,levelgrid,ground,fog,player,texture]
 //                [--no-video] [--normal-encoder] [--segments=N] [--segment-length=N]
-//                [--synthetic[=TRIANGLES]] [benchmark flags]
+//                [--director-every=N] [--synthetic[=TRIANGLES]] [benchmark flags]
 // The switches show what each renderer feature costs (levelgrid: the grid on the
 // ground only); --normal-encoder runs ffmpeg as an ordinary process instead of under
-// SCHED_IDLE (EncoderPriority). --synthetic measures a procedural level of about 100k triangles
+// SCHED_IDLE (EncoderPriority). --director-every=N draws the overlay rows' director's picture
+// on every N-th frame as the game does with FrameComposerOptions::directorEvery (default 2;
+// 1: every frame). --synthetic measures a procedural level of about 100k triangles
 // (one view) instead of the tour. GAMECAM_BENCH_DUMP=DIR writes each row's first frame as
 // DIR/<row>-<height>.png, to look at what is measured.
 //
@@ -521,9 +523,9 @@ void registerBenchmarks() {
 }
 
 void printSummary() {
-  std::printf("\n%s, %zu triangles, backend %s%s%s%s%s\n", g_work.name.c_str(),
-              g_work.level.triangleCount(), g_backend.c_str(),
-              g_settings.depthPrepass ? ", depth pre-pass" : "",
+  std::printf("\n%s, %zu triangles, backend %s, director's picture every %d frame(s)%s%s%s%s\n",
+              g_work.name.c_str(), g_work.level.triangleCount(), g_backend.c_str(),
+              g_sampling.directorEvery, g_settings.depthPrepass ? ", depth pre-pass" : "",
               g_settings.frustumCulling ? "" : ", no culling",
               g_settings.frontToBack ? "" : ", chunks in upload order",
               g_without.empty() ? "" : (", without " + g_without).c_str());
@@ -611,6 +613,8 @@ int main(int argc, char** argv) {
       r::g_sampling.segments = std::max(1, std::atoi(argv[i] + 11));
     } else if (std::strncmp(argv[i], "--segment-length=", 17) == 0) {
       r::g_sampling.segmentLength = std::max(1, std::atoi(argv[i] + 17));
+    } else if (std::strncmp(argv[i], "--director-every=", 17) == 0) {
+      r::g_sampling.directorEvery = std::max(1, std::atoi(argv[i] + 17));
     } else if (std::strcmp(argv[i], "--synthetic") == 0) {
       r::g_synthetic = 100000;
     } else if (std::strncmp(argv[i], "--synthetic=", 12) == 0) {

@@ -242,6 +242,67 @@ TEST(DirectorView, FadesTheDebugLinePartsHiddenBehindGeometry) {
   EXPECT_TRUE(pixelIs(noHidden, r.x + r.width / 2, cy, 0.25f * Eigen::Vector3f(0.6f, 0.1f, 0.1f)));
 }
 
+/// Whether `rect` of `a` and `b` holds the same pixels.
+bool samePixels(const Image& a, const Image& b, const PixelRect& rect) {
+  for (int y = rect.y; y < rect.y + rect.height; ++y) {
+    for (int x = rect.x; x < rect.x + rect.width; ++x) {
+      if (pixelAt(a, x, y) != pixelAt(b, x, y)) return false;
+    }
+  }
+  return true;
+}
+
+TEST(DirectorView, ShowsThePictureDrawnLastWhenNotToRedraw) {
+  const int w = 640, h = 360;
+  BoxRig rig(w, h);
+  const Frame first = directorFrame(w, h);
+  const Image drawn = rig.render(first);
+  EXPECT_TRUE(rig.renderer->stats().directorDrawn);
+  const std::size_t trianglesDrawn = rig.renderer->stats().triangles;
+  const PixelRect r = directorViewport(first.director, w, h);
+
+  // The next frame's director looks from above the front; kept, the picture is the first's,
+  // pixel for pixel, while the main view and the border are drawn anew.
+  Frame next = directorFrame(w, h);
+  next.director.view.view = lookAt({3.0f, 3.0f, 3.0f}, {0.0f, 0.5f, 0.0f});
+  next.main.view = lookAt({0.0f, 0.5f, 4.5f}, {0.0f, 0.5f, 0.0f});
+  next.director.redraw = false;
+  const Image kept = rig.render(next);
+  EXPECT_FALSE(rig.renderer->stats().directorDrawn);
+  EXPECT_LT(rig.renderer->stats().triangles, trianglesDrawn);
+  EXPECT_TRUE(samePixels(kept, drawn, r));
+  EXPECT_FALSE(samePixels(kept, drawn, {0, 0, w, r.y - 4}));  // the main view moved
+  EXPECT_TRUE(isExactly(pixelAt(kept, r.x - 2, r.y + r.height / 2), 255, 255, 0));
+
+  // Redrawn, the frame is what a renderer that kept nothing draws for it; kept again, that.
+  next.director.redraw = true;
+  const Image redrawn = rig.render(next);
+  EXPECT_TRUE(rig.renderer->stats().directorDrawn);
+  EXPECT_FALSE(samePixels(redrawn, drawn, r));
+  BoxRig fresh(w, h);
+  EXPECT_TRUE(samePixels(redrawn, fresh.render(next), {0, 0, w, h}));
+  next.director.redraw = false;
+  EXPECT_TRUE(samePixels(rig.render(next), redrawn, {0, 0, w, h})) << "keeps the last one drawn";
+}
+
+TEST(DirectorView, DrawsThePictureWhenNoneOfItsSizeIsKept) {
+  const int w = 640, h = 360;
+  BoxRig rig(w, h);
+  Frame f = directorFrame(w, h);
+  f.director.redraw = false;  // nothing kept yet: drawn
+  const Image first = rig.render(f);
+  EXPECT_TRUE(rig.renderer->stats().directorDrawn);
+  BoxRig fresh(w, h);
+  Frame drawn = f;
+  drawn.director.redraw = true;
+  EXPECT_TRUE(samePixels(first, fresh.render(drawn), {0, 0, w, h}));
+  f.director.view.viewport = {10, 10, 160, 90};  // another size: drawn again
+  rig.render(f);
+  EXPECT_TRUE(rig.renderer->stats().directorDrawn);
+  rig.render(f);
+  EXPECT_FALSE(rig.renderer->stats().directorDrawn);
+}
+
 TEST(Overlay, RichFrameAt1280x720) {
   // Everything at once at 720p, saved for a look; the HUD text is white and the
   // OCCLUDED flag red as the game asks.

@@ -68,6 +68,7 @@ RecordedTour recordTour(const std::string& script, const std::vector<std::pair<i
     fo.height = h;
     fo.frameRate = s.frameRate;
     fo.overlay = true;
+    fo.directorEvery = sampling.directorEvery;
     composers.emplace_back(tour.level, fo);
     TourFrames frames;
     frames.width = w;

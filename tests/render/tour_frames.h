@@ -9,6 +9,8 @@
 #include <gamecam/render/frame.h>
 #include <gamecam/render/scene_data.h>
 
+#include "frame_composer.h"
+
 namespace gamecam::render::testing {
 
 /// Which frames of the playthrough to keep: `segments` stretches spread evenly
@@ -17,6 +19,9 @@ namespace gamecam::render::testing {
 struct TourSampling {
   int segments = 12;       ///< stretches over the playthrough
   int segmentLength = 12;  ///< consecutive frames per stretch
+  /// The overlay frames' director's picture is drawn anew on every n-th frame, as the game's
+  /// (game::FrameComposerOptions::directorEvery); 1: every frame.
+  int directorEvery = game::FrameComposerOptions{}.directorEvery;
 };
 
 /// The recorded tour at one size.

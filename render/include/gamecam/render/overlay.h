@@ -109,6 +109,11 @@ struct DirectorView {
   /// the HUD's scale; empty: none.
   std::string title;
   DebugPrimitives debug;
+  /// false: show the picture the renderer drew last for a director's view (the last frame with
+  /// redraw true or without a kept picture of this size), whatever frame it came from, instead
+  /// of drawing the level a second time; the border and the title are drawn anew. A game sets
+  /// it to draw the picture at a lower rate than the main view (the demo: every 2nd frame).
+  bool redraw = true;
 };
 
 /// The director's picture rectangle (inside the border) in a `width` x `height`

@@ -26,6 +26,7 @@ struct RenderStats {
   std::size_t triangles = 0;      ///< triangles submitted (all views, overlay included)
   std::size_t hudQuads = 0;       ///< stb_easy_font quads
   std::size_t debugSegments = 0;  ///< debug line segments
+  bool directorDrawn = false;     ///< the director's picture was drawn, not shown again
 };
 
 /// How the renderer works (not what it draws: that is the Frame).
@@ -47,7 +48,9 @@ struct RendererSettings {
 
 /// Draws Frames into `backend`'s framebuffer. Deterministic: the same SceneData
 /// and Frame give bit-identical pixels on every run, process and backend (with
-/// Mesa's llvmpipe): no time-based effects, every pixel written every frame.
+/// Mesa's llvmpipe): no time-based effects, every pixel written every frame. The one
+/// thing kept from frame to frame is the director's picture, shown again where a Frame's
+/// director.redraw is false.
 ///
 /// Keeps GL objects in the backend's context and a reference to the backend: the
 /// Backend object must outlive the Renderer (destroying the Renderer after
