@@ -568,6 +568,17 @@ struct Renderer::Impl {
     const PlayerGlyph& player = frame.player;
     const PixelRect mainRect = frame.main.viewport.empty() ? full : frame.main.viewport;
     const DirectorView& director = frame.director;
+    if (director.enabled) {
+      // The director's picture and border overwrite the main view there: depth 0 under them
+      // lets llvmpipe's early depth test skip shading those pixels (callgrind: -5.7 M, -2 %, of
+      // a 720p tour frame with the overlay).
+      glEnable(GL_SCISSOR_TEST);
+      setScissor(directorOuterRect(director));
+      glClearDepth(0.0);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glClearDepth(1.0);
+      glDisable(GL_SCISSOR_TEST);
+    }
     drawScene(frame.main, mainRect, frame, player.visible && player.inMainView,
               settings.depthPrepass);
 
