@@ -6,6 +6,7 @@ find_package(Bullet REQUIRED)  # CMake's FindBullet: BULLET_INCLUDE_DIRS, *_LIBR
 add_library(gamecam_bullet
   src/camera_queries.cpp
   src/closest_point_on_triangle.cpp
+  src/sphere_triangle_sweep.cpp
   src/world_queries.cpp
 )
 add_library(gamecam::bullet ALIAS gamecam_bullet)

@@ -4,6 +4,7 @@
 add_executable(bullet_tests
   camera_queries_test.cpp
   closest_point_on_triangle_test.cpp
+  sphere_triangle_sweep_test.cpp
   world_queries_test.cpp
 )
 target_link_libraries(bullet_tests PRIVATE gamecam::bullet GTest::gtest_main)

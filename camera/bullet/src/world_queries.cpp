@@ -1,5 +1,6 @@
 // World queries: broadphase candidates, exact double-precision triangle tests for concave
-// shapes, Bullet's own algorithms for convex and compound ones.
+// shapes (rays, sphere contacts, sphere sweeps), Bullet's own algorithms for convex and
+// compound ones.
 #include <algorithm>
 #include <btBulletCollisionCommon.h>
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include <gamecam/bullet/closest_point_on_triangle.h>
 #include <gamecam/bullet/ray_triangle.h>
+#include <gamecam/bullet/sphere_triangle_sweep.h>
 #include <gamecam/bullet/world_queries.h>
 
 namespace gamecam::bullet {
@@ -21,7 +23,6 @@ Vec3d ToD(const Eigen::Vector3f& v) { return v.cast<double>(); }
 btVector3 ToBt(const Vec3d& v) {
   return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
 }
-btVector3 ToBtF(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
 /// An object's placement in double precision; the identity (most static levels) is skipped so
 /// its answers are exactly those of the untransformed triangles.
@@ -217,27 +218,88 @@ void ObjectContacts(const btCollisionWorld& world, const btCollisionObject& obje
       &sphere, const_cast<btCollisionObject*>(&object), callback);
 }
 
-btCollisionWorld::ClosestConvexResultCallback BulletSweep(const btCollisionWorld& world,
-                                                          const Eigen::Vector3f& from,
-                                                          const Eigen::Vector3f& to, float radius,
-                                                          const QueryFilter& filter) {
-  const btVector3 a = ToBtF(from), b = ToBtF(to);
-  btTransform start = btTransform::getIdentity();
-  btTransform end = btTransform::getIdentity();
-  start.setOrigin(a);
-  end.setOrigin(b);
-  const btSphereShape shape(radius);
-  btCollisionWorld::ClosestConvexResultCallback callback(a, b);
-  callback.m_collisionFilterGroup = filter.group;
-  callback.m_collisionFilterMask = filter.mask;
-  world.convexSweepTest(&shape, start, end, callback);
-  return callback;
+/// The first touch of a sphere swept along from + t * motion with the objects tested so far.
+struct SweepTouch {
+  double t = std::numeric_limits<double>::infinity();  ///< of the motion, in [0, 1]
+  Vec3d normal = Vec3d::Zero();                        ///< at the touch, facing the sphere
+};
+
+/// The triangles of one concave object, each swept exactly (SweepSphereTriangle).
+class TriangleSweepCallback : public btTriangleCallback {
+ public:
+  TriangleSweepCallback(const Vec3d& from, const Vec3d& motion, double r,
+                        const Placement& placement, SweepTouch& best)
+      : from_(from), motion_(motion), r_(r), placement_(placement), best_(best) {}
+  void processTriangle(btVector3* tri, int, int) override {
+    const std::optional<TriangleTouch> touch =
+        SweepSphereTriangle(from_, motion_, r_, placement_.toWorld(tri[0]),
+                            placement_.toWorld(tri[1]), placement_.toWorld(tri[2]));
+    if (!touch || !(touch->t < best_.t)) return;
+    best_.t = touch->t;
+    const Vec3d away = from_ + motion_ * touch->t - touch->point;
+    best_.normal = away.norm() > 1e-9 ? Vec3d(away.normalized()) : Vec3d::Zero();
+  }
+
+ private:
+  Vec3d from_, motion_;
+  double r_;
+  const Placement& placement_;
+  SweepTouch& best_;
+};
+
+/// Sweeps the sphere against one object: concave shapes triangle by triangle (the triangles
+/// near the swept box), convex and compound ones by Bullet's objectQuerySingle.
+void SweepObject(const btCollisionObject& object, const Vec3d& from, const Vec3d& motion,
+                 float radius, SweepTouch& best) {
+  const btCollisionShape* shape = object.getCollisionShape();
+  const double r = radius;
+  if (shape->isConcave()) {
+    const Placement placement(object.getWorldTransform());
+    TriangleSweepCallback callback(from, motion, r, placement, best);
+    const Vec3d a = placement.toLocal(from), b = placement.toLocal(from + motion);
+    if (shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE) {
+      // performConvexcast only walks the tree; Bullet does not declare it const.
+      const btVector3 half(static_cast<btScalar>(r), static_cast<btScalar>(r),
+                           static_cast<btScalar>(r));
+      const_cast<btBvhTriangleMeshShape*>(static_cast<const btBvhTriangleMeshShape*>(shape))
+          ->performConvexcast(&callback, ToBt(a), ToBt(b), -half, half);
+    } else {
+      static_cast<const btConcaveShape*>(shape)->processAllTriangles(
+          &callback, ToBt(a.cwiseMin(b) - Vec3d::Constant(r)),
+          ToBt(a.cwiseMax(b) + Vec3d::Constant(r)));
+    }
+    return;
+  }
+  btTransform start = btTransform::getIdentity(), end = btTransform::getIdentity();
+  start.setOrigin(ToBt(from));
+  end.setOrigin(ToBt(from + motion));
+  btSphereShape sphere(radius);
+  btCollisionWorld::ClosestConvexResultCallback callback(start.getOrigin(), end.getOrigin());
+  btCollisionWorld::objectQuerySingle(&sphere, start, end, const_cast<btCollisionObject*>(&object),
+                                      shape, object.getWorldTransform(), callback, 0);
+  if (!callback.hasHit()) return;
+  const double t = std::clamp(static_cast<double>(callback.m_closestHitFraction), 0.0, 1.0);
+  if (!(t < best.t)) return;
+  best.t = t;
+  Vec3d normal = ToD(callback.m_hitNormalWorld);
+  if (motion.dot(normal) > 0.0) normal = -normal;  // facing the sphere
+  best.normal = normal.norm() > 1e-9 ? Vec3d(normal.normalized()) : Vec3d::Zero();
 }
 
-float ContactDistance(const btCollisionWorld::ClosestConvexResultCallback& callback,
-                      const Eigen::Vector3f& from, const Eigen::Vector3f& to) {
-  return std::clamp(static_cast<float>(callback.m_closestHitFraction), 0.0f, 1.0f) *
-         (to - from).norm();
+/// The first touch of the sphere swept from `from` to `to` with anything the filter sees.
+SweepTouch SweepWorld(const btCollisionWorld& world, const Eigen::Vector3f& from,
+                      const Eigen::Vector3f& to, float radius, const QueryFilter& filter) {
+  const Vec3d a = ToD(from), b = ToD(to), grow = Vec3d::Constant(radius);
+  SweepTouch best;
+  ForCandidates(
+      world, ToBt(a.cwiseMin(b) - grow), ToBt(a.cwiseMax(b) + grow), filter,
+      [&](const btCollisionObject& object) { SweepObject(object, a, b - a, radius, best); });
+  return best;
+}
+
+float TouchDistance(const SweepTouch& touch, const Eigen::Vector3f& from,
+                    const Eigen::Vector3f& to) {
+  return static_cast<float>(touch.t) * (to - from).norm();
 }
 
 bool TouchesAt(const btCollisionWorld& world, const Eigen::Vector3f& center, float radius,
@@ -342,9 +404,9 @@ std::optional<float> sphereSweepFromClearStart(const btCollisionWorld& world,
                                                const Eigen::Vector3f& to, float radius,
                                                const QueryFilter& filter) {
   if (!validSweep(from, to, radius)) return std::nullopt;
-  const auto callback = BulletSweep(world, from, to, radius, filter);
-  if (!callback.hasHit()) return std::nullopt;
-  return ContactDistance(callback, from, to);
+  const SweepTouch touch = SweepWorld(world, from, to, radius, filter);
+  if (!std::isfinite(touch.t)) return std::nullopt;
+  return TouchDistance(touch, from, to);
 }
 
 std::optional<float> sphereSweep(const btCollisionWorld& world, const Eigen::Vector3f& from,
@@ -366,14 +428,9 @@ std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eige
     return SweepHit{
         0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized()) : Eigen::Vector3f::Zero()};
   }
-  const auto callback = BulletSweep(world, from, to, radius, filter);
-  if (!callback.hasHit()) return std::nullopt;
-  const btVector3& n = callback.m_hitNormalWorld;
-  Eigen::Vector3f normal(n.x(), n.y(), n.z());
-  if ((to - from).dot(normal) > 0.0f) normal = -normal;  // facing the sphere
-  return SweepHit{ContactDistance(callback, from, to), normal.norm() > 1e-6f
-                                                           ? Eigen::Vector3f(normal.normalized())
-                                                           : Eigen::Vector3f::Zero()};
+  const SweepTouch touch = SweepWorld(world, from, to, radius, filter);
+  if (!std::isfinite(touch.t)) return std::nullopt;
+  return SweepHit{TouchDistance(touch, from, to), touch.normal.cast<float>()};
 }
 
 }  // namespace gamecam::bullet

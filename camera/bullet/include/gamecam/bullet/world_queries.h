@@ -5,10 +5,10 @@
 // Metres, world space. Candidates come from the world's broadphase (as for Bullet's own
 // rayTest: after moving objects, update their AABBs, e.g. world.updateAabbs(); stepSimulation
 // does). Concave shapes (btBvhTriangleMeshShape, btScaledBvhTriangleMeshShape, height fields,
-// btStaticPlaneShape, ...) are tested triangle by triangle in double precision; convex and
-// compound shapes by Bullet's own algorithms (rayTestSingle, contactPairTest). Sphere sweeps
-// are Bullet's convexSweepTest. Every answer is deterministic: the same world and inputs give
-// bit-identical results in any order of calls.
+// btStaticPlaneShape, ...) are tested triangle by triangle in double precision (sphere sweeps
+// too: SweepSphereTriangle); convex and compound shapes by Bullet's own algorithms
+// (rayTestSingle, contactPairTest, objectQuerySingle). Every answer is deterministic: the same
+// world and inputs give bit-identical results in any order of calls.
 #pragma once
 
 #include <cstdint>
@@ -92,10 +92,9 @@ SphereContactAlong firstContactAlong(const btCollisionWorld& world, const Eigen:
                                      const QueryFilter& filter = {});
 
 /// The distance from `from` to the centre of a sphere of `radius` moving to `to` when it first
-/// touches something (Bullet convexSweepTest with a btSphereShape, closest hit), m, in
+/// touches something (concave shapes exactly, convex ones by Bullet's sweep), m, in
 /// [0, |to - from|]; nullopt when it touches nothing, when from == to, radius <= 0 or an input
-/// is not finite. A sphere already touching something at `from` gives 0 (Bullet's sweep
-/// alone misses a start contact when the sphere moves along or away from it).
+/// is not finite. A sphere already touching something at `from` gives 0.
 std::optional<float> sphereSweep(const btCollisionWorld& world, const Eigen::Vector3f& from,
                                  const Eigen::Vector3f& to, float radius,
                                  const QueryFilter& filter = {});
@@ -106,8 +105,8 @@ std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eige
                                        const Eigen::Vector3f& to, float radius,
                                        const QueryFilter& filter = {});
 
-/// The sweep from a start known to touch nothing (sphereContacts gave none): Bullet's sweep
-/// only. For callers that test many sweeps from one start (CameraQueries does).
+/// The sweep from a start known to touch nothing (sphereContacts gave none): the sweep
+/// alone. For callers that test many sweeps from one start (CameraQueries does).
 std::optional<float> sphereSweepFromClearStart(const btCollisionWorld& world,
                                                const Eigen::Vector3f& from,
                                                const Eigen::Vector3f& to, float radius,
