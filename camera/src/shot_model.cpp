@@ -37,18 +37,20 @@ void sightTargets(const Subject& s, const Eigen::Vector3d& eye, Eigen::Vector3f*
 
 double screenHeightFrom(const Subject& s, const Eigen::Vector3d& eye, const Lens& lens,
                         double behind) {
-  const Eigen::Vector3d toFocus = s.focus - eye;
-  const double d = toFocus.norm();
-  if (!(d > 1e-9)) return behind;
-  const Eigen::Vector3d f = toFocus / d;
-  Eigen::Vector3d right = f.cross(Eigen::Vector3d::UnitY());
-  if (right.norm() < 1e-9) right = Eigen::Vector3d::UnitX();  // straight above or below
-  const Eigen::Vector3d u = right.normalized().cross(f);
-  const Eigen::Vector3d crown = s.feet + Eigen::Vector3d(0, s.height, 0) - eye;
-  const Eigen::Vector3d feet = s.feet - eye;
-  const double zc = crown.dot(f), zf = feet.dot(f);
-  if (zc < lens.nearPlane || zf < lens.nearPlane) return behind;
-  const double extent = std::abs(crown.dot(u) / zc - feet.dot(u) / zf) / (2.0 * lens.tanHalfFovY);
+  // In the vertical plane through the subject's axis and the eye: the eye rho from the axis and
+  // eta above the focus; f = -(rho, eta) / d aims at the focus, up = (-eta, rho) / d. The crown,
+  // hc above the focus, lies at depth (d^2 - eta hc) / d and height rho hc / d; the feet, hf
+  // below it, at (d^2 + eta hf) / d and -rho hf / d.
+  const double dx = eye.x() - s.focus.x(), dz = eye.z() - s.focus.z();
+  const double rho = std::sqrt(dx * dx + dz * dz);
+  const double eta = eye.y() - s.focus.y();
+  const double d2 = rho * rho + eta * eta;
+  if (!(d2 > 1e-18)) return behind;
+  const double d = std::sqrt(d2);
+  const double hc = s.feet.y() + s.height - s.focus.y(), hf = s.focus.y() - s.feet.y();
+  const double zc = d2 - eta * hc, zf = d2 + eta * hf;  // depths times d
+  if (zc < lens.nearPlane * d || zf < lens.nearPlane * d) return behind;
+  const double extent = rho * std::abs(hc / zc + hf / zf) / (2.0 * lens.tanHalfFovY);
   return std::min(extent, behind);
 }
 

@@ -35,8 +35,9 @@ struct Lens {
   double nearPlane = 0.1;          ///< m
 };
 
-/// The subject's feet-to-crown extent in picture heights seen from `eye` aiming at its focus;
-/// `behind` when the feet or the crown lie behind the near plane.
+/// The subject's feet-to-crown extent in picture heights seen from `eye` aiming at its focus
+/// (above its feet, as subjectAt() puts it); `behind` when the feet or the crown lie behind the
+/// near plane.
 double screenHeightFrom(const Subject& subject, const Eigen::Vector3d& eye, const Lens& lens,
                         double behind = 9.99);
 

@@ -92,7 +92,7 @@ void ViewpointSearch::takeLeadReport(const SearchContext& ctx, const ViewpointSe
   if (!leadPending_) return;
   leadPending_ = false;
   // a way on into a worse view is waited at; from a bad view any way not worse is taken
-  const bool hereGood = goodView(unit(planned_.bearing), ctx.plannedFree, 1, 1, ctx, s);
+  const bool hereGood = goodView(plannedDirection_, ctx.plannedFree, 1, 1, ctx, s);
   leadClear_ = goodView(unit(lead_), leadFree_, leadSeen_, kSightTargets, ctx, s) ||
                (!hereGood && leadFree_ >= std::min(ctx.plannedFree, ctx.userDistance) - kNotWorse);
 }
@@ -194,7 +194,6 @@ double ViewpointSearch::cost(const Bearing& b, const Eigen::Vector3d& u, const P
 
 void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSettings& s,
                              double dt) {
-  plannedDirection_ = unit(planned_.bearing);
   double costs[kCandidates];
   bool goods[kCandidates];
   for (int i = 0; i < kCandidates; ++i) {
@@ -215,8 +214,7 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   }
   // arrived there, the line to it is blocked too close now: a bad shot, whatever the probes
   // from where the focus will be say
-  const bool blockedNow =
-      !swinging_ && !goodView(unit(planned_.bearing), ctx.plannedFree, 1, 1, ctx, s);
+  const bool blockedNow = !swinging_ && !goodView(plannedDirection_, ctx.plannedFree, 1, 1, ctx, s);
   if (blockedNow) {
     targetGood = false;
     targetCost += kNotGood;
@@ -259,11 +257,11 @@ void ViewpointSearch::aimTarget(const SearchContext& ctx, const ViewpointSearchS
   if (target_ == 0) targetBearing_ = bearingOf(ctx, kCandidateOffsets[0], s);
 }
 
-int ViewpointSearch::stalest(const int* taken, int count) const {
+int ViewpointSearch::stalest(const bool* taken) const {
   int best = -1;
   double oldest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kCandidates; ++i) {
-    if (std::find(taken, taken + count, i) != taken + count) continue;
+    if (taken[i]) continue;
     const double at = known_[i] ? known_[i]->at : -std::numeric_limits<double>::infinity();
     if (at < oldest) {
       oldest = at;
@@ -462,6 +460,7 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   clock_ += frame.dt;
   placeCandidates(ctx, s);
   aimTarget(ctx, s);
+  plannedDirection_ = unit(planned_.bearing);  // until the swing
   takeLeadReport(ctx, s);
   choose(ctx, s, frame.dt);
   aimTarget(ctx, s);
@@ -590,14 +589,19 @@ void ViewpointSearch::publish(bool enabled, const Frame& frame, const SearchCont
   subject.feet += focus - subject.focus;
   subject.focus = focus;
   int chosen[kSearchProbes];
+  bool taken[kCandidates] = {};
   int n = 0;
   const int slots = std::min(s.probesPerUpdate, kSearchProbes - probeCount_);
-  if (n < slots) chosen[n++] = target_;
-  if (target_ != 0 && n < slots) chosen[n++] = 0;
-  while (n < slots) {
-    const int c = stalest(chosen, n);
-    if (c < 0) break;
+  const auto take = [&](int c) {
     chosen[n++] = c;
+    taken[c] = true;
+  };
+  if (n < slots) take(target_);
+  if (target_ != 0 && n < slots) take(0);
+  while (n < slots) {
+    const int c = stalest(taken);
+    if (c < 0) break;
+    take(c);
   }
   for (int k = 0; k < n; ++k) {  // the target at the bearing it keeps
     const Eigen::Vector3d u = chosen[k] == target_ ? unit(targetBearing_) : directions_[chosen[k]];

@@ -144,7 +144,8 @@ class ViewpointSearch {
               const SearchContext& context, const ViewpointSearchSettings& s, bool& good) const;
   void choose(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
   void setTarget(int candidate, const Bearing& bearing);
-  int stalest(const int* taken, int count) const;
+  /// The candidate answered longest ago (or never) among those not `taken` (kCandidates flags).
+  int stalest(const bool* taken) const;
 
   // the planned viewpoint
   void start(const SearchContext& context, const ViewpointSearchSettings& s);
