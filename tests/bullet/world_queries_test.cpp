@@ -207,6 +207,42 @@ TEST(SphereSweep, OnATriangleMeshAndWithTheFilter) {
   EXPECT_FALSE(sphereSweep(w.world, {-1.8f, 0, 0}, {-1.8f, 0, 3}, 0.3f, ignoreGlass));
 }
 
+TEST(SphereSweep, IsExactOnAPlacedMeshAtAnEdge) {
+  // one triangle above y = 1 in its mesh's plane x = 0, the mesh turned half a turn about y
+  // and moved by (-5, 0, 0): in the world the plane x = -5; the sweep along -x at y = 0 meets
+  // the edge y = 1 where (x + 5)^2 + 1 = 1.25^2, x = -4.25
+  BulletWorld w;
+  btTransform at = btTransform::getIdentity();
+  at.setOrigin(btVector3(-5, 0, 0));
+  at.setRotation(btQuaternion(btVector3(0, 1, 0), btScalar(M_PI)));  // half a turn: x = 0 stays
+  w.addTriangles({{0, 1, -3}, {0, 1, 3}, {0, 4, 0}}, at);            // half a turn keeps x = 0
+  const auto d = sphereSweep(w.world, {0, 0, 0}, {-8, 0, 0}, 1.25f);
+  ASSERT_TRUE(d);
+  EXPECT_NEAR(*d, 4.25f, 1e-5f);
+  const auto hit = sphereSweepHit(w.world, {0, 0, 0}, {-8, 0, 0}, 1.25f);
+  ASSERT_TRUE(hit);
+  // from the edge point (-5, 1, 0) to the centre (-4.25, 0, 0): (0.75, -1) / 1.25
+  EXPECT_NEAR((hit->normal - V(0.6f, -0.8f, 0)).norm(), 0.0f, 1e-5f);
+}
+
+TEST(SphereSweep, MeetsAStaticPlaneAndAScaledMesh) {
+  BulletWorld w;
+  // the floor y = 0, as a plane; a sphere of 0.5 falling from y = 3 touches at y = 0.5
+  w.add(std::make_unique<btStaticPlaneShape>(btVector3(0, 1, 0), 0), btTransform::getIdentity());
+  EXPECT_NEAR(*sphereSweep(w.world, {0, 3, 0}, {0, -3, 0}, 0.5f), 2.5f, 1e-5f);
+  // a unit wall x = -1 (y, z in [-1, 1]) scaled by 5: the wall x = -5, y, z in [-5, 5]
+  auto mesh = std::make_unique<btTriangleMesh>();  // outlives the world's shapes
+  BulletWorld m;
+  mesh->addTriangle(btVector3(-1, -1, -1), btVector3(-1, 1, -1), btVector3(-1, 1, 1));
+  mesh->addTriangle(btVector3(-1, -1, -1), btVector3(-1, 1, 1), btVector3(-1, -1, 1));
+  auto unit = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  auto scaled = std::make_unique<btScaledBvhTriangleMeshShape>(unit.get(), btVector3(5, 5, 5));
+  m.own(std::move(unit));
+  m.add(std::move(scaled), btTransform::getIdentity());
+  EXPECT_NEAR(*sphereSweep(m.world, {0, 2, 0}, {-8, 2, 0}, 0.3f), 4.7f, 1e-5f);
+  EXPECT_FALSE(sphereSweep(m.world, {0, 6, 0}, {-8, 6, 0}, 0.3f)) << "above the scaled wall";
+}
+
 TEST(SphereSweepHit, GivesTheNormalFacingTheSphere) {
   BulletWorld w;
   w.addBox({-6, -5, -5}, {-5, 5, 5});
