@@ -11,6 +11,7 @@ add_library(gamecam_demo
   frame_composer.cpp
   frame_output.cpp
   golden.cpp
+  ground_height.cpp
   ground_truth.cpp
   pixel_check.cpp
   shot_quality.cpp

@@ -15,6 +15,7 @@
 #include <gamecam/render/interrupt.h>
 #include <gamecam/render/progress_line.h>
 
+#include "ground_height.h"
 #include "ground_truth.h"
 #include "level_assets.h"
 #include "pixel_check.h"
@@ -136,7 +137,9 @@ void DemoGame::LoadContent() {
   CameraSettings settings = camera_.settings();
   settings.farPlane = viewDistancesFor(scene_).farPlane;
   camera_.setSettings(settings);
-  world_ = std::make_unique<CollisionWorld>(scene_);
+  // level_ground: a solid ground where the ground disc is drawn, for a model with no floor
+  world_ = std::make_unique<CollisionWorld>(
+      scene_, script_.levelGround ? std::optional<float>(groundHeightUnder(scene_)) : std::nullopt);
   player_ = std::make_unique<PlayerController>(world_->bulletWorld(), PlayerSettings{},
                                                script_.player.position, script_.player.yawDeg);
   queries_ = std::make_unique<bullet::CameraQueries>(world_->bulletWorld());

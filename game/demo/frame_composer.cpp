@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ground_height.h"
 #include "view_distances.h"
 
 namespace gamecam::game {
@@ -52,7 +53,7 @@ render::HudLine shotLine(const FrameState& s) {
 
 FrameComposer::FrameComposer(const render::SceneData& scene, const FrameComposerOptions& options)
     : options_(options) {
-  environment_.ground.height = scene.boundsMin.y() - 0.02f;  // under the level's own floors
+  environment_.ground.height = groundHeightUnder(scene);  // under the level's own floors
   // fog and ground reach as far as the level does (viewDistancesFor)
   const ViewDistances distances = viewDistancesFor(scene);
   environment_.fog.start = distances.fogStart;

@@ -262,6 +262,7 @@ std::string Header(const RandomPlayOptions& o) {
   h += "level: " + Quoted(o.level) + "\n";
   h += std::string("level_up_axis: ") + (o.levelUpAxis == UpAxis::Z ? "z" : "y") + "\n";
   h += std::string("level_scale: ") + scale + "\n";
+  if (o.levelGround) h += "level_ground: true\n";  // absent otherwise: older scripts unchanged
   h += "frame_rate: " + std::to_string(o.frameRate) + "\n";
   h += "duration: " + Fixed(std::llround(o.duration * 1e6), 6) + "\n";
   h += "resolution: [" + std::to_string(o.resolution.x()) + ", " +

@@ -21,6 +21,7 @@ struct RandomPlayOptions {
                                               ///< to the script's folder, or absolute)
   UpAxis levelUpAxis = UpAxis::Y;             ///< the level file's up axis
   double levelScale = 1.0;                    ///< metres per level unit, in [1e-6, 1e6]
+  bool levelGround = false;                   ///< level_ground: a solid ground under the level
   Eigen::Vector3d spawnFeet{0, 0, 0};         ///< m, the player's feet at the start
   double spawnYawDeg = 0.0;                   ///< deg, the start heading (any finite value)
   int frameRate = 60;                         ///< Hz, whole, in [1, 1000]

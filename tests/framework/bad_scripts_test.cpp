@@ -71,6 +71,8 @@ const BadScript kBadScripts[] = {
      "unknown camera.avoidance 'spehre' (did you mean 'sphere'?); expected one of none | ray | "
      "sphere | ray+sphere"},
     {"unknown_up_axis.yaml", 2, 16, "unknown level_up_axis 'x'; expected one of y | z"},
+    {"level_ground_height.yaml", 2, 15,
+     "level_ground '-5.02' is not true or false; expected true or false, without quotes"},
     {"unknown_button.yaml", 4, 24,
      "unknown button 'z' in press; expected a button name or a list of them, each one of a, b, x, "
      "y,"},

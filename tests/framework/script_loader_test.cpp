@@ -111,6 +111,30 @@ TEST(ScriptLoader, ReadsStrictAssetsAsTrueOrFalseOnly) {
   }
 }
 
+TEST(ScriptLoader, ReadsLevelGroundAsTrueOrFalseOnly) {
+  TempDir dir;
+  dir.write("level.obj", "placeholder");
+  const auto load = [&](const std::string& value) {
+    return LoadScript(dir.write(
+        "g.yaml", "level: level.obj\nlevel_ground: " + value + "\nduration: 1\ntimeline: []\n"));
+  };
+  EXPECT_TRUE(load("true").levelGround);
+  EXPECT_FALSE(load("false").levelGround);
+  EXPECT_FALSE(
+      LoadScript(dir.write("d.yaml", "level: level.obj\nduration: 1\ntimeline: []\n")).levelGround)
+      << "no ground plane by default";
+  for (const char* bad : {"yes", "\"true\"", "0", "-5.02", "{height: 0}"}) {
+    try {
+      load(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const ScriptError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("g.yaml:2:15: error: level_ground"), std::string::npos) << what;
+      EXPECT_NE(what.find("expected true or false"), std::string::npos) << what;
+    }
+  }
+}
+
 TEST(ScriptLoader, GivesDefaultsForEveryOptionalKey) {
   TempDir dir;
   dir.write("level.obj", "placeholder");

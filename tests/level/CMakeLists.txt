@@ -3,6 +3,7 @@
 find_package(assimp REQUIRED)  # the bounds test imports scenes itself
 add_executable(level_tests
   collision_world_test.cpp
+  ground_plane_test.cpp
   level_bounds_test.cpp
   level_builder_test.cpp
   level_loader_test.cpp
@@ -10,7 +11,7 @@ add_executable(level_tests
   seeded_random_test.cpp
   texture_loading_test.cpp
 )
-target_link_libraries(level_tests PRIVATE gamecam_level gamecam_levelgen gamecam_player assimp::assimp GTest::gmock
+target_link_libraries(level_tests PRIVATE gamecam_level gamecam_levelgen gamecam_player gamecam::bullet assimp::assimp GTest::gmock
                                           GTest::gtest_main)
 target_compile_definitions(level_tests PRIVATE
   GAMECAM_LEVEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

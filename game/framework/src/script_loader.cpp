@@ -176,8 +176,8 @@ struct Range {
 // Schema
 
 const std::vector<std::string_view> kTopKeys = {
-    "level",    "level_up_axis", "level_scale", "strict_assets", "frame_rate",
-    "duration", "resolution",    "player",      "camera",        "timeline"};
+    "level",    "level_up_axis", "level_scale", "level_ground", "strict_assets", "frame_rate",
+    "duration", "resolution",    "player",      "camera",       "timeline"};
 const std::vector<std::string_view> kPlayerKeys = {"position", "yaw"};
 const std::vector<std::string_view> kCameraKeys = {
     "mode", "tpc_angle", "tpc_distance", "ic_distance", "ic_look_dir", "fpc_offset", "avoidance"};
@@ -258,6 +258,8 @@ class Loader {
           } else if (key == "level_scale") {
             script.levelScale =
                 Number(v, p, "level_scale", Range{1e-6, 1e6}, "metres per level unit");
+          } else if (key == "level_ground") {
+            script.levelGround = Boolean(v, p, "level_ground");
           } else if (key == "strict_assets") {
             script.strictAssets = Boolean(v, p, "strict_assets");
           } else if (key == "frame_rate") {

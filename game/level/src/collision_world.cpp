@@ -142,6 +142,9 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<Chunk>> chunks;
   std::size_t triangleCount = 0;
   Eigen::Vector3f boundsMin{0, 0, 0}, boundsMax{0, 0, 0};
+  std::optional<double> ground;  // the ground plane's height: the half-space y <= *ground
+  std::unique_ptr<btStaticPlaneShape> groundShape;
+  std::unique_ptr<btCollisionObject> groundObject;
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
@@ -149,6 +152,12 @@ struct CollisionWorld::Impl {
 
   ~Impl() {
     for (auto& chunk : chunks) world.removeCollisionObject(chunk->object.get());
+    if (groundObject) world.removeCollisionObject(groundObject.get());
+  }
+
+  /// Distance from c to the ground plane's surface; infinity without one.
+  double groundDistance(const Vec3d& c) const {
+    return ground ? std::abs(c.y() - *ground) : std::numeric_limits<double>::infinity();
   }
 
   template <typename Visit>
@@ -164,6 +173,11 @@ struct CollisionWorld::Impl {
     const btVector3 lo = ToBt(c - Vec3d::Constant(r)), hi = ToBt(c + Vec3d::Constant(r));
     forOverlapping(
         lo, hi, [&](const Chunk& chunk) { chunk.shape->processAllTriangles(&callback, lo, hi); });
+    const double g = groundDistance(c);
+    if (g * g <= callback.best2) {
+      callback.best2 = g * g;
+      callback.found = true;
+    }
     *d2 = callback.best2;
     return callback.found;
   }
@@ -175,12 +189,20 @@ struct CollisionWorld::Impl {
     const btVector3 lo = ToBt(o.cwiseMin(end)), hi = ToBt(o.cwiseMax(end));
     forOverlapping(lo, hi,
                    [&](const Chunk& chunk) { chunk.shape->performRaycast(&callback, from, to); });
+    if (ground && d.y() != 0) {
+      const double t = (*ground - o.y()) / d.y();
+      if (t > 0 && t <= maxT && t < callback.best) callback.best = t;
+    }
     return callback.best;
   }
 };
 
-CollisionWorld::CollisionWorld(const render::SceneData& scene) : impl_(std::make_unique<Impl>()) {
+CollisionWorld::CollisionWorld(const render::SceneData& scene, std::optional<float> groundHeight)
+    : impl_(std::make_unique<Impl>()) {
   const std::string where = scene.source.empty() ? std::string("scene") : scene.source;
+  if (groundHeight && !std::isfinite(*groundHeight)) {
+    throw LevelError(where + ": the ground plane's height is not finite; give a finite height");
+  }
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
   Eigen::Vector3f hi = -lo;
 
@@ -262,6 +284,16 @@ CollisionWorld::CollisionWorld(const render::SceneData& scene) : impl_(std::make
     impl_->boundsMin = lo;
     impl_->boundsMax = hi;
   }
+  if (groundHeight) {
+    impl_->ground = *groundHeight;
+    impl_->groundShape = std::make_unique<btStaticPlaneShape>(btVector3(0, 1, 0), *groundHeight);
+    impl_->groundObject = std::make_unique<btCollisionObject>();
+    impl_->groundObject->setCollisionShape(impl_->groundShape.get());
+    impl_->groundObject->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+    impl_->groundObject->setWorldTransform(btTransform::getIdentity());
+    impl_->world.addCollisionObject(impl_->groundObject.get(), btBroadphaseProxy::StaticFilter,
+                                    btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  }
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -300,6 +332,14 @@ void CollisionWorld::sphereContacts(const Eigen::Vector3f& center, float radius,
     ContactCallback callback(c, r, chunk, out);
     chunk.shape->processAllTriangles(&callback, lo, hi);
   });
+  const double g = impl_->groundDistance(c);
+  if (g <= r) {
+    TriangleContact contact;
+    contact.point = Eigen::Vector3f(center.x(), static_cast<float>(*impl_->ground), center.z());
+    contact.distance = static_cast<float>(g);
+    contact.meshIndex = kGroundMesh;
+    out.triangles.push_back(contact);
+  }
   if (out.triangles.empty()) return;
   std::sort(out.triangles.begin(), out.triangles.end(),
             [](const TriangleContact& a, const TriangleContact& b) {
@@ -352,7 +392,9 @@ bool CollisionWorld::segmentBlocked(const Eigen::Vector3f& a, const Eigen::Vecto
 }
 
 bool CollisionWorld::isInside(const Eigen::Vector3f& point) const {
-  if (impl_->triangleCount == 0 || !point.allFinite()) return false;
+  if (!point.allFinite()) return false;
+  if (impl_->ground && point.y() < *impl_->ground) return true;  // in the ground
+  if (impl_->triangleCount == 0) return false;
   const float eps = 1e-4f;
   if ((point.array() < impl_->boundsMin.array() - eps).any() ||
       (point.array() > impl_->boundsMax.array() + eps).any()) {
@@ -380,14 +422,15 @@ bool CollisionWorld::isInside(const Eigen::Vector3f& point) const {
 }
 
 float CollisionWorld::distanceToSurface(const Eigen::Vector3f& point) const {
-  if (impl_->triangleCount == 0 || !point.allFinite()) {
-    return std::numeric_limits<float>::infinity();
-  }
+  if (!point.allFinite()) return std::numeric_limits<float>::infinity();
   const Vec3d p = ToD(point);
-  // Every triangle lies within the distance to the farthest bounds corner.
+  const double ground = impl_->groundDistance(p);
+  if (impl_->triangleCount == 0) return static_cast<float>(ground);
+  // Every triangle lies within the distance to the farthest bounds corner; nothing farther than
+  // the ground counts (nearestWithin finds the ground within that).
   const Vec3d lo = impl_->boundsMin.cast<double>(), hi = impl_->boundsMax.cast<double>();
   const Vec3d far = (p - lo).cwiseAbs().cwiseMax((p - hi).cwiseAbs());
-  const double limit = far.norm() + 1e-3;
+  const double limit = std::min(far.norm() + 1e-3, ground);
   double r = 0.25;
   for (;;) {
     r = std::min(r, limit);
@@ -408,6 +451,10 @@ float CollisionWorld::penetrationDepth(const Eigen::Vector3f& center, float radi
 }
 
 std::size_t CollisionWorld::triangleCount() const { return impl_->triangleCount; }
+std::optional<float> CollisionWorld::groundHeight() const {
+  if (!impl_->ground) return std::nullopt;
+  return static_cast<float>(*impl_->ground);
+}
 Eigen::Vector3f CollisionWorld::boundsMin() const { return impl_->boundsMin; }
 Eigen::Vector3f CollisionWorld::boundsMax() const { return impl_->boundsMax; }
 

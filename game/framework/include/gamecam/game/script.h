@@ -4,6 +4,9 @@
 //   level: PATH                 level file, relative to the script file; must exist
 //   level_up_axis: y | z        the level file's up axis (default y; z for Z-up sources)
 //   level_scale: S              metres per level unit, in [1e-6, 1e6] (default 1)
+//   level_ground: true|false    true: a solid ground plane under the level, 2 cm below its
+//                               lowest point, for a single model with no floor around it
+//                               (default false)
 //   strict_assets: true|false   true: a missing or unreadable texture is an error instead of
 //                               a warning (default false)
 //   frame_rate: HZ              whole number in [1, 1000] (default 60)
@@ -102,6 +105,7 @@ struct Script {
   std::string level;                      ///< level file, resolved against the script folder
   UpAxis levelUpAxis = UpAxis::Y;         ///< up axis of the level file
   double levelScale = 1.0;                ///< metres per level-file unit
+  bool levelGround = false;               ///< a solid ground plane under the level (level_ground)
   bool strictAssets = false;              ///< a texture that cannot be used is an error
   int frameRate = 60;                     ///< Hz, the fixed time step is 1 / frameRate
   double duration = 0.0;                  ///< s, simulated length of the playthrough

@@ -10,6 +10,7 @@
 //   [x] segmentBlocked     occlusion ground truth
 //   [x] penetrationDepth   how far a sphere reaches into the level's solids
 //   [x] isInside           point inside a closed solid (signed crossings along three rays)
+// Every query also sees the optional ground plane (a solid half-space under the level).
 #pragma once
 
 #include <cstdint>
@@ -30,9 +31,12 @@ namespace gamecam::game {
 struct TriangleContact {
   Eigen::Vector3f point{0, 0, 0};   ///< nearest point of the triangle to the sphere centre, m
   float distance = 0;               ///< |point - centre|, m, <= the sphere radius
-  std::uint32_t meshIndex = 0;      ///< into SceneData::meshes
+  std::uint32_t meshIndex = 0;      ///< into SceneData::meshes; kGroundMesh for the ground plane
   std::uint32_t triangleIndex = 0;  ///< triangle of that mesh (indices[3 * triangleIndex ...])
 };
+
+/// TriangleContact::meshIndex of the ground plane's contact (its triangleIndex is 0).
+inline constexpr std::uint32_t kGroundMesh = 0xffffffffu;
 
 /// Every triangle within a sphere: the thesis's collision report (fig. 4.4, eq. 4.11).
 struct SphereContacts {
@@ -61,13 +65,21 @@ struct SphereContactAlong {
 /// Built from render::SceneData: the triangles of all meshes are copied into chunks of at most
 /// kMaxTrianglesPerShape, each one btBvhTriangleMeshShape (quantised BVH) in one static
 /// btCollisionObject with identity transform. Building costs about 1 s per million triangles.
+///
+/// With a ground height the world also holds the ground plane: the solid half-space
+/// y <= groundHeight (m), unbounded sideways, as one static btStaticPlaneShape in
+/// bulletWorld() (what the player and the camera's queries meet) and, exactly, in every query
+/// here: rays hit its surface from either side, a sphere's contact is the point below its
+/// centre (meshIndex kGroundMesh), every point below it is inside a solid.
 class CollisionWorld {
  public:
   /// Triangles per btBvhTriangleMeshShape (Bullet's quantised BVH allows 2^21 per part).
   static constexpr std::uint32_t kMaxTrianglesPerShape = 1u << 20;
 
-  /// Throws LevelError when a mesh has an index out of range or a non-finite vertex.
-  explicit CollisionWorld(const render::SceneData& scene);
+  /// Throws LevelError when a mesh has an index out of range or a non-finite vertex, or the
+  /// ground height is not finite.
+  explicit CollisionWorld(const render::SceneData& scene,
+                          std::optional<float> groundHeight = std::nullopt);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
@@ -117,9 +129,11 @@ class CollisionWorld {
   /// empty world).
   float distanceToSurface(const Eigen::Vector3f& point) const;
 
-  std::size_t triangleCount() const;  ///< triangles in the world
-  Eigen::Vector3f boundsMin() const;  ///< m, of all triangles
+  std::size_t triangleCount() const;  ///< triangles in the world (the ground plane not counted)
+  Eigen::Vector3f boundsMin() const;  ///< m, of all triangles (the ground plane not counted)
   Eigen::Vector3f boundsMax() const;  ///< m
+  /// m, world y of the ground plane's surface; nullopt: the world has none.
+  std::optional<float> groundHeight() const;
 
  private:
   struct Impl;
