@@ -1,9 +1,12 @@
 # The corpus: assimp-testmodels' textured glTF 2.0 sample (BoxTextured-glTF, a 1 m cube with
-# the Cesium logo in an external PNG), scaled to a 10 m block the player stands on. A model,
-# not a level: there is no ground around it, so it has a golden shot and no random play.
+# the Cesium logo in an external PNG, centred on the origin), scaled to a 10 m block the player
+# stands on. A model, not a level: it has no floor around it, so level_ground adds the solid
+# ground under it (at y = -5.02 m) the player lands on after walking off the block; the corpus
+# test plays a minute of random play from here.
 level: /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf
 level_up_axis: y
 level_scale: 10.0
+level_ground: true
 frame_rate: 60
 duration: 1.5
 resolution: [1280, 720]

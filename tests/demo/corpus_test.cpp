@@ -1,11 +1,16 @@
 // The corpus of real levels (ctest -L corpus): TORCS's alpine-1 and street-1 tracks (Debian
 // torcs-data), the FZK house (IFC) and the textured glTF 2.0 and FBX samples of Debian's
-// assimp-testmodels load as packaged, textures and all; on the levels a player can walk
-// (the tracks, the house), a minute of seeded random play from the corpus script's spawn
-// meets the camera's goals. Their golden shots are tests/golden/corpus/ and house/.
+// assimp-testmodels load as packaged, textures and all; on each (the samples, single models,
+// with the script's level_ground under them) a minute of seeded random play from the corpus
+// script's spawn meets the camera's goals. Their golden shots are tests/golden/corpus/ and
+// house/.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +21,8 @@
 #include <gamecam/render/atomic_file.h>
 
 #include "demo_test_support.h"
+#include "ground_height.h"
+#include "level_assets.h"
 #include "play_options.h"
 #include "random_play.h"
 
@@ -111,6 +118,9 @@ TEST(CorpusCli, AlpineOneWarnsLenientlyFailsStrictlyAndReadsNoTextureWithoutRend
 struct Walkable {
   std::string script;  // below scripts/, without .yaml
   double maxBadShots;  // the bound on the bad-shot fraction (the camera issue's: 0.02)
+  // The play seed. The two samples are the same 10 m cube (5 m apart in height), so one seed
+  // would play the same minute on both: the FBX gets another.
+  std::uint64_t seed = 16;
 };
 
 void PrintTo(const Walkable& w, std::ostream* os) { *os << w.script; }
@@ -121,14 +131,15 @@ TEST_P(CorpusRandomPlay, AMinuteFromTheSpawnMeetsTheCamerasGoals) {
   const std::string scriptPath = Script(GetParam().script);
   const game::Script script = LoadScript(scriptPath);
   RandomPlayOptions p;
-  p.seed = 16;
+  p.seed = GetParam().seed;
   p.duration = 60.0;
   p.level = fs::absolute(script.level).lexically_normal().string();
   p.levelUpAxis = script.levelUpAxis;
   p.levelScale = script.levelScale;
+  p.levelGround = script.levelGround;
   p.spawnFeet = script.player.position.cast<double>();
   p.spawnYawDeg = script.player.yawDeg;
-  p.comment = "corpus: " + scriptPath + ", seed 16";
+  p.comment = "corpus: " + scriptPath + ", seed " + std::to_string(p.seed);
   const fs::path dir = test::tempDir("corpus_" + fs::path(scriptPath).stem().string());
   PlayOptions play;
   play.script = (dir / "random.yaml").string();
@@ -138,22 +149,60 @@ TEST_P(CorpusRandomPlay, AMinuteFromTheSpawnMeetsTheCamerasGoals) {
   render::writeFileAtomically(play.script, RandomPlayScript(p));
   const Summary s = game::play(play).summary;
   const double bad = s.judgedFrames > 0 ? double(s.badShotFrames) / s.judgedFrames : 0.0;
-  std::printf("%s: %d frames, %d cuts, %d penetrating, %.2f %% bad shots of %d judged\n",
-              GetParam().script.c_str(), s.frames, s.cuts, s.penetratingFrames, 100.0 * bad,
-              s.judgedFrames);
+  std::printf(
+      "%s: %d frames, %d cuts, %d penetrating (deepest %.3f m), %.2f %% bad shots of %d judged "
+      "(unseen %d, inside %d, close %d; longest %.2f s), %d non-finite\n",
+      GetParam().script.c_str(), s.frames, s.cuts, s.penetratingFrames, s.maxPenetration,
+      100.0 * bad, s.judgedFrames, s.unseenFrames, s.insideFrames, s.closeFrames, s.longestBadShot,
+      s.nonFiniteValues);
   EXPECT_EQ(s.frames, 3601);
   EXPECT_EQ(s.nonFiniteValues, 0);
   EXPECT_EQ(s.cuts, 0);
   EXPECT_EQ(s.penetratingFrames, 0);
   EXPECT_GT(s.judgedFrames, 1000);
   EXPECT_LE(bad, GetParam().maxBadShots) << "the camera issue's bound is 0.02";
-  fs::remove_all(dir);
+  if (script.levelGround) {
+    // A model on the ground plane: the player walks off it and on beside it, never below.
+    const render::SceneData level =
+        loadLevelFile(script.level, script.levelUpAxis == UpAxis::Z,
+                      static_cast<float>(script.levelScale), TextureLoading::Skip);
+    const float ground = groundHeightUnder(level);
+    const Eigen::Vector3f centre = 0.5f * (level.boundsMin + level.boundsMax);
+    std::istringstream csv(test::slurp(dir / "run" / "telemetry.csv"));
+    std::string line;
+    std::getline(csv, line);  // the header: frame,time,mode,player_x,player_y,player_z,...
+    float lowest = std::numeric_limits<float>::infinity(), farthest = 0.0f;
+    int onGround = 0, rows = 0;
+    while (std::getline(csv, line)) {
+      float x = 0, y = 0, z = 0;
+      ASSERT_EQ(std::sscanf(line.c_str(), "%*[^,],%*[^,],%*[^,],%f,%f,%f", &x, &y, &z), 3) << line;
+      ++rows;
+      lowest = std::min(lowest, y);
+      if (y < ground + 0.1f) ++onGround;
+      farthest = std::max(farthest, std::hypot(x - centre.x(), z - centre.z()));
+    }
+    std::printf(
+        "  on the ground plane (y %.2f m) %.1f %% of %d frames, lowest feet %.3f m, "
+        "farthest %.1f m from the model's centre\n",
+        ground, 100.0 * onGround / std::max(rows, 1), rows, lowest, farthest);
+    EXPECT_EQ(rows, s.frames);
+    EXPECT_GE(lowest, ground - 0.02f) << "the player fell through the ground plane";
+    EXPECT_GT(onGround, 0) << "the player never left the model: the ground went untried";
+  }
+  // GAMECAM_CORPUS_KEEP=1 keeps the script and its run, to render moments of it (gamecam play
+  // DIR/random.yaml --shots-at ...).
+  if (std::getenv("GAMECAM_CORPUS_KEEP")) {
+    std::printf("  kept: %s\n", dir.string().c_str());
+  } else {
+    fs::remove_all(dir);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, CorpusRandomPlay,
                          testing::Values(Walkable{"corpus/alpine-1", 0.02},
-                                         Walkable{"corpus/street-1", 0.02},
-                                         Walkable{"house", 0.02}));
+                                         Walkable{"corpus/street-1", 0.02}, Walkable{"house", 0.02},
+                                         Walkable{"corpus/box_textured", 0.02},
+                                         Walkable{"corpus/box_fbx", 0.02, 17}));
 
 }  // namespace
 }  // namespace gamecam::game
