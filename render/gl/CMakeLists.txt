@@ -34,6 +34,7 @@ set_target_properties(gamecam_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gamecam_warnings(gamecam_glad)
 
 add_library(gamecam_render STATIC
+  alpha_cutout.cpp
   backend.cpp
   coverage_pass.cpp
   generated_meshes.cpp

@@ -8,6 +8,7 @@
 
 #include <gamecam/render/renderer.h>
 
+#include "alpha_cutout.h"
 #include "vertex_formats.h"
 
 namespace gamecam::render::detail {
@@ -191,6 +192,7 @@ void GpuScene::upload(const SceneData& scene) {
     MaterialBatch b;
     groupIntoChunks(vertices, indices, b.chunks);
     b.textureIndex = texture;
+    b.alphaTest = texture >= 0 && isAlphaCutout(scene.textures[static_cast<std::size_t>(texture)]);
     b.indexCount = static_cast<GLsizei>(indices.size());
     glGenVertexArrays(1, &b.vao);
     glGenBuffers(1, &b.vbo);

@@ -34,6 +34,9 @@ struct MaterialBatch {
   GLsizei indexCount = 0;
   std::vector<Chunk> chunks;  ///< cover [0, indexCount) in order
   int textureIndex = -1;      ///< into GpuScene's textures, -1: none
+  /// Its texture is a cut-out (isAlphaCutout): drawn with the alpha test, after the depth
+  /// pre-pass and writing depth itself, so what its holes show stays visible.
+  bool alphaTest = false;
 };
 
 /// Triangles a chunk aims for: small enough to cull usefully, large enough to

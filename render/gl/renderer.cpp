@@ -76,8 +76,9 @@ void requireFinite(bool ok, const char* what) {
 }
 
 /// Which optional parts a surface program variant has (see shaders.h).
-constexpr unsigned kTexture = 1, kGrid = 2, kVertexColor = 4, kModel = 8, kDepthOnly = 16;
-constexpr unsigned kSurfaceVariants = 32;
+constexpr unsigned kTexture = 1, kGrid = 2, kVertexColor = 4, kModel = 8, kDepthOnly = 16,
+                   kAlphaTest = 32;
+constexpr unsigned kSurfaceVariants = 64;
 /// The level: each vertex carries its material's base colour (constant per triangle).
 constexpr unsigned kLevel = kVertexColor;
 
@@ -94,6 +95,7 @@ struct SurfaceProgram {
     if (features & kVertexColor) defines += "#define VERTEX_COLOR 1\n";
     if (features & kModel) defines += "#define MODEL 1\n";
     if (features & kDepthOnly) defines += "#define DEPTH_ONLY 1\n";
+    if (features & kAlphaTest) defines += "#define ALPHA_TEST 1\n";
     const std::string vs = defines + detail::shaders::kSurfaceVertex;
     const std::string fs = defines + detail::shaders::kSurfaceFragment;
     program = ShaderProgram("surface variant " + std::to_string(features), vs.c_str(), nullptr,
@@ -403,10 +405,13 @@ struct Renderer::Impl {
     if (showPlayer) drawPlayer(frame.player);
     if (prepass && !scene.batches().empty()) {
       // Level depth first, so each level pixel is shaded once, and the ground and
-      // the sky are rejected early where the level covers them.
+      // the sky are rejected early where the level covers them. Not the cut-outs: their
+      // holes would block what lies behind them; they write their own depth below.
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       useSurface(kDepthOnly);
-      for (std::size_t b = 0; b < scene.batches().size(); ++b) drawLevelBatch(b);
+      for (std::size_t b = 0; b < scene.batches().size(); ++b) {
+        if (!scene.batches()[b].alphaTest) drawLevelBatch(b);
+      }
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       glDepthMask(GL_FALSE);
     }
@@ -417,12 +422,15 @@ struct Renderer::Impl {
       const detail::MaterialBatch& b = scene.batches()[i];
       if (visibleRuns[i].empty()) continue;
       const bool textured = b.textureIndex >= 0;
-      useSurface(textured ? kLevel | kTexture : kLevel, levelGrid);
+      useSurface(textured ? kLevel | kTexture | (b.alphaTest ? kAlphaTest : 0u) : kLevel,
+                 levelGrid);
       glUniform4f(su->baseColor, 1.0f, 1.0f, 1.0f, 1.0f);  // the vertices carry the material's
       if (textured) {
         glBindTexture(GL_TEXTURE_2D, scene.textures()[static_cast<std::size_t>(b.textureIndex)]);
       }
+      if (prepass && b.alphaTest) glDepthMask(GL_TRUE);  // not in the pre-pass: its own depth
       drawLevelBatch(i);
+      if (prepass && b.alphaTest) glDepthMask(GL_FALSE);
     }
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);

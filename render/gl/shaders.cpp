@@ -8,7 +8,9 @@ namespace gamecam::render::detail::shaders {
 // TEXTURE (sample uTexture at vUv), GRID (world-space grid lines), VERTEX_COLOR
 // (attribute 3 multiplies the colour: the level's material colours, debug boxes), MODEL
 // (uModel places the mesh; without it positions are world space already, as the
-// level's are), DEPTH_ONLY (positions only, no colour: the level's depth pre-pass).
+// level's are), DEPTH_ONLY (positions only, no colour: the level's depth pre-pass),
+// ALPHA_TEST (with TEXTURE: a cut-out texture, alpha_cutout.h; texels below 0.5 alpha are
+// holes, the rest opaque).
 //
 // Lighting (Lambert + ambient, two-sided) and fog are computed and folded into the
 // colour per vertex, so the fragment shader, which llvmpipe runs for every covered
@@ -107,8 +109,14 @@ float gridLine(vec2 coord, vec2 pixelsPerUnit, float density, float strength) {
 
 void main() {
   vec4 c = vScale;
+#ifdef ALPHA_TEST
+  if (texture(uTexture, vUv).a < 0.5) discard;  // kAlphaCutoff: a hole of the cut-out
+#endif
 #ifdef TEXTURE
   c *= texture(uTexture, vUv);
+#endif
+#ifdef ALPHA_TEST
+  c.a = vScale.a;  // what is left of a cut-out is opaque
 #endif
 #ifdef GRID
   vec2 w = max(fwidth(vGrid), vec2(1e-6));  // metres per pixel

@@ -1,5 +1,5 @@
 // The scene renderer on real Mesa contexts: deterministic pixels (twice, across
-// backends, across processes), the player glyph, the grid, textures, fog, and
+// backends, across processes), the player glyph, the grid, textures and cut-outs, fog, and
 // clear errors for bad scene data.
 #include <cstdio>
 
@@ -175,6 +175,55 @@ TEST(Renderer, ModulatesMaterialColoursWithTheirTextures) {
   EXPECT_TRUE(pixelIs(image, w / 2, h / 2 - 12, testing::kBoxFaceColor, 2))
       << int(top[0]) << " " << int(top[1]) << " " << int(top[2]);
   EXPECT_LT(bottom[0], 30) << int(bottom[0]);
+}
+
+/// boxScene() behind a 2 x 1.5 m white billboard (a thin box 1 m in front of the box's face)
+/// whose 8 x 8 texture is white with alpha `leftAlpha` in its left half, 255 in its right half.
+SceneData billboardScene(std::uint8_t leftAlpha) {
+  SceneData scene = testing::boxScene();
+  Image tex;
+  tex.width = tex.height = 8;
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      tex.rgba.insert(tex.rgba.end(), {255, 255, 255, x < 4 ? leftAlpha : std::uint8_t(255)});
+    }
+  }
+  scene.textures.push_back(tex);
+  Material white;
+  white.name = "billboard";
+  white.textureIndex = 0;
+  scene.materials.push_back(white);
+  testing::addBox(scene, {0.0f, 0.75f, 1.5f}, {1.0f, 0.75f, 0.01f}, 1, "billboard");
+  return scene;
+}
+
+TEST(Renderer, ShowsWhatLiesBehindTheHolesOfACutOutTexture) {
+  const int w = 120, h = 120;
+  const Frame f = testing::boxSceneFrame(w, h);
+  auto backend = createBackend("auto", w, h);
+  Image cutout[2];
+  for (const bool prepass : {true, false}) {
+    Renderer renderer(*backend, RendererSettings{prepass});
+    renderer.upload(billboardScene(0));
+    renderer.render(f, cutout[prepass]);
+  }
+  writePng(testing::outputPath("cutout_billboard.png"), cutout[1]);
+  const Image& image = cutout[1];
+  // Left of the centre the billboard's hole shows the box, right of it its opaque white half.
+  const auto left = pixelAt(image, w / 2 - 8, h / 2);
+  EXPECT_TRUE(pixelIs(image, w / 2 - 8, h / 2, testing::kBoxFaceColor, 2))
+      << int(left[0]) << " " << int(left[1]) << " " << int(left[2]);
+  EXPECT_TRUE(pixelIs(image, w / 2 + 8, h / 2, Eigen::Vector3f(1, 1, 1), 2));
+  EXPECT_EQ(pixelAt(image, w / 2 + 8, h / 2)[3], 255) << "what is left of a cut-out is opaque";
+  EXPECT_EQ(differingPixels(cutout[0], cutout[1]), 0u) << "the depth pre-pass leaves no hole";
+
+  // An alpha channel that is 0 everywhere is unused, not a hole: drawn opaque.
+  SceneData unused = billboardScene(0);
+  for (std::size_t i = 3; i < unused.textures[0].rgba.size(); i += 4)
+    unused.textures[0].rgba[i] = 0;
+  const Image opaque = renderOnce("auto", unused, f, w, h);
+  EXPECT_TRUE(pixelIs(opaque, w / 2 - 8, h / 2, Eigen::Vector3f(1, 1, 1), 2));
+  EXPECT_TRUE(pixelIs(opaque, w / 2 + 8, h / 2, Eigen::Vector3f(1, 1, 1), 2));
 }
 
 TEST(Renderer, FadesDistantSurfacesIntoTheFogColour) {
