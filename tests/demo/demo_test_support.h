@@ -8,12 +8,16 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace gamecam::game::test {
 
-/// An empty folder gamecam_demo_<name> in the temporary directory.
+/// An empty folder gamecam_demo_<name>_<pid> in the temporary directory ($TMPDIR, else /tmp):
+/// the process id keeps test runs of other checkouts on the same machine out of each other's
+/// folders; one process gets the same folder for one name.
 inline std::filesystem::path tempDir(const std::string& name) {
-  std::filesystem::path d = std::filesystem::temp_directory_path() / ("gamecam_demo_" + name);
+  std::filesystem::path d = std::filesystem::temp_directory_path() /
+                            ("gamecam_demo_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
