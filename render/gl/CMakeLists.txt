@@ -39,6 +39,7 @@ add_library(gamecam_render STATIC
   coverage_pass.cpp
   generated_meshes.cpp
   debug_geometry.cpp
+  director_picture.cpp
   egl_backend.cpp
   gl_loader.cpp
   gpu_scene.cpp
@@ -48,6 +49,7 @@ add_library(gamecam_render STATIC
   renderer.cpp
   shader_program.cpp
   shaders.cpp
+  srgb.cpp
   stream_buffer.cpp
   view.cpp)
 target_include_directories(gamecam_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
