@@ -216,7 +216,11 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   const Pose routine = routineDesired(f.player);
   const SearchContext context = searchContext(f, routine);
   Pose desired = lineOfSight_.pivoted(routine, f, settings_.lineOfSight);
-  if (initialized_ && searching) desired = search_.steer(f, context, routine, settings_.search);
+  if (initialized_ && searching) {
+    desired = search_.steer(f, context, routine, settings_.search);
+    // the way out left along another line: what limited the old one does not limit it
+    if (search_.exitTurned()) lineOfSight_.forgetLine();
+  }
   if (!initialized_) {
     placeAtDesired(f, desired, context);
     return;
@@ -225,13 +229,7 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
                            settings_.lineOfSight.lookAheadTime);
   Target target = correctedTarget(f, desired, context);  // 4
   const bool retracing = retraced(f, context, target);
-  // the way out of the head is followed exactly only while nothing limits its line: a limit
-  // further out than the camera brings its end in, else the spring takes the camera on
-  if (searching && search_.exiting() && lineOfSight_.limit() != kNoLimit &&
-      !(lineOfSight_.limit() > (body_.position - f.player).norm() &&
-        search_.shortenExit(context, lineOfSight_.limit()))) {
-    search_.abandonExit(context);
-  }
+  if (searching && search_.exiting()) limitExit(f, context);
   motionLimit_.begin(body_);
   integrate(f, target, sphere_.takePenalty(settings_.sphere), retracing);  // 5
   const bool guarded = constrain(f, context, target, retracing);           // 6
@@ -431,6 +429,21 @@ Target CameraCore::correctedTarget(const Frame& f, const Pose& desired,
   lineOfSight_.limitTarget(f, desired_.position, settings_.lineOfSight, nearSphereRadius_, los, t,
                            diagnostics_.ignoredReports);
   return t;
+}
+
+void CameraCore::limitExit(const Frame& f, const SearchContext& context) {
+  // the way out of the head is followed exactly only while nothing limits its line too near
+  const double limit = lineOfSight_.limit();
+  if (limit == kNoLimit) return;
+  const bool outside = limit > (body_.position - f.player).norm();
+  // a limit that still leaves a framed shot brings the way's end in
+  if (outside && limit >= search_.keptDistance(context, search_.exitEnd()) &&
+      search_.shortenExit(context, limit)) {
+    return;
+  }
+  if (search_.holdExit(settings_.search)) return;  // waits in the head for another line
+  if (outside && search_.shortenExit(context, limit)) return;
+  search_.abandonExit(context);  // else the spring takes the camera on
 }
 
 bool CameraCore::retraced(const Frame& f, const SearchContext& context, Target& t) {

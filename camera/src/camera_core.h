@@ -80,6 +80,9 @@ class CameraCore {
   bool aiming(const Frame& frame) const;
   void placeAtDesired(const Frame& frame, const Pose& desired, const SearchContext& context);
   Target correctedTarget(const Frame& frame, const Pose& desired, const SearchContext& context);
+  /// On the way out of the head, the line of sight's limit: brings the way's end in, makes the
+  /// way wait for another line (too near for a framed shot), or leaves the camera to the spring.
+  void limitExit(const Frame& frame, const SearchContext& context);
   /// While the camera retraces the player's trail: `target` goes to the trail point instead;
   /// where none far enough from the player is left the retrace ends.
   bool retraced(const Frame& frame, const SearchContext& context, Target& target);

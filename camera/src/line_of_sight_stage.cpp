@@ -89,6 +89,13 @@ void LineOfSightStage::start(const Eigen::Vector3d& offset) {
   predictedOffset_ = offset;
 }
 
+void LineOfSightStage::forgetLine() {
+  sweeps_.pending[kDesired] = false;
+  limit_ = DistanceLimit{};
+  pullIn_ = PullIn{};
+  pinned_ = false;
+}
+
 void LineOfSightStage::placed() {
   pullIn_ = PullIn{};
   pinned_ = false;

@@ -57,6 +57,9 @@ class LineOfSightStage {
                    const Eigen::Vector3d& newDesired, double lookAheadTime);
   /// The first update: forgets the reports and starts the look-ahead from `offset`.
   void start(const Eigen::Vector3d& offset);
+  /// The desired line was replaced by another (the way out of the head turned): the pending
+  /// desired report and the limit found along the old line are dropped, the pull-in starts afresh.
+  void forgetLine();
   /// The camera was put elsewhere (a snap): the pull-in and the rescue start afresh there.
   void placed();
 

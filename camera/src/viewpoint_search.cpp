@@ -214,7 +214,8 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   }
   // arrived there, the line to it is blocked too close now: a bad shot, whatever the probes
   // from where the focus will be say
-  const bool blockedNow = !swinging_ && !goodView(plannedDirection_, ctx.plannedFree, 1, 1, ctx, s);
+  const bool blockedNow = !swinging_ && plannedAtTarget() &&
+                          !goodView(plannedDirection_, ctx.plannedFree, 1, 1, ctx, s);
   if (blockedNow) {
     targetGood = false;
     targetCost += kNotGood;
@@ -242,6 +243,14 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   if ((!targetKnown && target_ != 0) || (targetKnown && costs[best] < targetCost - margin)) {
     setTarget(best, bearingOf(ctx, kCandidateOffsets[best], s));
   }
+}
+
+bool ViewpointSearch::plannedAtTarget() const {
+  // (apart only while the way out of the head waits: it jumps to the target when it leaves)
+  if (!exitWaiting_) return true;
+  const double dh = wrap180(targetBearing_.heading - planned_.bearing.heading);
+  const double de = targetBearing_.elevation - planned_.bearing.elevation;
+  return std::hypot(dh, de) < kArrived;
 }
 
 void ViewpointSearch::setTarget(int candidate, const Bearing& bearing) {
@@ -312,6 +321,9 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
     exitElapsed_ = 0.0;
     exitProgress_ = 0.0;
     exitLimit_ = kNoLimit;
+    exitWaiting_ = false;
+    exitWaited_ = 0.0;
+    exitPoint_ = offset;
     planned_.distance = std::min(ctx.userDistance, kExitReach);
     blendFrom_ = planned_.distance;
     blending_ = ctx.userDistance > kExitReach;
@@ -355,6 +367,38 @@ void ViewpointSearch::abandonExit(const SearchContext& ctx) {
   blendFrom_ = std::max((ctx.camera - ctx.subject.focus).norm(), 1e-3);
   blendElapsed_ = 0.0;
   blending_ = true;
+}
+
+bool ViewpointSearch::holdExit(const ViewpointSearchSettings& s) {
+  if (!exiting_) return false;
+  if (exitWaiting_) return true;
+  if (!(exitPoint_.norm() < kExitDistance) || !(exitWaited_ < s.exitPatience)) return false;
+  exitWaiting_ = true;
+  exitFrom_ = exitPoint_;
+  exitElapsed_ = 0.0;
+  exitProgress_ = 0.0;
+  exitLimit_ = kNoLimit;
+  return true;
+}
+
+void ViewpointSearch::leaveWhenGood(const SearchContext& ctx, const ViewpointSearchSettings& s,
+                                    double dt) {
+  swinging_ = false;  // the planned viewpoint jumps when the way out leaves: nothing swings
+  planned_.rate = 0.0;
+  exitWaited_ += dt;
+  const ProbeSample* known =
+      memory_.find(target_, unit(targetBearing_), kMatchCos, clock_ - s.probeMaxAge);
+  // a good shot at once; after the patience the best there is, if its line is freer
+  const bool late = !(exitWaited_ < s.exitPatience);
+  if (known && (targetGood_ || (late && known->free > ctx.plannedFree + kNotWorse))) {
+    planned_.bearing = targetBearing_;
+    locked_ = target_ == 0;
+    exitWaiting_ = false;
+    exitLimit_ = known->free;
+    exitTurned_ = true;
+  } else if (late) {
+    abandonExit(ctx);
+  }
 }
 
 void ViewpointSearch::rebase(const SearchContext& ctx) {
@@ -464,13 +508,21 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   takeLeadReport(ctx, s);
   choose(ctx, s, frame.dt);
   aimTarget(ctx, s);
-  swing(s, frame.dt);
+  exitTurned_ = false;
+  if (exiting_ && exitWaiting_) {
+    leaveWhenGood(ctx, s, frame.dt);
+  } else {
+    swing(s, frame.dt);
+  }
   blendDistance(ctx, s, frame.dt);
 
   const Eigen::Vector3d u = unit(planned_.bearing);
   Pose pose;
   pose.position = ctx.subject.focus + u * planned_.distance;
-  if (exiting_) {
+  if (exiting_ && exitWaiting_) {  // riding with the focus where the way has come to
+    exitEnd_ = ctx.subject.focus + u * std::min(ctx.userDistance, kExitReach);
+    pose.position = ctx.subject.focus + exitFrom_;
+  } else if (exiting_) {
     exitElapsed_ += frame.dt;
     const double k = smootherstep(exitElapsed_ / s.exitTime);
     const double reach = std::min({ctx.userDistance, kExitReach, exitLimit_});
@@ -482,6 +534,7 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
       blendElapsed_ = 0.0;  // the distance blend starts where the exit ends
     }
   }
+  exitPoint_ = pose.position - ctx.subject.focus;
   const double yaw = std::atan2(-u.z(), -u.x()) * kRadToDeg;
   pose.yawDeg = nearestEquivalent(yaw, ctx.routineYawDeg);
   pose.pitchDeg =

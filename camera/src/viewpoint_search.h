@@ -103,6 +103,14 @@ class ViewpointSearch {
   /// Ends the way out of the head early (something limits the line it takes): the spring takes
   /// the camera on, and the planned distance blends from the camera's own.
   void abandonExit(const SearchContext& context);
+  /// Something limits the way out's line too near for a framed shot: the way out waits where its
+  /// path has come to (riding with the focus) until the search's target gives a good shot, then
+  /// leaves along the target's line; false (nothing changed) when the path is already
+  /// kExitDistance out or the way out has waited `exitPatience` in all.
+  bool holdExit(const ViewpointSearchSettings& settings);
+  /// Whether this update's way out left the head along a new line (the line of sight's limit,
+  /// found along the old one, no longer applies).
+  bool exitTurned() const { return exitTurned_; }
   /// Plans on from where the camera is (after it went back along the player's trail): the
   /// planned viewpoint at its bearing, the distance blending from its own.
   void restartFrom(const SearchContext& context, const ViewpointSearchSettings& settings);
@@ -143,6 +151,9 @@ class ViewpointSearch {
   double cost(const Bearing& b, const Eigen::Vector3d& u, const ProbeSample& known, bool reachable,
               const SearchContext& context, const ViewpointSearchSettings& s, bool& good) const;
   void choose(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
+  /// Whether the planned viewpoint is at the target's bearing (the line of sight's report then
+  /// tells of the target's line).
+  bool plannedAtTarget() const;
   void setTarget(int candidate, const Bearing& bearing);
   /// The candidate answered longest ago (or never) among those not `taken` (kCandidates flags).
   int stalest(const bool* taken) const;
@@ -159,6 +170,9 @@ class ViewpointSearch {
   /// The target's bearing this update: the user's own follows the player.
   void aimTarget(const SearchContext& context, const ViewpointSearchSettings& s);
   void swing(const ViewpointSearchSettings& s, double dt);
+  /// While the way out waits: leaves along the target's line once it gives a good shot, or
+  /// gives up the way out after `exitPatience`.
+  void leaveWhenGood(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
   void blendDistance(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
   /// First person: the routine's pose, reached on a smootherstep path after a switch.
   Pose enter(const Frame& frame, const SearchContext& context, const Pose& routine,
@@ -210,6 +224,10 @@ class ViewpointSearch {
   double exitElapsed_ = 0.0;            // s
   double exitProgress_ = 0.0;           // of the way out, smootherstep of the elapsed time
   double exitLimit_ = 1e30;             // m, how far out the way ends at most
+  bool exitWaiting_ = false;            // the way out waits for a line free enough
+  double exitWaited_ = 0.0;             // s it has waited in all
+  bool exitTurned_ = false;             // this update it left along a new line
+  Eigen::Vector3d exitPoint_{0, 0, 0};  // m, this update's point of the way, from the focus
   double blendElapsed_ = 0.0;
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;

@@ -228,5 +228,66 @@ TEST(GuardedCamera, AFlightIntoTheHeadThatMeetsGeometryEndsInTheHead) {
   EXPECT_GT(distanceFromHeadAfterAContact(false), 3.0);
 }
 
+// A wall 0.5 m behind the player (the plane x = -0.5; every sweep and probe heading into it
+// stops where its sphere touches it, the others are clear; every sight target seen), the player
+// looking along +X, the eye 0.45 m above the focus: after a second of first person the switch to
+// third person finds the user's line (behind, 30 deg up) blocked at 0.588 m (the line of sight's
+// floor), the camera 0.458 m out, a framed shot needing 2.35 m. The way out waits in the head;
+// the next update knows the viewpoint raised by 50 deg (80 deg up: its 0.3 m probe meets the
+// wall 0.2 / cos 80 = 1.152 m out), a good shot from above, and leaves along it. 0.5 s after the
+// switch the camera is 1.56 m from the focus, above it, in front of the wall. Given up at once
+// instead (exitPatience 0: the spring takes the camera on from the head) it is held at the
+// floor, 0.59-0.66 m from the focus, the player filling the picture.
+Eigen::Vector3f offsetAfterLeavingTheHeadBeforeAWall(float exitPatience) {
+  CameraSettings s;
+  s.search.exitPatience = exitPatience;
+  GameCamera camera(s);
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(Avoidance::Smart);
+  camera.setTpcAngle(30.0f);
+  camera.setTpcDistance(8.0f);
+  camera.setFpcOffset(Eigen::Vector3f(0, 0.45f, 0));  // the eye 0.45 m above the focus (the demo's)
+  const Eigen::Vector3f focus(0, 1.2f, 0), look(1, 0, 0);
+  constexpr float kWall = -0.5f;
+  const auto contact = [](const Eigen::Vector3f& from, const Eigen::Vector3f& to, float radius) {
+    const float length = (to - from).norm();
+    if (!(length > 0.0f)) return 0.0f;
+    const float dx = (to.x() - from.x()) / length;
+    if (dx >= 0.0f) return length;
+    return std::clamp((from.x() - (kWall + radius)) / -dx, 0.0f, length);
+  };
+  const auto answer = [&] {
+    for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Motion}) {
+      const SphereSweep w = camera.sphereSweep(k);
+      if (w.radius > 0) {
+        camera.setSweepResult(k, contact(w.from, w.to, w.radius), Eigen::Vector3f(1, 0, 0));
+      }
+    }
+    for (int p = 0; p < camera.viewProbeCount(); ++p) {
+      const ViewProbe& probe = camera.viewProbe(p);
+      camera.setViewProbeResult(p, contact(probe.from, probe.to, probe.radius), 0u);
+    }
+  };
+  camera.setMode(CamMode::FirstPerson);
+  for (int i = 0; i < 60; ++i) {
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answer();
+  }
+  camera.setMode(CamMode::ThirdPerson);
+  for (int i = 0; i < 30; ++i) {
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answer();
+    EXPECT_GT(camera.pose().position.x(), kWall) << "update " << i;
+  }
+  return camera.pose().position - focus;
+}
+
+TEST(GuardedCamera, AWayOutOfTheHeadBlockedByAWallLeavesAlongAnotherLine) {
+  const Eigen::Vector3f waited = offsetAfterLeavingTheHeadBeforeAWall(0.2f);
+  EXPECT_NEAR(waited.norm(), 1.56, 0.05);
+  EXPECT_GT(waited.y(), 0.98f * waited.norm());  // above the player (more than 78 deg up)
+  EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 0.7);
+}
+
 }  // namespace
 }  // namespace gamecam

@@ -587,6 +587,101 @@ TEST(ViewpointSearch, AnAbandonedExitBlendsFromTheCamerasDistance) {
   EXPECT_NEAR((scene.step().position - kFocus).norm(), from + (8.0 - from) * k, 1e-9);
 }
 
+// The way out's line is blocked too near (the user's own viewpoint: 0.1 m free, and the line of
+// sight says so): held after the first update, the way out waits at that update's point,
+// (-0.0146429, 0.3071860, 0) from F (first test above), riding with the focus. Update 2 has the
+// answers of 0 and of the stalest 1, 2, 3 (raised 15, 30, 50 deg, clear): 1 is the cheapest
+// good one (elevation 0.6 x 15/45 = 0.2, travel 0.3 (1 - cos 15) = 0.0102) and becomes the
+// target; update 3 judges it good (its line, not yet the planned one, is not the line of
+// sight's) and leaves along it: elapsed 1/64 s again, k = 0.0042270 of the way from the waiting
+// point to F + 4 along(180, 45).
+TEST(ViewpointSearch, AWayOutBlockedTooNearWaitsInTheHeadThenLeavesAlongAGoodLine) {
+  Scene scene;
+  scene.world = [](const ViewProbe& p) {
+    return isUsers(offsetOf(p)) ? Answer{0.1, 0u} : clear(p);
+  };
+  scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  scene.context.plannedFree = 0.1;
+  const Pose first = scene.step();
+  ASSERT_TRUE(scene.search.exiting());
+  EXPECT_TRUE(scene.search.holdExit(scene.settings));
+  EXPECT_TRUE(scene.search.holdExit(scene.settings));  // once held, it goes on waiting
+  const Pose waiting = scene.step();
+  EXPECT_TRUE(scene.search.exiting());
+  EXPECT_FALSE(scene.search.exitTurned());
+  expectNear(waiting.position, first.position, 1e-12);
+  EXPECT_NEAR(scene.search.status().elevationDeg, 45.0f, 1e-4f);  // the new target
+  const Pose leaving = scene.step();
+  EXPECT_TRUE(scene.search.exitTurned());
+  EXPECT_TRUE(scene.search.exiting());
+  const Eigen::Vector3d from = first.position - kFocus;
+  const double x = (1.0 / 64) / double(0.2f);
+  const double k = x * x * x * (10 - 15 * x + 6 * x * x);
+  expectNear(leaving.position, kFocus + from + (4.0 * along(180, 45) - from) * k, 1e-9);
+  expectNear(scene.search.exitEnd(), kFocus + 4.0 * along(180, 45), 1e-9);
+  scene.context.plannedFree = 1e30;  // the new line is clear
+  scene.steps(11);
+  const Pose end = scene.step();
+  EXPECT_FALSE(scene.search.exiting());
+  expectNear(end.position, kFocus + 4.0 * along(180, 45), 1e-9);
+}
+
+// Every line blocked at 0.1 m: the way out waits exitPatience (0.2 s) in all - 13 updates of
+// 1/64 s, the first that reaches 0.2 s - and is then abandoned (no line freer than the blocked
+// one by kNotWorse 0.05 m): the spring takes the camera on. Once the path is kExitDistance (1 m)
+// out it does not wait: 10 updates in (k = 0.926675), 3.7 m out, holdExit refuses.
+TEST(ViewpointSearch, AWayOutWaitsAtMostItsPatienceAndNotOnceItIsOut) {
+  Scene scene;
+  scene.world = [](const ViewProbe&) { return Answer{0.1, 0u}; };
+  scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  scene.context.plannedFree = 0.1;
+  scene.step();
+  ASSERT_TRUE(scene.search.holdExit(scene.settings));
+  scene.steps(12);
+  EXPECT_TRUE(scene.search.exiting());
+  scene.step();
+  EXPECT_FALSE(scene.search.exiting());
+  EXPECT_FALSE(scene.search.exitTurned());
+  EXPECT_FALSE(scene.search.holdExit(scene.settings));  // nothing to hold
+
+  Scene late;
+  late.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  late.steps(10);
+  ASSERT_TRUE(late.search.exiting());
+  EXPECT_FALSE(late.search.holdExit(late.settings));
+  EXPECT_TRUE(late.search.exiting());
+
+  Scene never;  // exitPatience 0: it never waits
+  never.settings.exitPatience = 0.0f;
+  never.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  never.step();
+  EXPECT_FALSE(never.search.holdExit(never.settings));
+}
+
+// After the patience the best line there is, when it is freer than the blocked one: here the
+// viewpoint raised by 15 deg, 1.5 m free (too near a shot to be good), the others 0.1 m; its
+// cost 10 + 0.2 + 1.5 (1 - 1.5/8) (1 + 0.2) + 0.0102 = 11.67 is below the user's own 10 + 1.5
+// (1 - 0.1/8) 1.2 = 11.78, so it is the target. The 13th waiting update leaves along it, to
+// 1.5 m.
+TEST(ViewpointSearch, AfterItsPatienceAWayOutLeavesAlongTheFreestLine) {
+  Scene scene;
+  scene.world = [](const ViewProbe& p) {
+    const Offset o = offsetOf(p);
+    return std::abs(o.yaw) < 1.0 && std::abs(o.elevation - 15.0) < 1.0 ? Answer{1.5, 0u}
+                                                                       : Answer{0.1, 0u};
+  };
+  scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  scene.context.plannedFree = 0.1;
+  scene.step();
+  ASSERT_TRUE(scene.search.holdExit(scene.settings));
+  scene.steps(12);
+  EXPECT_FALSE(scene.search.exitTurned());
+  scene.step();
+  EXPECT_TRUE(scene.search.exitTurned());
+  EXPECT_TRUE(scene.search.exiting());
+  expectNear(scene.search.exitEnd(), kFocus + 1.5 * along(180, 45), 1e-9);
+}
+
 // Something limits the way out's line further out than the camera: early on (2 updates: x =
 // 2/64 / 0.2 = 0.15625, k = 0.029765) its end comes in from 4 to 2.5 m, the path's point moving
 // by 1.5 k = 0.045 m (< 0.05): the way goes on and ends at F + 2.5 along(180, 30) on the 13th

@@ -139,9 +139,14 @@ struct ViewpointSearchSettings {
                           ///< to the planned viewpoint on a smootherstep path
                           ///< this long, followed exactly (not by the spring); 0: the
                           ///< spring takes it; typical 0.2 .. 1
-  float enterTime = 0.8f;  ///< s: switching to first person, the camera flies from where it
-                           ///< is into the player's head on a smootherstep path this long,
-                           ///< followed exactly; 0: the spring takes it; typical 0.3 .. 2
+  float exitPatience = 0.2f;  ///< s: a way out whose line is blocked too near for a framed shot
+                              ///< waits in the head (at most this long in all) until another
+                              ///< candidate gives a good shot, then leaves along that one's line
+                              ///< (after it, along the best one's if that is freer); 0: it never
+                              ///< waits; typical 0.1 .. 0.5
+  float enterTime = 0.8f;     ///< s: switching to first person, the camera flies from where it
+                              ///< is into the player's head on a smootherstep path this long,
+                              ///< followed exactly; 0: the spring takes it; typical 0.3 .. 2
   bool valid() const;
 };
 
