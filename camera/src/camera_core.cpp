@@ -564,8 +564,16 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
   // on the way out of the head the desired line is tested to where the way ends, so a way
   // blocked further on is left while the camera is still slow
   const Eigen::Vector3d tested = search_.exiting() ? search_.exitEnd() : uncorrected.position;
+  Eigen::Vector3d current = predictedCamera(aim);
+  if (uses(Avoidance::ViewpointSearch)) {
+    // tested out to the desired distance: the keep-out moves a camera that came in too near
+    // out along its line only into space a sweep proved free
+    const Eigen::Vector3d along = current - f.player;
+    const double reach = (aim - f.player).norm(), r = along.norm();
+    if (r > 1e-6 && r < reach) current = f.player + along * (reach / r);
+  }
   lineOfSight_.publish(uses(Avoidance::LineOfSight), !uses(Avoidance::ViewpointSearch), f, tested,
-                       predictedCamera(aim), settings_.lineOfSight);
+                       current, settings_.lineOfSight);
   // the guard sweeps where the spring will take the camera, kept within the line of sight's
   // limit as the pull-in will keep it
   const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;

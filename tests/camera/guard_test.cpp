@@ -289,5 +289,51 @@ TEST(GuardedCamera, AWayOutOfTheHeadBlockedByAWallLeavesAlongAnotherLine) {
   EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 0.7);
 }
 
+// The keep-out moves a camera that came in nearer than a framed shot out along its own line,
+// but only into space a sweep proved free. Under the search the current sweep is therefore
+// published out to the desired distance along the camera's line (the line of sight alone:
+// to where the camera will be). Settled 3 m out (every sweep and probe answered clear), the
+// user zooms out to 8 m: the next current sweep runs from the focus along the camera's line to
+// 8 m while the camera is still about 3 m out.
+float currentSweepAfterAZoomOut(Avoidance avoidance, float& cameraDistance) {
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(avoidance);
+  camera.setTpcAngle(30.0f);
+  camera.setTpcDistance(3.0f);
+  const Eigen::Vector3f focus(0, 1.2f, 0), look(1, 0, 0);
+  const auto answerClear = [&] {
+    for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Motion}) {
+      const SphereSweep w = camera.sphereSweep(k);
+      if (w.radius > 0) camera.setSweepResult(k, (w.to - w.from).norm());
+    }
+    for (int p = 0; p < camera.viewProbeCount(); ++p) {
+      const ViewProbe& probe = camera.viewProbe(p);
+      camera.setViewProbeResult(p, (probe.to - probe.from).norm(), 0u);
+    }
+  };
+  for (int i = 0; i < 120; ++i) {
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answerClear();
+  }
+  camera.setTpcDistance(8.0f);
+  camera.update(1.0f / 60, focus, look, PadInput{});
+  cameraDistance = (camera.pose().position - focus).norm();
+  const SphereSweep current = camera.sphereSweep(SweepKind::Current);
+  EXPECT_LT((current.from - focus).norm(), 1e-5f);
+  // along the camera's line
+  EXPECT_GT(
+      (current.to - current.from).normalized().dot((camera.pose().position - focus).normalized()),
+      0.999f);
+  return (current.to - current.from).norm();
+}
+
+TEST(GuardedCamera, UnderTheSearchTheCurrentSweepReachesOutToTheDesiredDistance) {
+  float searched = 0.0f, alone = 0.0f;
+  EXPECT_NEAR(currentSweepAfterAZoomOut(Avoidance::Smart, searched), 8.0f, 1e-3f);
+  EXPECT_LT(searched, 3.5f);
+  EXPECT_LT(currentSweepAfterAZoomOut(Avoidance::LineOfSight | Avoidance::Guard, alone), 3.5f);
+  EXPECT_LT(alone, 3.5f);
+}
 }  // namespace
 }  // namespace gamecam
