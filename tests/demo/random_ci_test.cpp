@@ -71,8 +71,8 @@ TEST(RandomCiSet, TwentyLevelsAndTheTourPlayTwoMinutesUnderEveryStrategy) {
       EXPECT_LE(smart.badFraction(), 0.02) << set;
     } else {
       // the bad-shot goal not met yet on the generated levels (issue 13: <= 2 %): bounded at
-      // what the camera reaches today (2.9 %), so that no change makes it worse unnoticed
-      EXPECT_LE(smart.badFraction(), 0.032) << set << ": the goal is 0.02";
+      // what the camera reaches today (2.33 %), so that no change makes it worse unnoticed
+      EXPECT_LE(smart.badFraction(), 0.026) << set << ": the goal is 0.02";
     }
   }
   std::filesystem::remove_all(dir);  // ~150 MB of telemetry
