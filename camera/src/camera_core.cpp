@@ -486,6 +486,7 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
   if (h != step_.h) {
     step_ = stepCoefficients(settings_, h);
     aimStep_ = stepCoefficients(settings_, h, settings_.search.aimStiffness);
+    exitAimStep_ = stepCoefficients(settings_, h, settings_.search.exitAimStiffness);
   }
   const bool aim = aiming(f);
   const bool follow = following(f);
@@ -498,7 +499,8 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
     if (aim) aimAt(at, body_.position, f.playerAt(s), body_.yaw);
     // (a retrace leaves the line of sight: its pull-in would take the camera through the wall)
     if (!retracing) lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
-    integrateSubstep(body_, aim ? aimStep_ : step_, at, penalty);
+    // (out of the head faster: the view turns round to the player while the camera leaves)
+    integrateSubstep(body_, aim ? (follow ? exitAimStep_ : aimStep_) : step_, at, penalty);
     if (follow) {
       body_.velocity = (target.to.position - start) / f.dt;
       body_.position = start + (target.to.position - start) * (static_cast<double>(i + 1) / n);

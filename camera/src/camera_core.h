@@ -120,7 +120,8 @@ class CameraCore {
   // the physical camera and the integrator's coefficients for the last sub-step length
   Body body_;
   StepCoefficients step_;
-  StepCoefficients aimStep_;  // the same with the viewpoint search's aim stiffness
+  StepCoefficients aimStep_;      // the same with the viewpoint search's aim stiffness
+  StepCoefficients exitAimStep_;  // and with its aim stiffness on the way out of the head
 
   // player tracking
   bool initialized_ = false;

@@ -50,15 +50,15 @@ bool ViewpointSearchSettings::valid() const {
                     switchMargin,  yawCost,         elevationCost,     pullInCost,
                     travelCost,    swingRate,       swingAcceleration, minElevation,
                     maxElevation,  aimStiffness,    modeBlendTime,     exitTime,
-                    exitPatience,  enterTime}) &&
+                    exitPatience,  enterTime,       exitAimStiffness}) &&
          probesPerUpdate >= 1 && probesPerUpdate < kMaxViewProbes - 1 && probeRadius > 0 &&
          minSeenFraction >= 0 && minSeenFraction <= 1 && maxScreenHeight > 0 &&
          closeShotSlack > 0 && framingMargin > 0 && probeMaxAge > 0 && predictionTime >= 0 &&
          returnDelay >= 0 && switchMargin >= 0 && yawCost >= 0 && elevationCost >= 0 &&
          pullInCost >= 0 && travelCost >= 0 && swingRate > 0 && swingAcceleration > 0 &&
          minElevation >= -89.9f && maxElevation <= 89.9f && minElevation <= maxElevation &&
-         aimStiffness > 0 && modeBlendTime >= 0 && exitTime >= 0 && exitPatience >= 0 &&
-         enterTime >= 0;
+         aimStiffness > 0 && exitAimStiffness > 0 && modeBlendTime >= 0 && exitTime >= 0 &&
+         exitPatience >= 0 && enterTime >= 0;
 }
 
 bool CameraSettings::valid() const {

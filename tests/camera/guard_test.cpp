@@ -4,6 +4,8 @@
 #include "guard.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -131,6 +133,8 @@ TEST(MotionLimit, BoundsTheChangeOfVelocityBetweenUpdates) {
 
 namespace gamecam {
 namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // Two cameras follow a player walking along +X; one's guard then finds it touching a floor (its
 // motion sweep's contact at 0, normal up) and the game snaps both to their desired poses. The
@@ -335,5 +339,73 @@ TEST(GuardedCamera, UnderTheSearchTheCurrentSweepReachesOutToTheDesiredDistance)
   EXPECT_LT(currentSweepAfterAZoomOut(Avoidance::LineOfSight | Avoidance::Guard, alone), 3.5f);
   EXPECT_LT(alone, 3.5f);
 }
+
+// On the way out of the head the aim turns with exitAimStiffness (1600/s^2) instead of the
+// search's aimStiffness (400). At the wall 0.5 m behind the player (above) the way out leaves
+// along the line 80 deg up, the view turning from level to straight down. The angle between the
+// view and the focus 6 updates (0.1 s) after the switch: 6.1 deg (72.5 at the first update), and
+// 29.3 deg with 400; 0.15 s after it 2.3 against 15.7.
+std::vector<double> aimErrorsLeavingTheHeadBeforeAWall(float exitAimStiffness) {
+  CameraSettings s;
+  s.search.exitAimStiffness = exitAimStiffness;
+  GameCamera camera(s);
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(Avoidance::Smart);
+  camera.setTpcAngle(30.0f);
+  camera.setTpcDistance(8.0f);
+  camera.setFpcOffset(Eigen::Vector3f(0, 0.45f, 0));
+  const Eigen::Vector3f focus(0, 1.2f, 0), look(1, 0, 0);
+  constexpr float kWall = -0.5f;
+  const auto contact = [](const Eigen::Vector3f& from, const Eigen::Vector3f& to, float radius) {
+    const float length = (to - from).norm();
+    if (!(length > 0.0f)) return 0.0f;
+    const float dx = (to.x() - from.x()) / length;
+    if (dx >= 0.0f) return length;
+    return std::clamp((from.x() - (kWall + radius)) / -dx, 0.0f, length);
+  };
+  const auto answer = [&] {
+    for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Motion}) {
+      const SphereSweep w = camera.sphereSweep(k);
+      if (w.radius > 0) {
+        camera.setSweepResult(k, contact(w.from, w.to, w.radius), Eigen::Vector3f(1, 0, 0));
+      }
+    }
+    for (int p = 0; p < camera.viewProbeCount(); ++p) {
+      const ViewProbe& probe = camera.viewProbe(p);
+      camera.setViewProbeResult(p, contact(probe.from, probe.to, probe.radius), 0u);
+    }
+  };
+  camera.setMode(CamMode::FirstPerson);
+  for (int i = 0; i < 60; ++i) {
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answer();
+  }
+  camera.setMode(CamMode::ThirdPerson);
+  std::vector<double> errors;
+  for (int i = 0; i < 20; ++i) {
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answer();
+    const CameraPose p = camera.pose();
+    const double yaw = p.yawDeg * kDeg, pitch = p.pitchDeg * kDeg;
+    const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw), std::sin(pitch),
+                                  std::cos(pitch) * std::sin(yaw));
+    const Eigen::Vector3d toFocus = (focus - p.position).cast<double>();
+    errors.push_back(toFocus.norm() < 0.3
+                         ? 0.0
+                         : std::acos(std::clamp(forward.dot(toFocus.normalized()), -1.0, 1.0)) /
+                               kDeg);
+  }
+  return errors;
+}
+
+TEST(GuardedCamera, TheAimTurnsRoundFastOnTheWayOutOfTheHead) {
+  const std::vector<double> fast = aimErrorsLeavingTheHeadBeforeAWall(1600.0f);
+  const std::vector<double> slow = aimErrorsLeavingTheHeadBeforeAWall(400.0f);
+  EXPECT_LT(fast[5], 10.0);
+  EXPECT_GT(slow[5], 20.0);
+  EXPECT_LT(fast[8], 4.0);
+  EXPECT_GT(slow[8], 10.0);
+}
+
 }  // namespace
 }  // namespace gamecam

@@ -131,6 +131,9 @@ struct ViewpointSearchSettings {
   float aimStiffness = 400.0f;       ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
                                      ///< from where the camera is, with this stiffness (omega^2);
                                      ///< typical 36 .. 400
+  float exitAimStiffness = 1600.0f;  ///< 1/s^2: the same aim on the way out of first person
+                                     ///< (the view turns round to the player within ~0.1 s
+                                     ///< while the camera leaves the head); typical 400 .. 3600
   float modeBlendTime = 0.8f;        ///< s: after a mode switch (and from where the search
                                      ///< starts) the planned distance blends to the new mode's
                                      ///< over this time (smootherstep); typical 0.3 .. 2
