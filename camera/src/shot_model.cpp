@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -64,6 +65,39 @@ bool insideSubject(const Subject& s, const Eigen::Vector3d& eye, double nearRadi
   const double bottom = s.feet.y() + s.radius, top = s.feet.y() + s.height - s.radius;
   const Eigen::Vector3d nearest(s.feet.x(), clamp(eye.y(), bottom, top), s.feet.z());
   return (eye - nearest).norm() < s.radius + nearRadius;
+}
+
+double surelyFramedFrom(const Subject& s, const Lens& lens, double limit, double nearRadius) {
+  // From an eye d from the focus (rho <= d across, |eta| <= d above) the depths times d in
+  // screenHeightFrom() are at least d (d - a) and d (d - b), a and b the crown's and the feet's
+  // distances from the focus, so the extent is at most (a / (d - a) + b / (d - b)) / (2 tan):
+  // d at or beyond the larger root of a / (d - a) + b / (d - b) = K frames the subject within
+  // K / (2 tan) and, beyond max(a, b) + near, nothing lies behind the near plane. The grown
+  // capsule's axis lies within `reach` of the focus: an eye further than reach + its radius is
+  // outside. Relative slack (the depths' margin over the near plane grows with d, so their
+  // rounding cannot matter) and absolute slack (the eye's coordinates) cover the rounding.
+  constexpr double kRelative = 1e-9;
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const double a = std::abs(s.feet.y() + s.height - s.focus.y());
+  const double b = std::abs(s.focus.y() - s.feet.y());
+  const double k = 2.0 * lens.tanHalfFovY * limit * (1.0 - kRelative);
+  if (!(k > 0.0) || !std::isfinite(k) || !std::isfinite(a) || !std::isfinite(b)) return kInfinity;
+  const double root =
+      ((k + 1.0) * (a + b) + std::sqrt((k + 1.0) * (k + 1.0) * (a - b) * (a - b) + 4.0 * a * b)) /
+      (2.0 * k);
+  const double bottom = s.feet.y() + s.radius, top = s.feet.y() + s.height - s.radius;
+  const double across = std::hypot(s.feet.x() - s.focus.x(), s.feet.z() - s.focus.z());
+  const double along = std::max(std::abs(s.focus.y() - bottom), std::abs(top - s.focus.y()));
+  const double reach = std::hypot(across, along);
+  const double scale =
+      1.0 + s.focus.cwiseAbs().maxCoeff() + std::abs(s.feet.x()) + std::abs(s.feet.z());
+  const double from =
+      std::max({root, std::max(a, b) + lens.nearPlane, reach + s.radius + nearRadius}) *
+          (1.0 + 4.0 * kRelative) +
+      kRelative * scale;
+  // the root checked as computed (its own rounding)
+  if (!std::isfinite(from) || !(a / (from - a) + b / (from - b) <= k)) return kInfinity;
+  return from;
 }
 
 }  // namespace gamecam::detail

@@ -48,4 +48,11 @@ double openShotHeight(const Subject& subject, double distance, double angleDeg, 
 /// Whether `eye` lies inside the subject's capsule grown by `nearRadius` (m).
 bool insideSubject(const Subject& subject, const Eigen::Vector3d& eye, double nearRadius);
 
+/// A distance (m) from the focus at and beyond which every eye `subject.focus + u * distance`
+/// (`u` a unit vector, any direction) is proven, with room for rounding, to lie outside the
+/// subject grown by `nearRadius` (insideSubject() false) and to see it at most `limit` picture
+/// heights tall (screenHeightFrom() <= limit); infinity when nothing is proven. A shortcut for
+/// callers that test many viewpoints: the same answers without evaluating the two.
+double surelyFramedFrom(const Subject& subject, const Lens& lens, double limit, double nearRadius);
+
 }  // namespace gamecam::detail

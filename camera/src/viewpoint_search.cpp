@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Geometry>
@@ -93,7 +94,7 @@ void ViewpointSearch::takeLeadReport(const SearchContext& ctx, const ViewpointSe
   leadPending_ = false;
   // a way on into a worse view is waited at; from a bad view any way not worse is taken
   const bool hereGood = goodView(plannedDirection_, ctx.plannedFree, 1, 1, ctx, s);
-  leadClear_ = goodView(unit(lead_), leadFree_, leadSeen_, kSightTargets, ctx, s) ||
+  leadClear_ = goodView(unitOf(lead_), leadFree_, leadSeen_, kSightTargets, ctx, s) ||
                (!hereGood && leadFree_ >= std::min(ctx.plannedFree, ctx.userDistance) - kNotWorse);
 }
 
@@ -135,30 +136,47 @@ struct OffsetTrig {
     }
   }
 };
+
+// Whether two doubles are the same value to the bit (0 and -0 differ: their sines do).
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
 
+Eigen::Vector3d ViewpointSearch::unitOf(const Bearing& b) {
+  for (int i = 0; i < kUnitMemo; ++i) {
+    if (unitKnown_[i] && sameBits(unitBearings_[i].heading, b.heading) &&
+        sameBits(unitBearings_[i].elevation, b.elevation)) {
+      return unitVectors_[i];
+    }
+  }
+  const int i = unitNext_;
+  unitNext_ = (unitNext_ + 1) % kUnitMemo;
+  unitBearings_[i] = b;
+  unitVectors_[i] = unit(b);
+  unitKnown_[i] = true;
+  return unitVectors_[i];
+}
+
 void ViewpointSearch::placeCandidates(const SearchContext& ctx, const ViewpointSearchSettings& s) {
-  // the directions by angle addition on the base heading's cos and sin, and one cos and sin per
-  // distinct elevation (a few): the search's update is mostly trigonometry otherwise
+  // the directions by angle addition on the base heading's cos and sin, and each candidate's
+  // elevation's cos and sin kept while it stays (the user's elevation changes seldom): the
+  // search's update is mostly trigonometry otherwise
   static const OffsetTrig offsets;
   const double h = ctx.baseHeadingDeg * kDegToRad;
   const double ch = std::cos(h), sh = std::sin(h);
-  double elevations[kCandidates], ce[kCandidates], se[kCandidates];
-  int distinct = 0;
   const double since = clock_ - s.probeMaxAge;
   for (int i = 0; i < kCandidates; ++i) {
-    const double e = bearingOf(ctx, kCandidateOffsets[i], s).elevation;
-    int k = 0;
-    while (k < distinct && elevations[k] != e) ++k;
-    if (k == distinct) {
-      elevations[k] = e;
-      ce[k] = std::cos(e * kDegToRad);
-      se[k] = std::sin(e * kDegToRad);
-      ++distinct;
+    bearings_[i] = bearingOf(ctx, kCandidateOffsets[i], s);
+    const double e = bearings_[i].elevation;
+    if (!elevationKnown_[i] || !sameBits(elevations_[i], e)) {
+      elevations_[i] = e;
+      elevationKnown_[i] = true;
+      cosElevation_[i] = std::cos(e * kDegToRad);
+      sinElevation_[i] = std::sin(e * kDegToRad);
     }
+    const double ce = cosElevation_[i], se = sinElevation_[i];
     const double cosHeading = ch * offsets.c[i] - sh * offsets.s[i];
     const double sinHeading = sh * offsets.c[i] + ch * offsets.s[i];
-    directions_[i] = Eigen::Vector3d(ce[k] * cosHeading, se[k], ce[k] * sinHeading);
+    directions_[i] = Eigen::Vector3d(ce * cosHeading, se, ce * sinHeading);
     known_[i] = memory_.find(i, directions_[i], kMatchCos, since);
   }
 }
@@ -167,7 +185,9 @@ bool ViewpointSearch::goodView(const Eigen::Vector3d& u, double free, int seen, 
                                const SearchContext& ctx, const ViewpointSearchSettings& s) const {
   // the cheap tests first
   if (targets <= 0 || double(seen) / targets < s.minSeenFraction) return false;
-  const Eigen::Vector3d eye = ctx.subject.focus + u * std::min(ctx.userDistance, free);
+  const double distance = std::min(ctx.userDistance, free);
+  if (distance >= framedFrom_) return true;  // proven framed and outside, whatever the bearing
+  const Eigen::Vector3d eye = ctx.subject.focus + u * distance;
   if (insideSubject(ctx.subject, eye, ctx.nearRadius + kInsideMargin)) return false;
   return screenHeightFrom(ctx.subject, eye, ctx.lens) <= ctx.framingLimit;
 }
@@ -198,12 +218,12 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   bool goods[kCandidates];
   for (int i = 0; i < kCandidates; ++i) {
     goods[i] = false;
-    costs[i] = known_[i] ? cost(bearingOf(ctx, kCandidateOffsets[i], s), directions_[i], *known_[i],
+    costs[i] = known_[i] ? cost(bearings_[i], directions_[i], *known_[i],
                                 unreachableUntil_[i] < clock_, ctx, s, goods[i])
                          : 0.0;
   }
   // the current target at the bearing it keeps
-  const Eigen::Vector3d targetDir = unit(targetBearing_);
+  const Eigen::Vector3d targetDir = unitOf(targetBearing_);
   const ProbeSample* targetKnown =
       memory_.find(target_, targetDir, kMatchCos, clock_ - s.probeMaxAge);
   double targetCost = 0.0;
@@ -231,16 +251,14 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   }
   if (best < 0) return;
   if (best == target_ &&
-      (target_ == 0 ||
-       std::abs(wrap180(targetBearing_.heading -
-                        bearingOf(ctx, kCandidateOffsets[best], s).heading)) < 1.0)) {
+      (target_ == 0 || std::abs(wrap180(targetBearing_.heading - bearings_[best].heading)) < 1.0)) {
     return;
   }
   const double margin = targetGood_ ? double(s.switchMargin) : 0.0;
   // (the user's own viewpoint without an answer yet, e.g. just after a fast turn, is kept: it is
   // probed every update)
   if ((!targetKnown && target_ != 0) || (targetKnown && costs[best] < targetCost - margin)) {
-    setTarget(best, bearingOf(ctx, kCandidateOffsets[best], s));
+    setTarget(best, bearings_[best]);
   }
 }
 
@@ -253,22 +271,27 @@ void ViewpointSearch::setTarget(int candidate, const Bearing& bearing) {
   leadClear_ = true;
 }
 
-void ViewpointSearch::aimTarget(const SearchContext& ctx, const ViewpointSearchSettings& s) {
-  if (target_ == 0) targetBearing_ = bearingOf(ctx, kCandidateOffsets[0], s);
+void ViewpointSearch::aimTarget() {
+  if (target_ == 0) targetBearing_ = bearings_[0];  // this update's
 }
 
-int ViewpointSearch::stalest(const bool* taken) const {
-  int best = -1;
-  double oldest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < kCandidates; ++i) {
+int ViewpointSearch::stalest(const bool* taken, int count, int* out) const {
+  // one pass keeping the `count` oldest in order (a later one only displaces a strictly newer)
+  double at[kCandidates];
+  int n = 0;
+  for (int i = 0; i < kCandidates && count > 0; ++i) {
     if (taken[i]) continue;
-    const double at = known_[i] ? known_[i]->at : -std::numeric_limits<double>::infinity();
-    if (at < oldest) {
-      oldest = at;
-      best = i;
+    const double a = known_[i] ? known_[i]->at : -std::numeric_limits<double>::infinity();
+    if (n == count && !(a < at[n - 1])) continue;
+    int k = n < count ? n++ : n - 1;
+    for (; k > 0 && a < at[k - 1]; --k) {
+      at[k] = at[k - 1];
+      out[k] = out[k - 1];
     }
+    at[k] = a;
+    out[k] = i;
   }
-  return best;
+  return n;
 }
 
 // ---- the planned viewpoint ----
@@ -451,6 +474,8 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
                             const ViewpointSearchSettings& s) {
   if (frame.mode == CamMode::FirstPerson) return enter(frame, ctx, routine, s);
   entering_ = false;
+  framedFrom_ =
+      surelyFramedFrom(ctx.subject, ctx.lens, ctx.framingLimit, ctx.nearRadius + kInsideMargin);
   takeReports(frame);
   if (!running_) {
     start(ctx, s);
@@ -459,15 +484,15 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   }
   clock_ += frame.dt;
   placeCandidates(ctx, s);
-  aimTarget(ctx, s);
-  plannedDirection_ = unit(planned_.bearing);  // until the swing
+  aimTarget();
+  plannedDirection_ = unitOf(planned_.bearing);  // until the swing
   takeLeadReport(ctx, s);
   choose(ctx, s, frame.dt);
-  aimTarget(ctx, s);
+  aimTarget();
   swing(s, frame.dt);
   blendDistance(ctx, s, frame.dt);
 
-  const Eigen::Vector3d u = unit(planned_.bearing);
+  const Eigen::Vector3d u = unitOf(planned_.bearing);
   Pose pose;
   pose.position = ctx.subject.focus + u * planned_.distance;
   if (exiting_) {
@@ -580,8 +605,8 @@ void ViewpointSearch::publish(bool enabled, const Frame& frame, const SearchCont
   }
   if (swinging_) {  // the way just ahead, from the focus now
     lead_ = towards(waypoint(s), kLeadAngle);
-    addProbe(frame.player, frame.player + unit(lead_) * ctx.userDistance, &ctx.subject, kLeadProbe,
-             s);
+    addProbe(frame.player, frame.player + unitOf(lead_) * ctx.userDistance, &ctx.subject,
+             kLeadProbe, s);
   }
   // the candidates from where the focus will be
   const Eigen::Vector3d focus = predictedFocus(frame, s);
@@ -598,13 +623,10 @@ void ViewpointSearch::publish(bool enabled, const Frame& frame, const SearchCont
   };
   if (n < slots) take(target_);
   if (target_ != 0 && n < slots) take(0);
-  while (n < slots) {
-    const int c = stalest(taken);
-    if (c < 0) break;
-    take(c);
-  }
+  if (n < slots) n += stalest(taken, slots - n, chosen + n);
   for (int k = 0; k < n; ++k) {  // the target at the bearing it keeps
-    const Eigen::Vector3d u = chosen[k] == target_ ? unit(targetBearing_) : directions_[chosen[k]];
+    const Eigen::Vector3d u =
+        chosen[k] == target_ ? unitOf(targetBearing_) : directions_[chosen[k]];
     addProbe(focus, focus + u * ctx.userDistance, &subject, chosen[k], s);
   }
 }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 #include "camera_state.h"
 #include "gamecam/camera_settings.h"
@@ -136,6 +137,9 @@ class ViewpointSearch {
   Bearing bearingOf(const SearchContext& context, const CandidateOffset& offset,
                     const ViewpointSearchSettings& s) const;
   static Eigen::Vector3d unit(const Bearing& b);
+  /// unit(b), remembered for the last few bearings (the planned, target and lead bearings come
+  /// back within and across updates): the same value, without its trigonometry each time.
+  Eigen::Vector3d unitOf(const Bearing& b);
   bool goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
                 const SearchContext& context, const ViewpointSearchSettings& s) const;
   /// The cost of a viewpoint at bearing `b` (unit `u`) whose answer is `known`, reached from
@@ -144,8 +148,9 @@ class ViewpointSearch {
               const SearchContext& context, const ViewpointSearchSettings& s, bool& good) const;
   void choose(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
   void setTarget(int candidate, const Bearing& bearing);
-  /// The candidate answered longest ago (or never) among those not `taken` (kCandidates flags).
-  int stalest(const bool* taken) const;
+  /// The up to `count` candidates answered longest ago (or never) among those not `taken`
+  /// (kCandidates flags), stalest first (ties in table order), written to `out`; how many.
+  int stalest(const bool* taken, int count, int* out) const;
 
   // the planned viewpoint
   void start(const SearchContext& context, const ViewpointSearchSettings& s);
@@ -156,8 +161,9 @@ class ViewpointSearch {
   Bearing waypoint(const ViewpointSearchSettings& s) const;
   /// The bearing `angle` degrees from the planned viewpoint towards `to` (no further than it).
   Bearing towards(const Bearing& to, double angle) const;
-  /// The target's bearing this update: the user's own follows the player.
-  void aimTarget(const SearchContext& context, const ViewpointSearchSettings& s);
+  /// The target's bearing this update (after placeCandidates()): the user's own follows the
+  /// player.
+  void aimTarget();
   void swing(const ViewpointSearchSettings& s, double dt);
   void blendDistance(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
   /// First person: the routine's pose, reached on a smootherstep path after a switch.
@@ -179,8 +185,23 @@ class ViewpointSearch {
   Eigen::Vector3d pathStop_{0, 0, 0};         // m, where the last path probe's sphere stopped
   bool pathKnown_ = false;
 
-  // this update's candidates: world directions and what the memory knows of them
+  // this update's candidates: bearings, world directions and what the memory knows of them
+  Bearing bearings_[kCandidates];
   Eigen::Vector3d directions_[kCandidates];
+  // cos and sin of each candidate's elevation (deg), kept while the elevation stays the same
+  double elevations_[kCandidates] = {};
+  bool elevationKnown_[kCandidates] = {};
+  double cosElevation_[kCandidates] = {};
+  double sinElevation_[kCandidates] = {};
+  // unit() of the last few bearings (their bits), replaced in turn
+  static constexpr int kUnitMemo = 4;
+  Bearing unitBearings_[kUnitMemo];
+  Eigen::Vector3d unitVectors_[kUnitMemo];
+  bool unitKnown_[kUnitMemo] = {};
+  int unitNext_ = 0;
+  // m from the focus at and beyond which any viewpoint gives a framed shot from outside the
+  // subject (surelyFramedFrom()), for this update's context
+  double framedFrom_ = std::numeric_limits<double>::infinity();
   const ProbeSample* known_[kCandidates] = {};
   double unreachableUntil_[kCandidates] = {};  // s: no free way there until then
 

@@ -4,7 +4,12 @@
 // the feet; the default lens: tan 25 deg = 0.4663077, near plane 0.1 m.
 #include "shot_model.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
+
+#include "angles.h"
 
 namespace gamecam::detail {
 namespace {
@@ -134,6 +139,45 @@ TEST(InsideSubject, TestsTheCapsuleGrownByTheNearSphere) {
   const Subject there = subjectAt(Eigen::Vector3d(5, 1.2, 5), SubjectSettings{});
   EXPECT_TRUE(insideSubject(there, Eigen::Vector3d(5.4, 1.0, 5), 0.138));
   EXPECT_FALSE(insideSubject(there, Eigen::Vector3d(0.4, 1.0, 0), 0.138));
+}
+
+// The crown 0.6 m and the feet 1.2 m from the focus, K = 2 tan 25 deg x 0.68 = 0.63418: the
+// larger root of 0.6 / (d - 0.6) + 1.2 / (d - 1.2) = K is 3.8644 m (the capsule's grown reach,
+// 0.85 + 0.35 + 0.238 m, is nearer).
+TEST(SurelyFramedFrom, IsWhereTheBoundOnTheExtentMeetsTheLimit) {
+  EXPECT_NEAR(surelyFramedFrom(standing(), Lens{}, 0.68, 0.238), 3.8644, 1e-4);
+}
+
+// From there on, in any direction and far from the origin, the two tests it stands for agree:
+// outside the grown capsule, framed within the limit.
+TEST(SurelyFramedFrom, ProvesEveryEyeBeyondItOutsideAndFramed) {
+  unsigned seed = 1;
+  const auto random = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / 16777216.0;
+  };
+  for (const double limit : {0.2, 0.68, 1.5, 9.0}) {
+    for (const double far : {0.0, 1e3, 1e5}) {
+      const Subject s = subjectAt(Eigen::Vector3d(far, 1.2 + far, -far), SubjectSettings{});
+      const double from = surelyFramedFrom(s, Lens{}, limit, 0.238);
+      ASSERT_TRUE(std::isfinite(from));
+      for (int i = 0; i < 2000; ++i) {
+        const double heading = 2.0 * kPi * random(), elevation = kPi * (random() - 0.5);
+        const Eigen::Vector3d u(std::cos(elevation) * std::cos(heading), std::sin(elevation),
+                                std::cos(elevation) * std::sin(heading));
+        const double d = i % 4 == 0 ? from : from * (1.0 + 3.0 * random());
+        const Eigen::Vector3d eye = s.focus + u * d;
+        EXPECT_FALSE(insideSubject(s, eye, 0.238)) << d;
+        EXPECT_LE(screenHeightFrom(s, eye, Lens{}), limit) << d;
+      }
+    }
+  }
+}
+
+// No limit to frame within proves nothing.
+TEST(SurelyFramedFrom, IsInfiniteForNoLimit) {
+  EXPECT_EQ(surelyFramedFrom(standing(), Lens{}, 0.0, 0.238),
+            std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
