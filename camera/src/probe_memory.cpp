@@ -11,15 +11,11 @@ void ProbeMemory::add(int slot, const ProbeSample& sample) {
   if (slot >= 0 && slot < kProbeSlots) samples_[slot] = sample;
 }
 
-const ProbeSample* ProbeMemory::find(int slot, const Eigen::Vector3d& direction,
-                                     double cosTolerance, double since) const {
-  auto usable = [&](const ProbeSample& s) {
-    return s.at >= 0.0 && s.at >= since && s.direction.dot(direction) >= cosTolerance;
-  };
-  if (slot >= 0 && slot < kProbeSlots && usable(samples_[slot])) return &samples_[slot];
+const ProbeSample* ProbeMemory::freshest(const Eigen::Vector3d& direction, double cosTolerance,
+                                         double since) const {
   const ProbeSample* best = nullptr;
   for (const ProbeSample& s : samples_) {
-    if (usable(s) && (!best || s.at > best->at)) best = &s;
+    if (usable(s, direction, cosTolerance, since) && (!best || s.at > best->at)) best = &s;
   }
   return best;
 }

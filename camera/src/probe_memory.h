@@ -29,9 +29,22 @@ class ProbeMemory {
   /// of any slot (turning the player moves the candidates onto each other's directions);
   /// nullptr when none.
   const ProbeSample* find(int slot, const Eigen::Vector3d& direction, double cosTolerance,
-                          double since) const;
+                          double since) const {
+    if (slot >= 0 && slot < kProbeSlots && usable(samples_[slot], direction, cosTolerance, since)) {
+      return &samples_[slot];  // the common case, inline
+    }
+    return freshest(direction, cosTolerance, since);
+  }
 
  private:
+  static bool usable(const ProbeSample& s, const Eigen::Vector3d& direction, double cosTolerance,
+                     double since) {
+    return s.at >= 0.0 && s.at >= since && s.direction.dot(direction) >= cosTolerance;
+  }
+  /// The freshest usable answer of any slot; nullptr when none.
+  const ProbeSample* freshest(const Eigen::Vector3d& direction, double cosTolerance,
+                              double since) const;
+
   ProbeSample samples_[kProbeSlots];
 };
 

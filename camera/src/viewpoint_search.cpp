@@ -113,9 +113,9 @@ Eigen::Vector3d ViewpointSearch::predictedFocus(const Frame& frame,
 
 // ---- the candidates of this update ----
 
-ViewpointSearch::Bearing ViewpointSearch::bearingOf(const SearchContext& ctx,
-                                                    const CandidateOffset& o,
-                                                    const ViewpointSearchSettings& s) const {
+inline ViewpointSearch::Bearing ViewpointSearch::bearingOf(const SearchContext& ctx,
+                                                           const CandidateOffset& o,
+                                                           const ViewpointSearchSettings& s) const {
   return Bearing{ctx.baseHeadingDeg + o.yawDeg,
                  clamp(ctx.baseElevationDeg + o.elevationDeg, s.minElevation, s.maxElevation)};
 }
@@ -181,29 +181,44 @@ void ViewpointSearch::placeCandidates(const SearchContext& ctx, const ViewpointS
   }
 }
 
-bool ViewpointSearch::goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
-                               const SearchContext& ctx, const ViewpointSearchSettings& s) const {
+inline bool ViewpointSearch::goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
+                                      const SearchContext& ctx,
+                                      const ViewpointSearchSettings& s) const {
   // the cheap tests first
   if (targets <= 0 || double(seen) / targets < s.minSeenFraction) return false;
   const double distance = std::min(ctx.userDistance, free);
   if (distance >= framedFrom_) return true;  // proven framed and outside, whatever the bearing
+  return framedFromOutside(u, distance, ctx);
+}
+
+bool ViewpointSearch::framedFromOutside(const Eigen::Vector3d& u, double distance,
+                                        const SearchContext& ctx) const {
   const Eigen::Vector3d eye = ctx.subject.focus + u * distance;
   if (insideSubject(ctx.subject, eye, ctx.nearRadius + kInsideMargin)) return false;
   return screenHeightFrom(ctx.subject, eye, ctx.lens) <= ctx.framingLimit;
 }
 
-double ViewpointSearch::cost(const Bearing& b, const Eigen::Vector3d& u, const ProbeSample& k,
-                             bool reachable, const SearchContext& ctx,
-                             const ViewpointSearchSettings& s, bool& good) const {
-  const double d = ctx.userDistance;
+ViewpointSearch::CostBasis ViewpointSearch::costBasis(const SearchContext& ctx,
+                                                      const ViewpointSearchSettings& s) {
+  CostBasis basis;
+  basis.distance = ctx.userDistance;
+  basis.elevation = clamp(ctx.baseElevationDeg, double(s.minElevation), double(s.maxElevation));
+  // pulling in costs most below a comfortable distance (the user's, at most kComfortable)
+  basis.comfortable = std::min(ctx.userDistance, kComfortable);
+  return basis;
+}
+
+inline double ViewpointSearch::cost(const Bearing& b, const Eigen::Vector3d& u,
+                                    const ProbeSample& k, bool reachable, const CostBasis& basis,
+                                    const SearchContext& ctx, const ViewpointSearchSettings& s,
+                                    bool& good) const {
+  const double d = basis.distance;
   const double free = std::min(d, k.free);
   const double seen = k.targets > 0 ? double(k.seen) / k.targets : 0.0;
   good = goodView(u, k.free, k.seen, k.targets, ctx, s) && reachable;
   const double yaw = std::abs(wrap180(b.heading - ctx.baseHeadingDeg));
-  const double elevation = std::abs(
-      b.elevation - clamp(ctx.baseElevationDeg, double(s.minElevation), double(s.maxElevation)));
-  // pulling in costs most below a comfortable distance (the user's, at most kComfortable)
-  const double comfortable = std::min(d, kComfortable);
+  const double elevation = std::abs(b.elevation - basis.elevation);
+  const double comfortable = basis.comfortable;
   const double pull = comfortable > 0.0 ? 1.0 - std::min(free, comfortable) / comfortable : 0.0;
   const double shortened = d > 0.0 ? 1.0 - free / d : 0.0;
   return s.yawCost * yaw / 90.0 + s.elevationCost * elevation / 45.0 +
@@ -214,12 +229,13 @@ double ViewpointSearch::cost(const Bearing& b, const Eigen::Vector3d& u, const P
 
 void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSettings& s,
                              double dt) {
+  const CostBasis basis = costBasis(ctx, s);
   double costs[kCandidates];
   bool goods[kCandidates];
   for (int i = 0; i < kCandidates; ++i) {
     goods[i] = false;
     costs[i] = known_[i] ? cost(bearings_[i], directions_[i], *known_[i],
-                                unreachableUntil_[i] < clock_, ctx, s, goods[i])
+                                unreachableUntil_[i] < clock_, basis, ctx, s, goods[i])
                          : 0.0;
   }
   // the current target at the bearing it keeps
@@ -230,7 +246,7 @@ void ViewpointSearch::choose(const SearchContext& ctx, const ViewpointSearchSett
   bool targetGood = target_ == 0;
   if (targetKnown) {
     targetCost = cost(targetBearing_, targetDir, *targetKnown, unreachableUntil_[target_] < clock_,
-                      ctx, s, targetGood);
+                      basis, ctx, s, targetGood);
   }
   // arrived there, the line to it is blocked too close now: a bad shot, whatever the probes
   // from where the focus will be say

@@ -142,10 +142,22 @@ class ViewpointSearch {
   Eigen::Vector3d unitOf(const Bearing& b);
   bool goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
                 const SearchContext& context, const ViewpointSearchSettings& s) const;
+  /// goodView()'s shot-model part: from `distance` (m) along unit `u` the subject is framed
+  /// and the eye outside it.
+  bool framedFromOutside(const Eigen::Vector3d& u, double distance,
+                         const SearchContext& context) const;
+  /// What every candidate's cost of one update shares.
+  struct CostBasis {
+    double distance = 0.0;     // m, the user's
+    double elevation = 0.0;    // deg, the user's, clamped to the search's range
+    double comfortable = 0.0;  // m, below which pulling in costs most
+  };
+  static CostBasis costBasis(const SearchContext& context, const ViewpointSearchSettings& s);
   /// The cost of a viewpoint at bearing `b` (unit `u`) whose answer is `known`, reached from
   /// the planned viewpoint; `good` tells whether it gives a good shot.
   double cost(const Bearing& b, const Eigen::Vector3d& u, const ProbeSample& known, bool reachable,
-              const SearchContext& context, const ViewpointSearchSettings& s, bool& good) const;
+              const CostBasis& basis, const SearchContext& context,
+              const ViewpointSearchSettings& s, bool& good) const;
   void choose(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
   void setTarget(int candidate, const Bearing& bearing);
   /// The up to `count` candidates answered longest ago (or never) among those not `taken`
