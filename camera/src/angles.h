@@ -13,7 +13,12 @@ constexpr double kRadToDeg = 180.0 / kPi;
 /// An angle difference wrapped to [-180, 180), degrees.
 inline double wrap180(double deg) {
   if (deg >= -180.0 && deg < 180.0) return deg;  // the common case, no fmod
-  double a = std::fmod(deg + 180.0, 360.0);
+  // one turn out (a candidate 180 degrees round): what fmod gives, without it (x - 360 and
+  // x + 360 are exact there)
+  const double x = deg + 180.0;
+  if (x >= 360.0 && x < 720.0) return (x - 360.0) - 180.0;
+  if (x > -360.0 && x < 0.0) return (x + 360.0) - 180.0;
+  double a = std::fmod(x, 360.0);
   if (a < 0.0) a += 360.0;
   return a - 180.0;
 }

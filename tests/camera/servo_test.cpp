@@ -2,6 +2,8 @@
 // behind the yaw tie-break.
 #include "servo.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "angles.h"
@@ -43,6 +45,24 @@ TEST(Angles, WrapsDifferencesToTheHalfOpenCircle) {
   EXPECT_DOUBLE_EQ(detail::nearestEquivalent(-179.0, 179.0), 181.0);
   EXPECT_DOUBLE_EQ(detail::nearestEquivalent(10.0, 725.0), 730.0);
   EXPECT_DOUBLE_EQ(detail::dropWholeTurns(-370.0), -10.0);
+}
+
+// One turn out it takes no fmod, with fmod's result to the bit.
+TEST(Angles, WrapsOneTurnOutAsFmodDoes) {
+  const auto byFmod = [](double deg) {
+    double a = std::fmod(deg + 180.0, 360.0);
+    if (a < 0.0) a += 360.0;
+    return a - 180.0;
+  };
+  for (double deg = -900.0; deg <= 900.0; deg += 0.37) {
+    for (const double d : {deg, deg + 1e-13, std::nextafter(deg, 0.0), 180.0 + deg * 1e-14}) {
+      EXPECT_EQ(std::signbit(detail::wrap180(d)), std::signbit(byFmod(d))) << d;
+      EXPECT_EQ(detail::wrap180(d), byFmod(d)) << d;
+    }
+  }
+  for (const double d : {180.0, 540.0, -180.0, -540.0, std::nextafter(540.0, 0.0), 1e9}) {
+    EXPECT_EQ(detail::wrap180(d), byFmod(d)) << d;
+  }
 }
 
 }  // namespace
