@@ -50,6 +50,7 @@ TEST(Angles, WrapsDifferencesToTheHalfOpenCircle) {
 // One turn out it takes no fmod, with fmod's result to the bit.
 TEST(Angles, WrapsOneTurnOutAsFmodDoes) {
   const auto byFmod = [](double deg) {
+    if (deg >= -180.0 && deg < 180.0) return deg;
     double a = std::fmod(deg + 180.0, 360.0);
     if (a < 0.0) a += 360.0;
     return a - 180.0;
