@@ -232,58 +232,75 @@ TEST(GuardedCamera, AFlightIntoTheHeadThatMeetsGeometryEndsInTheHead) {
   EXPECT_GT(distanceFromHeadAfterAContact(false), 3.0);
 }
 
-// A wall 0.5 m behind the player (the plane x = -0.5; every sweep and probe heading into it
-// stops where its sphere touches it, the others are clear; every sight target seen), the player
-// looking along +X, the eye 0.45 m above the focus: after a second of first person the switch to
-// third person finds the user's line (behind, 30 deg up) blocked at 0.588 m (the line of sight's
-// floor), the camera 0.458 m out, a framed shot needing 2.35 m. The way out waits in the head;
-// the next update knows the viewpoint raised by 50 deg (80 deg up: its 0.3 m probe meets the
-// wall 0.2 / cos 80 = 1.152 m out), a good shot from above, and leaves along it. 0.5 s after the
-// switch the camera is 1.56 m from the focus, above it, in front of the wall. Given up at once
-// instead (exitPatience 0: the spring takes the camera on from the head) it is held at the
-// floor, 0.59-0.66 m from the focus, the player filling the picture.
-Eigen::Vector3f offsetAfterLeavingTheHeadBeforeAWall(float exitPatience) {
-  CameraSettings s;
-  s.search.exitPatience = exitPatience;
-  GameCamera camera(s);
-  camera.initialize(16.0f / 9.0f, 50.0f);
-  camera.setAvoidance(Avoidance::Smart);
-  camera.setTpcAngle(30.0f);
-  camera.setTpcDistance(8.0f);
-  camera.setFpcOffset(Eigen::Vector3f(0, 0.45f, 0));  // the eye 0.45 m above the focus (the demo's)
-  const Eigen::Vector3f focus(0, 1.2f, 0), look(1, 0, 0);
-  constexpr float kWall = -0.5f;
-  const auto contact = [](const Eigen::Vector3f& from, const Eigen::Vector3f& to, float radius) {
+// Answers every sweep and view probe the camera published with `contact(from, to, radius)`
+// (metres from `from`; the sweeps' normal +X, every sight target seen).
+template <typename Contact>
+void answerAll(GameCamera& camera, const Contact& contact) {
+  for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Motion}) {
+    const SphereSweep w = camera.sphereSweep(k);
+    if (w.radius > 0) {
+      camera.setSweepResult(k, contact(w.from, w.to, w.radius), Eigen::Vector3f(1, 0, 0));
+    }
+  }
+  for (int p = 0; p < camera.viewProbeCount(); ++p) {
+    const ViewProbe& probe = camera.viewProbe(p);
+    camera.setViewProbeResult(p, contact(probe.from, probe.to, probe.radius), 0u);
+  }
+}
+
+float clearContact(const Eigen::Vector3f& from, const Eigen::Vector3f& to, float) {
+  return (to - from).norm();
+}
+
+// A camera under Smart, 8 m at 30 deg in third person, the eye 0.45 m above the focus (the
+// demo's), the player at the focus (0, 1.2, 0) looking along +X, a wall behind it: the plane
+// x = -0.5, every sweep and probe heading into it stopping where its sphere touches it, the
+// others clear. It has played a second of first person and just switched to third person.
+struct LeavingTheHeadBeforeAWall {
+  static constexpr float kWall = -0.5f;
+  const Eigen::Vector3f focus{0, 1.2f, 0}, look{1, 0, 0};
+  GameCamera camera;
+
+  explicit LeavingTheHeadBeforeAWall(const CameraSettings& settings) : camera(settings) {
+    camera.initialize(16.0f / 9.0f, 50.0f);
+    camera.setAvoidance(Avoidance::Smart);
+    camera.setTpcAngle(30.0f);
+    camera.setTpcDistance(8.0f);
+    camera.setFpcOffset(Eigen::Vector3f(0, 0.45f, 0));
+    camera.setMode(CamMode::FirstPerson);
+    for (int i = 0; i < 60; ++i) step();
+    camera.setMode(CamMode::ThirdPerson);
+  }
+  static float contact(const Eigen::Vector3f& from, const Eigen::Vector3f& to, float radius) {
     const float length = (to - from).norm();
     if (!(length > 0.0f)) return 0.0f;
     const float dx = (to.x() - from.x()) / length;
     if (dx >= 0.0f) return length;
     return std::clamp((from.x() - (kWall + radius)) / -dx, 0.0f, length);
-  };
-  const auto answer = [&] {
-    for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Motion}) {
-      const SphereSweep w = camera.sphereSweep(k);
-      if (w.radius > 0) {
-        camera.setSweepResult(k, contact(w.from, w.to, w.radius), Eigen::Vector3f(1, 0, 0));
-      }
-    }
-    for (int p = 0; p < camera.viewProbeCount(); ++p) {
-      const ViewProbe& probe = camera.viewProbe(p);
-      camera.setViewProbeResult(p, contact(probe.from, probe.to, probe.radius), 0u);
-    }
-  };
-  camera.setMode(CamMode::FirstPerson);
-  for (int i = 0; i < 60; ++i) {
-    camera.update(1.0f / 60, focus, look, PadInput{});
-    answer();
   }
-  camera.setMode(CamMode::ThirdPerson);
+  void step() {
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answerAll(camera, contact);
+  }
+};
+
+// Before the wall (LeavingTheHeadBeforeAWall) the switch to third person finds the user's line
+// (behind, 30 deg up) blocked at 0.588 m (the line of sight's floor), the camera 0.458 m out, a
+// framed shot needing 2.35 m. The way out waits in the head; the next update knows the viewpoint
+// raised by 50 deg (80 deg up: its 0.3 m probe meets the wall 0.2 / cos 80 = 1.152 m out), a
+// good shot from above, and leaves along it. 0.5 s after the switch the camera is 1.56 m from
+// the focus, above it, in front of the wall. Given up at once instead (exitPatience 0: the
+// spring takes the camera on from the head) it is held at the floor, 0.59-0.66 m from the
+// focus, the player filling the picture.
+Eigen::Vector3f offsetAfterLeavingTheHeadBeforeAWall(float exitPatience) {
+  CameraSettings s;
+  s.search.exitPatience = exitPatience;
+  LeavingTheHeadBeforeAWall scene(s);
   for (int i = 0; i < 30; ++i) {
-    camera.update(1.0f / 60, focus, look, PadInput{});
-    answer();
-    EXPECT_GT(camera.pose().position.x(), kWall) << "update " << i;
+    scene.step();
+    EXPECT_GT(scene.camera.pose().position.x(), scene.kWall) << "update " << i;
   }
-  return camera.pose().position - focus;
+  return scene.camera.pose().position - scene.focus;
 }
 
 TEST(GuardedCamera, AWayOutOfTheHeadBlockedByAWallLeavesAlongAnotherLine) {
@@ -306,19 +323,9 @@ float currentSweepAfterAZoomOut(Avoidance avoidance, float& cameraDistance) {
   camera.setTpcAngle(30.0f);
   camera.setTpcDistance(3.0f);
   const Eigen::Vector3f focus(0, 1.2f, 0), look(1, 0, 0);
-  const auto answerClear = [&] {
-    for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Motion}) {
-      const SphereSweep w = camera.sphereSweep(k);
-      if (w.radius > 0) camera.setSweepResult(k, (w.to - w.from).norm());
-    }
-    for (int p = 0; p < camera.viewProbeCount(); ++p) {
-      const ViewProbe& probe = camera.viewProbe(p);
-      camera.setViewProbeResult(p, (probe.to - probe.from).norm(), 0u);
-    }
-  };
   for (int i = 0; i < 120; ++i) {
     camera.update(1.0f / 60, focus, look, PadInput{});
-    answerClear();
+    answerAll(camera, clearContact);
   }
   camera.setTpcDistance(8.0f);
   camera.update(1.0f / 60, focus, look, PadInput{});
@@ -341,55 +348,22 @@ TEST(GuardedCamera, UnderTheSearchTheCurrentSweepReachesOutToTheDesiredDistance)
 }
 
 // On the way out of the head the aim turns with exitAimStiffness (1600/s^2) instead of the
-// search's aimStiffness (400). At the wall 0.5 m behind the player (above) the way out leaves
+// search's aimStiffness (400). Before the wall (LeavingTheHeadBeforeAWall) the way out leaves
 // along the line 80 deg up, the view turning from level to straight down. The angle between the
 // view and the focus 6 updates (0.1 s) after the switch: 6.1 deg (72.5 at the first update), and
 // 29.3 deg with 400; 0.15 s after it 2.3 against 15.7.
 std::vector<double> aimErrorsLeavingTheHeadBeforeAWall(float exitAimStiffness) {
   CameraSettings s;
   s.search.exitAimStiffness = exitAimStiffness;
-  GameCamera camera(s);
-  camera.initialize(16.0f / 9.0f, 50.0f);
-  camera.setAvoidance(Avoidance::Smart);
-  camera.setTpcAngle(30.0f);
-  camera.setTpcDistance(8.0f);
-  camera.setFpcOffset(Eigen::Vector3f(0, 0.45f, 0));
-  const Eigen::Vector3f focus(0, 1.2f, 0), look(1, 0, 0);
-  constexpr float kWall = -0.5f;
-  const auto contact = [](const Eigen::Vector3f& from, const Eigen::Vector3f& to, float radius) {
-    const float length = (to - from).norm();
-    if (!(length > 0.0f)) return 0.0f;
-    const float dx = (to.x() - from.x()) / length;
-    if (dx >= 0.0f) return length;
-    return std::clamp((from.x() - (kWall + radius)) / -dx, 0.0f, length);
-  };
-  const auto answer = [&] {
-    for (SweepKind k : {SweepKind::Desired, SweepKind::Current, SweepKind::Motion}) {
-      const SphereSweep w = camera.sphereSweep(k);
-      if (w.radius > 0) {
-        camera.setSweepResult(k, contact(w.from, w.to, w.radius), Eigen::Vector3f(1, 0, 0));
-      }
-    }
-    for (int p = 0; p < camera.viewProbeCount(); ++p) {
-      const ViewProbe& probe = camera.viewProbe(p);
-      camera.setViewProbeResult(p, contact(probe.from, probe.to, probe.radius), 0u);
-    }
-  };
-  camera.setMode(CamMode::FirstPerson);
-  for (int i = 0; i < 60; ++i) {
-    camera.update(1.0f / 60, focus, look, PadInput{});
-    answer();
-  }
-  camera.setMode(CamMode::ThirdPerson);
+  LeavingTheHeadBeforeAWall scene(s);
   std::vector<double> errors;
   for (int i = 0; i < 20; ++i) {
-    camera.update(1.0f / 60, focus, look, PadInput{});
-    answer();
-    const CameraPose p = camera.pose();
+    scene.step();
+    const CameraPose p = scene.camera.pose();
     const double yaw = p.yawDeg * kDeg, pitch = p.pitchDeg * kDeg;
     const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw), std::sin(pitch),
                                   std::cos(pitch) * std::sin(yaw));
-    const Eigen::Vector3d toFocus = (focus - p.position).cast<double>();
+    const Eigen::Vector3d toFocus = (scene.focus - p.position).cast<double>();
     errors.push_back(toFocus.norm() < 0.3
                          ? 0.0
                          : std::acos(std::clamp(forward.dot(toFocus.normalized()), -1.0, 1.0)) /

@@ -626,6 +626,17 @@ TEST(ViewpointSearch, AWayOutBlockedTooNearWaitsInTheHeadThenLeavesAlongAGoodLin
   expectNear(end.position, kFocus + 4.0 * along(180, 45), 1e-9);
 }
 
+// The camera in the head (0.3 m above F), the line of sight finding the way out's line free for
+// 0.1 m: one update, the way out held, then 12 updates of waiting (12/64 s, short of the 0.2 s
+// patience).
+void waitInTheHead(Scene& scene) {
+  scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
+  scene.context.plannedFree = 0.1;
+  scene.step();
+  ASSERT_TRUE(scene.search.holdExit(scene.settings));
+  scene.steps(12);
+}
+
 // Every line blocked at 0.1 m: the way out waits exitPatience (0.2 s) in all - 13 updates of
 // 1/64 s, the first that reaches 0.2 s - and is then abandoned (no line freer than the blocked
 // one by kNotWorse 0.05 m): the spring takes the camera on. Once the path is kExitDistance (1 m)
@@ -633,11 +644,7 @@ TEST(ViewpointSearch, AWayOutBlockedTooNearWaitsInTheHeadThenLeavesAlongAGoodLin
 TEST(ViewpointSearch, AWayOutWaitsAtMostItsPatienceAndNotOnceItIsOut) {
   Scene scene;
   scene.world = [](const ViewProbe&) { return Answer{0.1, 0u}; };
-  scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
-  scene.context.plannedFree = 0.1;
-  scene.step();
-  ASSERT_TRUE(scene.search.holdExit(scene.settings));
-  scene.steps(12);
+  waitInTheHead(scene);
   EXPECT_TRUE(scene.search.exiting());
   scene.step();
   EXPECT_FALSE(scene.search.exiting());
@@ -670,11 +677,7 @@ TEST(ViewpointSearch, AfterItsPatienceAWayOutLeavesAlongTheFreestLine) {
     return std::abs(o.yaw) < 1.0 && std::abs(o.elevation - 15.0) < 1.0 ? Answer{1.5, 0u}
                                                                        : Answer{0.1, 0u};
   };
-  scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
-  scene.context.plannedFree = 0.1;
-  scene.step();
-  ASSERT_TRUE(scene.search.holdExit(scene.settings));
-  scene.steps(12);
+  waitInTheHead(scene);
   EXPECT_FALSE(scene.search.exitTurned());
   scene.step();
   EXPECT_TRUE(scene.search.exitTurned());
