@@ -436,13 +436,12 @@ void CameraCore::limitExit(const Frame& f, const SearchContext& context) {
   const double limit = lineOfSight_.limit();
   if (limit == kNoLimit) return;
   const bool outside = limit > (body_.position - f.player).norm();
-  // a limit that still leaves a framed shot brings the way's end in
-  if (outside && limit >= search_.keptDistance(context, search_.exitEnd()) &&
-      search_.shortenExit(context, limit)) {
-    return;
-  }
-  if (search_.holdExit(settings_.search)) return;  // waits in the head for another line
-  if (outside && search_.shortenExit(context, limit)) return;
+  // a limit that still leaves a framed shot brings the way's end in; one too near for it makes
+  // the way wait in the head for another line, or (it cannot) brings the end in all the same
+  const bool framed = limit >= search_.keptDistance(context, search_.exitEnd());
+  if (outside && framed && search_.shortenExit(context, limit)) return;
+  if (search_.holdExit(settings_.search)) return;
+  if (outside && !framed && search_.shortenExit(context, limit)) return;
   search_.abandonExit(context);  // else the spring takes the camera on
 }
 

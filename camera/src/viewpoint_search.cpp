@@ -426,7 +426,7 @@ void ViewpointSearch::leaveWhenGood(const SearchContext& ctx, const ViewpointSea
   planned_.rate = 0.0;
   exitWaited_ += dt;
   const ProbeSample* known =
-      memory_.find(target_, unit(targetBearing_), kMatchCos, clock_ - s.probeMaxAge);
+      memory_.find(target_, unitOf(targetBearing_), kMatchCos, clock_ - s.probeMaxAge);
   // a good shot at once; after the patience the best there is, if its line is freer
   const bool late = !(exitWaited_ < s.exitPatience);
   if (known && (targetGood_ || (late && known->free > ctx.plannedFree + kNotWorse))) {
