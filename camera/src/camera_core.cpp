@@ -25,6 +25,8 @@ bool finite(float v) { return std::isfinite(v); }
 constexpr double kOwnShotSlack = 1.02;
 // m beyond the subject's capsule grown by the near-plane sphere the line of sight's limit stops.
 constexpr double kOutsideMargin = 0.1;
+// m: a keep-out shorter than this (the free space ends at the camera) is not made.
+constexpr double kMinKeepOut = 0.01;
 
 // Stores a clamped copy of a finite value; counts what it refuses or clamps.
 void setClamped(double& target, float value, double lo, double hi, CameraDiagnostics& diag) {
@@ -514,8 +516,12 @@ bool CameraCore::constrain(const Frame& f, const SearchContext& context, const T
                            bool retracing) {
   if (aiming(f)) {  // the search: never nearer the subject than a framed shot
     Eigen::Vector3d out;
-    if (search_.keepOut(body_, f, context, (target.to.position - f.player).norm(), out) &&
-        lineOfSight_.free(out)) {
+    const bool tooNear =
+        search_.keepOut(body_, f, context, (target.to.position - f.player).norm(), out);
+    // out only as far as space a sweep proved free (a camera come in beside a pillar goes out
+    // as far as the pillar lets it)
+    if (tooNear) out = lineOfSight_.freeTowards(body_.position, out);
+    if (tooNear && (out - body_.position).norm() > kMinKeepOut) {
       search_.moveOut(body_, f, out, settings_.guard.rescueSpeed,
                       settings_.guard.rescueAcceleration);
     } else {

@@ -87,6 +87,21 @@ Eigen::Vector3d clampIntoCapsules(const Eigen::Vector3d& point, const FreeCapsul
   return best;
 }
 
+Eigen::Vector3d freeAlongSegment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                 const FreeCapsule* capsules, int count) {
+  const auto inside = [&](const Eigen::Vector3d& p) {
+    return clampIntoCapsules(p, capsules, count) == p;
+  };
+  if (inside(to)) return to;
+  if (!inside(from)) return from;
+  double lo = 0.0, hi = 1.0;  // held at lo, not at hi
+  for (int i = 0; i < 8; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (inside(from + (to - from) * mid) ? lo : hi) = mid;
+  }
+  return from + (to - from) * lo;
+}
+
 Eigen::Vector3d velocityAfterClamp(const Eigen::Vector3d& velocity, const Eigen::Vector3d& before,
                                    const Eigen::Vector3d& after) {
   const Eigen::Vector3d out = before - after;

@@ -282,6 +282,11 @@ bool LineOfSightStage::free(const Eigen::Vector3d& point) const {
   return capsuleCount_ == 0 || clampIntoCapsules(point, capsules_, capsuleCount_) == point;
 }
 
+Eigen::Vector3d LineOfSightStage::freeTowards(const Eigen::Vector3d& from,
+                                              const Eigen::Vector3d& to) const {
+  return freeAlongSegment(from, to, capsules_, capsuleCount_);
+}
+
 void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics) {
   if (capsuleCount_ == 0) return;
   const Eigen::Vector3d clamped = clampIntoCapsules(body.position, capsules_, capsuleCount_);

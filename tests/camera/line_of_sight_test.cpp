@@ -116,6 +116,18 @@ TEST(Capsule, UnionKeepsAPointInAnyAndOtherwiseTakesTheNearest) {
   expectNear(detail::clampIntoCapsules({7, 7, 7}, c, 0), {7, 7, 7}, 0.0);      // no capsules
 }
 
+// The capsule around (0,0,0)-(2,0,0), radius 0.5, holds the X axis up to x = 2.5. From x = 1
+// towards x = 3.6 the boundary is at t = 1.5 / 2.6 = 0.5769 of the segment; bisection to 1/256
+// keeps the largest held t on that grid, 147/256: x = 1 + 2.6 x 147/256 = 2.49297.
+TEST(Capsule, FreeAlongASegmentEndsWhereTheCapsulesStopHoldingIt) {
+  const FreeCapsule c[1] = {{{0, 0, 0}, {2, 0, 0}, 0.5}};
+  expectNear(detail::freeAlongSegment({1, 0, 0}, {3.6, 0, 0}, c, 1),
+             {1.0 + 2.6 * 147.0 / 256.0, 0, 0}, 1e-12);
+  expectNear(detail::freeAlongSegment({1, 0, 0}, {2.2, 0.3, 0}, c, 1), {2.2, 0.3, 0}, 0.0);
+  expectNear(detail::freeAlongSegment({3, 0, 0}, {4, 0, 0}, c, 1), {3, 0, 0}, 0.0);  // from out
+  expectNear(detail::freeAlongSegment({3, 0, 0}, {9, 0, 0}, c, 0), {9, 0, 0}, 0.0);  // none
+}
+
 TEST(VelocityAfterClamp, LosesOnlyTheComponentThatPushedOut) {
   const Eigen::Vector3d before(12, 0, 0), after(10.5, 0, 0);  // pushed out along +X
   expectNear(detail::velocityAfterClamp({3, 2, 0}, before, after), {0, 2, 0}, 1e-12);
