@@ -523,7 +523,7 @@ bool CameraCore::constrain(const Frame& f, const SearchContext& context, const T
     if (tooNear) out = lineOfSight_.freeTowards(body_.position, out);
     if (tooNear && (out - body_.position).norm() > kMinKeepOut) {
       search_.moveOut(body_, f, out, settings_.guard.rescueSpeed,
-                      settings_.guard.rescueAcceleration);
+                      settings_.search.keepOutAcceleration);
     } else {
       search_.holdOut();
     }

@@ -50,7 +50,7 @@ bool ViewpointSearchSettings::valid() const {
                     switchMargin,  yawCost,         elevationCost,     pullInCost,
                     travelCost,    swingRate,       swingAcceleration, minElevation,
                     maxElevation,  aimStiffness,    modeBlendTime,     exitTime,
-                    exitPatience,  enterTime,       exitAimStiffness}) &&
+                    exitPatience,  enterTime,       exitAimStiffness,  keepOutAcceleration}) &&
          probesPerUpdate >= 1 && probesPerUpdate < kMaxViewProbes - 1 && probeRadius > 0 &&
          minSeenFraction >= 0 && minSeenFraction <= 1 && maxScreenHeight > 0 &&
          closeShotSlack > 0 && framingMargin > 0 && probeMaxAge > 0 && predictionTime >= 0 &&
@@ -58,7 +58,7 @@ bool ViewpointSearchSettings::valid() const {
          pullInCost >= 0 && travelCost >= 0 && swingRate > 0 && swingAcceleration > 0 &&
          minElevation >= -89.9f && maxElevation <= 89.9f && minElevation <= maxElevation &&
          aimStiffness > 0 && exitAimStiffness > 0 && modeBlendTime >= 0 && exitTime >= 0 &&
-         exitPatience >= 0 && enterTime >= 0;
+         exitPatience >= 0 && enterTime >= 0 && keepOutAcceleration > 0;
 }
 
 bool CameraSettings::valid() const {

@@ -187,7 +187,10 @@ TEST(BadInput, ABadValueInAnySettingsGroupIsRejected) {
   s = CameraSettings{};
   s.subject.height = -1.0f;
   camera.setSettings(s);
-  EXPECT_EQ(camera.diagnostics().rejectedInputs, 3u);
+  s = CameraSettings{};
+  s.search.keepOutAcceleration = 0.0f;  // a keep-out that never moves
+  camera.setSettings(s);
+  EXPECT_EQ(camera.diagnostics().rejectedInputs, 4u);
   EXPECT_FLOAT_EQ(camera.settings().guard.maxAcceleration, CameraSettings{}.guard.maxAcceleration);
   EXPECT_TRUE(CameraSettings{}.valid());
 }
