@@ -27,6 +27,8 @@ constexpr double kOwnShotSlack = 1.02;
 constexpr double kOutsideMargin = 0.1;
 // m: a keep-out shorter than this (the free space ends at the camera) is not made.
 constexpr double kMinKeepOut = 0.01;
+// deg: third person's lowered viewpoints go down from at most this elevation.
+constexpr double kLoweredFromDeg = 30.0;
 
 // Stores a clamped copy of a finite value; counts what it refuses or clamps.
 void setClamped(double& target, float value, double lo, double hi, CameraDiagnostics& diag) {
@@ -364,6 +366,7 @@ SearchContext CameraCore::searchContext(const Frame& f, const Pose& routine) con
   } else {
     c.baseHeadingDeg = desiredYawCont_ + 180.0;
     c.baseElevationDeg = tpcAngle_;
+    c.loweredFromDeg = kLoweredFromDeg;
     c.userDistance = tpcDistance_;
   }
   const ViewpointSearchSettings& s = settings_.search;

@@ -116,8 +116,10 @@ Eigen::Vector3d ViewpointSearch::predictedFocus(const Frame& frame,
 inline ViewpointSearch::Bearing ViewpointSearch::bearingOf(const SearchContext& ctx,
                                                            const CandidateOffset& o,
                                                            const ViewpointSearchSettings& s) const {
+  const double from = o.elevationDeg < 0.0 ? std::min(ctx.baseElevationDeg, ctx.loweredFromDeg)
+                                           : ctx.baseElevationDeg;
   return Bearing{ctx.baseHeadingDeg + o.yawDeg,
-                 clamp(ctx.baseElevationDeg + o.elevationDeg, s.minElevation, s.maxElevation)};
+                 clamp(from + o.elevationDeg, s.minElevation, s.maxElevation)};
 }
 
 Eigen::Vector3d ViewpointSearch::unit(const Bearing& b) {

@@ -37,11 +37,14 @@ extern const CandidateOffset kCandidateOffsets[kCandidates];
 struct SearchContext {
   double baseHeadingDeg = 0.0;    ///< heading of the user's viewpoint seen from the focus
   double baseElevationDeg = 0.0;  ///< its elevation above the focus
-  double userDistance = 8.0;      ///< m, the mode's distance
-  double allowedHeight = 0.8;     ///< picture heights the subject may cover
-  double framingLimit = 0.68;     ///< picture heights the search keeps it within: framingMargin
-                                  ///< of that, but never below the user's own distance's shot
-  Subject subject;                ///< at this update's focus
+  /// deg: lowered candidates go down from at most this (third person: under a low ceiling a
+  /// steep user angle still has level lines to try); isometric keeps its angle (no bound)
+  double loweredFromDeg = 90.0;
+  double userDistance = 8.0;   ///< m, the mode's distance
+  double allowedHeight = 0.8;  ///< picture heights the subject may cover
+  double framingLimit = 0.68;  ///< picture heights the search keeps it within: framingMargin
+                               ///< of that, but never below the user's own distance's shot
+  Subject subject;             ///< at this update's focus
   Lens lens;
   double nearRadius = 0.138;        ///< m, the camera's near-plane sphere
   Eigen::Vector3d camera{0, 0, 0};  ///< m, the camera's position before this update

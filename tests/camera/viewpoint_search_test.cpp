@@ -183,6 +183,23 @@ TEST(ViewpointSearch, ClampsCandidateElevationsToTheSettings) {
   expectNear(low.search.probe(2).to, kFocus + 8.0 * along(180, -20), 1e-5);
 }
 
+// A steep user angle (60 deg) in third person (loweredFromDeg 30): the lowered candidates go down
+// from 30 deg, candidate 4 (0, -15) to 15 deg and candidate 5 (0, -30) level, so under a low
+// ceiling there are level lines to try; with no bound (isometric keeps its angle) 45 and 30 deg.
+TEST(ViewpointSearch, LowersASteepUserAngleFromAtMostTheBound) {
+  for (const double bound : {30.0, 90.0}) {
+    Scene steep;
+    steep.context.baseElevationDeg = 60.0;
+    steep.context.loweredFromDeg = bound;
+    steep.context.camera = kFocus + along(180, 60) * 8.0;
+    steep.steps(2);  // the second update probes 0 and 4 - 6
+    const double from = std::min(60.0, bound);
+    expectNear(steep.search.probe(1).to, kFocus + 8.0 * along(180, from - 15.0), 1e-5);
+    expectNear(steep.search.probe(2).to, kFocus + 8.0 * along(180, from - 30.0), 1e-5);
+    expectNear(steep.search.probe(3).to, kFocus + 8.0 * along(210, 60.0), 1e-5);  // not lowered
+  }
+}
+
 TEST(ViewpointSearch, PublishesNothingWhenDisabledOrInFirstPerson) {
   Scene scene;
   scene.step();
