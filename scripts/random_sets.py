@@ -132,7 +132,7 @@ class Figures:
 
     KEYS = ("judged_frames", "bad_shot_frames", "bad_shot_fraction", "longest_bad_shot_s",
             "cuts", "penetrating_frames", "max_penetration_m", "stuck_time_s",
-            "distance_reversals_per_s", "non_finite_values")
+            "distance_reversals_per_s", "judged_reversals_per_s", "non_finite_values")
 
     def __init__(self, runs):
         self.runs = runs
@@ -152,6 +152,9 @@ class Figures:
         rev = v("distance_reversals_per_s")
         self.reversals_mean = sum(rev) / len(rev)
         self.reversals_max = max(rev, key=nan_high)
+        judged_rev = v("judged_reversals_per_s")
+        self.judged_reversals_mean = sum(judged_rev) / len(judged_rev)
+        self.judged_reversals_max = max(judged_rev, key=nan_high)
         self.non_finite = sum(v("non_finite_values"))
         # A figure gamecam could not write as a number counts as non-finite too.
         self.null_figures = sum(1 for r in runs for k, x in r.items()
@@ -229,6 +232,8 @@ class Row:
                 (f"{f.max_penetration:.3f}", False),
                 (f"{f.stuck:.2f}", False),
                 (f"{f.reversals_mean:.2f}", False), (f"{f.reversals_max:.2f}", False),
+                (f"{f.judged_reversals_mean:.2f}", False),
+                (f"{f.judged_reversals_max:.2f}", False),
                 (f"{f.non_finite:.0f}", not c["finite"]),
                 (vs, c.get(f"better than {BASELINE}", True) is False)]
         return [(t, bad or "nan" in t) for t, bad in cells]  # a figure that is not finite
@@ -237,7 +242,8 @@ class Row:
 COLUMNS = ["runs", "judged frames", "bad shots (%)", "worst run's bad shots (%, level)",
            "longest bad stretch (s)", "cuts", "penetrating frames (> 1 cm)",
            "max penetration (m)", "stuck, max (s)", "reversals/s, mean", "reversals/s, max",
-           "non-finite values", f"fewer bad shots than {BASELINE}"]
+           "judged reversals/s, mean", "judged reversals/s, max", "non-finite values",
+           f"fewer bad shots than {BASELINE}"]
 
 
 def pct(fraction):

@@ -26,6 +26,8 @@ const std::vector<SummaryField>& SummaryFields() {
       {"stuck_time_s", "stuck_s", kSum | kMax, 4, false, &SummaryValue<&Summary::stuckTime>},
       {"distance_reversals_per_s", "reversals/s", kMean | kMax, 4, false,
        &SummaryValue<&Summary::distanceReversalsPerSecond>},
+      {"judged_reversals_per_s", "judged_rev/s", kMean | kMax, 4, false,
+       &SummaryValue<&Summary::judgedReversalsPerSecond>},
       {"max_acceleration_m_s2", nullptr, kMax, 3, false, &SummaryValue<&Summary::maxAcceleration>},
       {"max_jerk_m_s3", nullptr, kMax, 3, false, &SummaryValue<&Summary::maxJerk>},
       {"judged_frames", nullptr, kSum, 0, false, &SummaryValue<&Summary::judgedFrames>},

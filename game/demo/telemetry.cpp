@@ -149,8 +149,9 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   s.stateHash = kStateHashStart;
   int run = 0, longestRun = 0, badRun = 0, longestBadRun = 0;
   double seenSum = 0.0;
-  std::vector<double> distances;
+  std::vector<double> distances, judgedStretch;
   distances.reserve(rows.size());
+  int judgedReversals = 0;
   for (size_t i = 0; i < rows.size(); ++i) {
     const TelemetryRow& r = rows[i];
     s.stateHash = stateHashStep(s.stateHash, telemetryLine(r));
@@ -162,6 +163,12 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
     }
     if (!rowFinite(r)) ++s.nonFiniteValues;
     distances.push_back((r.camera - r.focus).cast<double>().norm());
+    if (r.mode != "first_person") {
+      judgedStretch.push_back(distances.back());
+    } else if (!judgedStretch.empty()) {
+      judgedReversals += countReversals(judgedStretch, th.reversalAmplitude);
+      judgedStretch.clear();
+    }
     addMotion(s, rows, i, dt, th);
     addShot(s, r, badRun, longestBadRun, seenSum);
   }
@@ -178,6 +185,8 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   if (s.duration > 0) {
     s.distanceReversalsPerSecond = countReversals(distances, th.reversalAmplitude) / s.duration;
   }
+  judgedReversals += countReversals(judgedStretch, th.reversalAmplitude);
+  if (s.judgedFrames > 0) s.judgedReversalsPerSecond = judgedReversals / (s.judgedFrames * dt);
   return s;
 }
 
@@ -198,6 +207,7 @@ render::Json summaryJson(const Summary& s,
   o["max_penetration_m"] = fixedDecimals(s.maxPenetration, 5);
   o["stuck_time_s"] = fixedDecimals(s.stuckTime, 4);
   o["distance_reversals_per_s"] = fixedDecimals(s.distanceReversalsPerSecond, 4);
+  o["judged_reversals_per_s"] = fixedDecimals(s.judgedReversalsPerSecond, 4);
   o["max_acceleration_m_s2"] = fixedDecimals(s.maxAcceleration, 3);
   o["max_jerk_m_s3"] = fixedDecimals(s.maxJerk, 3);
   o["judged_frames"] = s.judgedFrames;

@@ -73,9 +73,13 @@ struct Summary {
   int occludedFrames = 0;
   double penetratingFraction = 0.0;  ///< of frames deeper than MetricThresholds::penetratingDepth
   int penetratingFrames = 0;
-  double maxPenetration = 0.0;  ///< m
-  double stuckTime = 0.0;       ///< s
-  double distanceReversalsPerSecond = 0.0;
+  double maxPenetration = 0.0;              ///< m
+  double stuckTime = 0.0;                   ///< s
+  double distanceReversalsPerSecond = 0.0;  ///< of the camera-focus distance, every frame
+  /// The same over the judged frames only (third person and isometric: a first-person eye's
+  /// distance to the focus is its spring's lag behind the head, not a shot's distance), counted
+  /// within each stretch of judged frames, per second of judged time
+  double judgedReversalsPerSecond = 0.0;
   double maxAcceleration = 0.0;   ///< m/s^2, of the camera position
   double maxJerk = 0.0;           ///< m/s^3
   int judgedFrames = 0;           ///< third-person and isometric frames (shots judged)

@@ -73,6 +73,20 @@ TEST(Summary, CountsDistanceReversalsWithHysteresis) {
   EXPECT_NEAR(s.distanceReversalsPerSecond, 6.0 / 4.0, 1e-9);
 }
 
+// The bumps above, with frames 10-19 in first person: the judged frames are 0-9 and 20-39 (3 s).
+// 0-9 hold two plateaus (1 move: no reversal), 20-39 four (out, in, out: 2 reversals), and the
+// first-person stretch between is not bridged: 2 reversals in 3 s. Every frame: 6 in 4 s.
+TEST(Summary, CountsJudgedReversalsWithinEachStretchOutsideFirstPerson) {
+  std::vector<TelemetryRow> rows = still(40);
+  for (int i = 0; i < 40; ++i) {
+    rows[i].camera.x() = -5.0f - 0.5f * float((i / 5) % 2);
+    if (i >= 10 && i < 20) rows[i].mode = "first_person";
+  }
+  const Summary s = summarize(rows, 0.1);
+  EXPECT_NEAR(s.distanceReversalsPerSecond, 6.0 / 4.0, 1e-9);
+  EXPECT_NEAR(s.judgedReversalsPerSecond, 2.0 / 3.0, 1e-9);
+}
+
 TEST(Summary, MeasuresAccelerationAndJerkByFiniteDifferences) {
   std::vector<TelemetryRow> rows = still(6);
   // x = 0.5 a t^2 with a = 2 m/s^2, dt = 0.1 s: constant acceleration, no jerk.
@@ -138,9 +152,9 @@ TEST(Summary, JsonHasEveryMetric) {
        {"\"frames\": 5", "\"occluded_fraction\"", "\"longest_occluded_s\"",
         "\"penetrating_fraction\"", "\"max_penetration_m\"", "\"max_acceleration_m_s2\"",
         "\"max_jerk_m_s3\"", "\"wall_time_s\"", "\"stuck_time_s\"", "\"distance_reversals_per_s\"",
-        "\"state_hash\"", "\"bad_shot_fraction\"", "\"longest_bad_shot_s\"", "\"cuts\"",
-        "\"max_judged_acceleration_m_s2\"", "\"non_finite_values\"", "\"judged_frames\"",
-        "\"script\": \"a\\\"b.yaml\""}) {
+        "\"judged_reversals_per_s\"", "\"state_hash\"", "\"bad_shot_fraction\"",
+        "\"longest_bad_shot_s\"", "\"cuts\"", "\"max_judged_acceleration_m_s2\"",
+        "\"non_finite_values\"", "\"judged_frames\"", "\"script\": \"a\\\"b.yaml\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key;
   }
 }
@@ -162,7 +176,8 @@ TEST(Summary, JsonKeepsItsLayout) {
       "  \"longest_occluded_s\": 0.0,\n  \"occluded_frames\": 0,\n"
       "  \"penetrating_fraction\": 0.0,\n  \"penetrating_frames\": 0,\n"
       "  \"max_penetration_m\": 0.01235,\n  \"stuck_time_s\": 0.0,\n"
-      "  \"distance_reversals_per_s\": 0.0,\n  \"max_acceleration_m_s2\": 2.0,\n"
+      "  \"distance_reversals_per_s\": 0.0,\n  \"judged_reversals_per_s\": 0.0,\n"
+      "  \"max_acceleration_m_s2\": 2.0,\n"
       "  \"max_jerk_m_s3\": 0.0,\n  \"judged_frames\": 0,\n  \"bad_shot_frames\": 0,\n"
       "  \"bad_shot_fraction\": 0.0,\n  \"longest_bad_shot_s\": 0.0,\n  \"unseen_frames\": 0,\n"
       "  \"inside_frames\": 0,\n  \"close_frames\": 0,\n  \"mean_seen_fraction\": 0.0,\n"

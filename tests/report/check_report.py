@@ -260,6 +260,7 @@ def expected_random_row(runs, ray_runs, strategy):
     pen = sum(r["penetrating_frames"] for r in runs)
     nonfinite = sum(r["non_finite_values"] for r in runs)
     rev = [r["distance_reversals_per_s"] for r in runs]
+    judged_rev = [r["judged_reversals_per_s"] for r in runs]
     out = {"runs": (str(len(runs)), False), "judged frames": (str(judged), False),
            "bad shots (%)": (f"{100 * pooled:.2f}", pooled > 0.02),
            "worst run's bad shots (%, level)":
@@ -272,6 +273,8 @@ def expected_random_row(runs, ray_runs, strategy):
            "stuck, max (s)": (f"{max(r['stuck_time_s'] for r in runs):.2f}", False),
            "reversals/s, mean": (f"{sum(rev) / len(rev):.2f}", False),
            "reversals/s, max": (f"{max(rev):.2f}", False),
+           "judged reversals/s, mean": (f"{sum(judged_rev) / len(judged_rev):.2f}", False),
+           "judged reversals/s, max": (f"{max(judged_rev):.2f}", False),
            "non-finite values": (str(nonfinite), nonfinite > 0)}
     ray_pooled = (sum(r["bad_shot_frames"] for r in ray_runs)
                   / max(1, sum(r["judged_frames"] for r in ray_runs)))
