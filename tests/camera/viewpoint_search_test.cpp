@@ -444,9 +444,9 @@ TEST(ViewpointSearch, KeepsTheUsersViewpointThroughAFastTurn) {
 
 // The user's viewpoint blocked at 2 m from the start: the second update knows candidates 0 - 3
 // and chooses 1 (0.210222, against 0.440192 for 2 and 0.6 x 50/45 + 0.3 (1 - cos 50) = 0.773831
-// for 3). The swing to it starts at rest with swingAcceleration 600 deg/s^2: 9.375 deg/s after
-// 1/64 s, 0.146484375 deg; then 18.75 deg/s, 0.29296875 deg more. The lead probe looks 12 deg
-// (kLeadAngle) along the way from the focus: at 30.146484375 + 12 = 42.146484375.
+// for 3). The swing to it starts at rest with swingAcceleration 1000 deg/s^2: 15.625 deg/s after
+// 1/64 s, 0.244140625 deg; then 31.25 deg/s, 0.48828125 deg more. The lead probe looks 12 deg
+// (kLeadAngle) along the way from the focus: at 30.244140625 + 12 = 42.244140625.
 TEST(ViewpointSearch, SwingsToTheChosenViewpointAtABoundedAccelerationLedByAProbe) {
   Scene scene;
   scene.world = [](const ViewProbe& p) {
@@ -459,16 +459,16 @@ TEST(ViewpointSearch, SwingsToTheChosenViewpointAtABoundedAccelerationLedByAProb
   EXPECT_NEAR(s.elevationOffsetDeg, 15.0f, 1e-5f);
   EXPECT_NEAR(s.elevationDeg, 45.0f, 1e-5f);
   EXPECT_TRUE(scene.search.swinging());
-  expectNear(first.position, kFocus + 8.0 * along(180, 30.146484375), 1e-9);
-  EXPECT_NEAR(first.pitchDeg, -30.146484375, 1e-9);
+  expectNear(first.position, kFocus + 8.0 * along(180, 30.244140625), 1e-9);
+  EXPECT_NEAR(first.pitchDeg, -30.244140625, 1e-9);
   // the lead probe first, then the target, the user's, and the two stalest (4, 5)
   ASSERT_EQ(scene.search.probeCount(), 5);
-  expectNear(scene.search.probe(0).to, kFocus + 8.0 * along(180, 42.146484375), 1e-5);
+  expectNear(scene.search.probe(0).to, kFocus + 8.0 * along(180, 42.244140625), 1e-5);
   EXPECT_EQ(scene.search.probe(0).targetCount, kSightTargets);
   expectNear(scene.search.probe(1).to, kFocus + 8.0 * along(180, 45), 1e-5);
   expectNear(scene.search.probe(2).to, kFocus + 8.0 * along(180, 30), 1e-5);
   const Pose second = scene.step();
-  expectNear(second.position, kFocus + 8.0 * along(180, 30.439453125), 1e-9);
+  expectNear(second.position, kFocus + 8.0 * along(180, 30.732421875), 1e-9);
   // arrived, it stays there (not locked: an alternative keeps its bearing) and is good
   scene.steps(200);
   EXPECT_FALSE(scene.search.swinging());
@@ -499,7 +499,7 @@ TEST(ViewpointSearch, ReturnsToTheUsersViewpointOnceItHasStayedGood) {
 
 // The user's viewpoint blocked, everything on its left (negative yaw) blocked, and a low pillar
 // between it and candidate 6 (heading 210): with elevationCost 5 candidate 6 is chosen. Its first
-// step, 0.146484375 deg of arc, moves the heading by 30 x 0.146484375 / (30 cos 30) = 0.169146 deg
+// step, 0.244140625 deg of arc, moves the heading by 30 x 0.244140625 / (30 cos 30) = 0.281910 deg
 // (a heading's arc counts at cos elevation). Its lead probe, 12 deg on (heading ~194), meets the
 // pillar: the swing waits, and after kDirectPatience 0.15 s (the 10th update: 10/64 = 0.156 s)
 // takes the way over the top: up at its heading to maxElevation 85, across, down to candidate 6.
@@ -517,14 +517,14 @@ TEST(ViewpointSearch, WaitsAtABlockedWayThenGoesOverTheTop) {
   flipped = true;
   const Pose start = scene.step();
   ASSERT_NEAR(scene.search.status().yawOffsetDeg, 30.0f, 1e-4f);
-  const double heading = 180.0 + 30.0 * 0.146484375 / (30.0 * std::cos(30.0 * kDeg));
+  const double heading = 180.0 + 30.0 * 0.244140625 / (30.0 * std::cos(30.0 * kDeg));
   expectNear(start.position, kFocus + 8.0 * along(heading, 30.0), 1e-9);
   for (int i = 1; i <= 10; ++i) {
     const Pose waiting = scene.step();
     expectNear(waiting.position, start.position, 1e-12);
   }
   const Pose rising = scene.step();  // from rest again, up at the same heading
-  expectNear(rising.position, kFocus + 8.0 * along(heading, 30.146484375), 1e-9);
+  expectNear(rising.position, kFocus + 8.0 * along(heading, 30.244140625), 1e-9);
   double highest = 0.0;
   for (int i = 0; i < 400; ++i) {
     const Pose p = scene.step();
