@@ -67,13 +67,7 @@ TEST(RandomCiSet, TwentyLevelsAndTheTourPlayTwoMinutesUnderEveryStrategy) {
     EXPECT_LT(smart.badFraction(), 0.5 * ray.badFraction()) << set << ": better than ray";
     EXPECT_LT(smart.penetrating, ray.penetrating / 20) << set;
     EXPECT_EQ(smart.penetrating, 0) << set;
-    if (set == "tour") {  // the goals met on the tour's level
-      EXPECT_LE(smart.badFraction(), 0.02) << set;
-    } else {
-      // the bad-shot goal not met yet on the generated levels (issue 13: <= 2 %): bounded at
-      // what the camera reaches today (2.33 %), so that no change makes it worse unnoticed
-      EXPECT_LE(smart.badFraction(), 0.026) << set << ": the goal is 0.02";
-    }
+    EXPECT_LE(smart.badFraction(), 0.02) << set;  // the goal (issue 13)
   }
   std::filesystem::remove_all(dir);  // ~150 MB of telemetry
 }
