@@ -257,5 +257,33 @@ TEST(SphereSweepHit, GivesTheNormalFacingTheSphere) {
   EXPECT_FALSE(sphereSweepHit(w.world, {0, 0, 0}, {3, 0, 0}, 0.16f));
 }
 
+// A wall 1 m thick as a closed mesh, its faces z = 0 (facing +z) and z = -1 (facing -z), one
+// triangle each. A sphere of 0.16 whose centre came inside, 0.1 m from the back face, was held
+// there (the back face's contact turned it into the wall, +z); it now leaves freely along -z
+// (the back face seen from behind does not count), and along +z, 0.9 m to the front face
+// (met from behind too). From outside, at z = 1 towards -3, the front face stops it 0.84 m on
+// with the normal +z, as before; touching it from outside at z = 0.1 still gives 0 and +z.
+TEST(SphereSweepHit, LetsACentreInsideAClosedMeshLeave) {
+  BulletWorld w;
+  w.addTriangles({{-20, -20, 0}, {20, -20, 0}, {-20, 20, 0}});
+  w.addTriangles({{-20, -20, -1}, {-20, 20, -1}, {20, -20, -1}});
+  const SphereContacts inside = sphereContacts(w.world, {0, 0, -0.9f}, 0.16f);
+  ASSERT_EQ(inside.count, 1);
+  EXPECT_TRUE(inside.contacts[0].behind);
+  EXPECT_FALSE(sphereSweepHit(w.world, {0, 0, -0.9f}, {0, 0, -3}, 0.16f));
+  EXPECT_FALSE(sphereSweepHit(w.world, {0, 0, -0.5f}, {0, 0, 2}, 0.16f));
+  const auto outside = sphereSweepHit(w.world, {0, 0, 1}, {0, 0, -3}, 0.16f);
+  ASSERT_TRUE(outside);
+  EXPECT_NEAR(outside->distance, 0.84f, 1e-5f);
+  EXPECT_NEAR((outside->normal - V(0, 0, 1)).norm(), 0.0f, 1e-6f);
+  const SphereContacts touching = sphereContacts(w.world, {0, 0, 0.1f}, 0.16f);
+  ASSERT_EQ(touching.count, 1);
+  EXPECT_FALSE(touching.contacts[0].behind);
+  const auto start = sphereSweepHit(w.world, {0, 0, 0.1f}, {0, 0, -3}, 0.16f);
+  ASSERT_TRUE(start);
+  EXPECT_EQ(start->distance, 0.0f);
+  EXPECT_NEAR((start->normal - V(0, 0, 1)).norm(), 0.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace gamecam::bullet

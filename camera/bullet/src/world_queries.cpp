@@ -149,7 +149,10 @@ class TriangleContactCallback : public btTriangleCallback {
                                            placement_.toWorld(tri[1]), placement_.toWorld(tri[2]));
     const double d2 = (q - c_).squaredNorm();
     if (!(d2 <= r2_)) return;
+    const Vec3d a = placement_.toWorld(tri[0]);
+    const Vec3d face = (placement_.toWorld(tri[1]) - a).cross(placement_.toWorld(tri[2]) - a);
     Contact contact;
+    contact.behind = (c_ - a).dot(face) < 0.0;
     contact.point = q.cast<float>();
     contact.distance = static_cast<float>(std::sqrt(d2));
     contact.object = object_;
@@ -228,12 +231,18 @@ struct SweepTouch {
 class TriangleSweepCallback : public btTriangleCallback {
  public:
   TriangleSweepCallback(const Vec3d& from, const Vec3d& motion, double r,
-                        const Placement& placement, SweepTouch& best)
-      : from_(from), motion_(motion), r_(r), placement_(placement), best_(best) {}
+                        const Placement& placement, bool frontOnly, SweepTouch& best)
+      : from_(from),
+        motion_(motion),
+        r_(r),
+        placement_(placement),
+        frontOnly_(frontOnly),
+        best_(best) {}
   void processTriangle(btVector3* tri, int, int) override {
-    const std::optional<TriangleTouch> touch =
-        SweepSphereTriangle(from_, motion_, r_, placement_.toWorld(tri[0]),
-                            placement_.toWorld(tri[1]), placement_.toWorld(tri[2]));
+    const Vec3d a = placement_.toWorld(tri[0]), b = placement_.toWorld(tri[1]),
+                c = placement_.toWorld(tri[2]);
+    if (frontOnly_ && (from_ - a).dot((b - a).cross(c - a)) < 0.0) return;  // from behind
+    const std::optional<TriangleTouch> touch = SweepSphereTriangle(from_, motion_, r_, a, b, c);
     if (!touch || !(touch->t < best_.t)) return;
     best_.t = touch->t;
     const Vec3d away = from_ + motion_ * touch->t - touch->point;
@@ -244,18 +253,19 @@ class TriangleSweepCallback : public btTriangleCallback {
   Vec3d from_, motion_;
   double r_;
   const Placement& placement_;
+  bool frontOnly_;
   SweepTouch& best_;
 };
 
 /// Sweeps the sphere against one object: concave shapes triangle by triangle (the triangles
 /// near the swept box), convex and compound ones by Bullet's objectQuerySingle.
 void SweepObject(const btCollisionObject& object, const Vec3d& from, const Vec3d& motion,
-                 float radius, SweepTouch& best) {
+                 float radius, bool frontOnly, SweepTouch& best) {
   const btCollisionShape* shape = object.getCollisionShape();
   const double r = radius;
   if (shape->isConcave()) {
     const Placement placement(object.getWorldTransform());
-    TriangleSweepCallback callback(from, motion, r, placement, best);
+    TriangleSweepCallback callback(from, motion, r, placement, frontOnly, best);
     const Vec3d a = placement.toLocal(from), b = placement.toLocal(from + motion);
     if (shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE) {
       // performConvexcast only walks the tree; Bullet does not declare it const.
@@ -288,12 +298,14 @@ void SweepObject(const btCollisionObject& object, const Vec3d& from, const Vec3d
 
 /// The first touch of the sphere swept from `from` to `to` with anything the filter sees.
 SweepTouch SweepWorld(const btCollisionWorld& world, const Eigen::Vector3f& from,
-                      const Eigen::Vector3f& to, float radius, const QueryFilter& filter) {
+                      const Eigen::Vector3f& to, float radius, const QueryFilter& filter,
+                      bool frontOnly = false) {
   const Vec3d a = ToD(from), b = ToD(to), grow = Vec3d::Constant(radius);
   SweepTouch best;
-  ForCandidates(
-      world, ToBt(a.cwiseMin(b) - grow), ToBt(a.cwiseMax(b) + grow), filter,
-      [&](const btCollisionObject& object) { SweepObject(object, a, b - a, radius, best); });
+  ForCandidates(world, ToBt(a.cwiseMin(b) - grow), ToBt(a.cwiseMax(b) + grow), filter,
+                [&](const btCollisionObject& object) {
+                  SweepObject(object, a, b - a, radius, frontOnly, best);
+                });
   return best;
 }
 
@@ -423,12 +435,20 @@ std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eige
                                        const QueryFilter& filter) {
   if (!validSweep(from, to, radius)) return std::nullopt;
   SphereContacts contacts;
-  if (TouchesAt(world, from, radius, filter, contacts)) {  // away from the contacts' mean point
-    const Eigen::Vector3f away = from - contacts.avgPoint;
+  sphereContacts(world, from, radius, contacts, filter);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int front = 0;
+  for (const Contact& contact : contacts.contacts) {
+    if (contact.behind) continue;  // (inside a closed mesh: not held in there)
+    sum += contact.point.cast<double>();
+    ++front;
+  }
+  if (front > 0) {  // away from the touching contacts' mean point
+    const Eigen::Vector3f away = from - (sum / front).cast<float>();
     return SweepHit{
         0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized()) : Eigen::Vector3f::Zero()};
   }
-  const SweepTouch touch = SweepWorld(world, from, to, radius, filter);
+  const SweepTouch touch = SweepWorld(world, from, to, radius, filter, true);
   if (!std::isfinite(touch.t)) return std::nullopt;
   return SweepHit{TouchDistance(touch, from, to), touch.normal.cast<float>()};
 }

@@ -36,6 +36,8 @@ struct Contact {
   int object = 0;                  ///< the object's index in the world's object array
   int part = -1;                   ///< mesh part of a concave shape (-1: a convex shape)
   int index = -1;                  ///< triangle of that part (-1: a convex shape)
+  bool behind = false;             ///< the centre lies behind the triangle's face (its winding seen
+                                   ///< clockwise: inside a closed mesh); false for a convex shape
 };
 
 /// Everything within a sphere: the thesis's collision report (fig. 4.4, eq. 4.11).
@@ -99,8 +101,11 @@ std::optional<float> sphereSweep(const btCollisionWorld& world, const Eigen::Vec
                                  const Eigen::Vector3f& to, float radius,
                                  const QueryFilter& filter = {});
 
-/// sphereSweep() with the contact's normal; a sphere touching at `from` gives distance 0 and
-/// the direction from the touching contacts' mean point to `from`.
+/// sphereSweep() with the contact's normal, for a body that keeps out of closed meshes (the
+/// camera's motion sweep): a sphere touching at `from` gives distance 0 and the direction from
+/// the touching contacts' mean point to `from`. Triangles whose face the centre lies behind
+/// (counter-clockwise seen from outside: inside a closed mesh) do not count, at the start nor
+/// along the way: a centre inside a closed mesh is not held in there, it leaves freely.
 std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eigen::Vector3f& from,
                                        const Eigen::Vector3f& to, float radius,
                                        const QueryFilter& filter = {});
