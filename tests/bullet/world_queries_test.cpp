@@ -258,11 +258,12 @@ TEST(SphereSweepHit, GivesTheNormalFacingTheSphere) {
 }
 
 // A wall 1 m thick as a closed mesh, its faces z = 0 (facing +z) and z = -1 (facing -z), one
-// triangle each. A sphere of 0.16 whose centre came inside, 0.1 m from the back face, was held
-// there (the back face's contact turned it into the wall, +z); it now leaves freely along -z
-// (the back face seen from behind does not count), and along +z, 0.9 m to the front face
-// (met from behind too). From outside, at z = 1 towards -3, the front face stops it 0.84 m on
-// with the normal +z, as before; touching it from outside at z = 0.1 still gives 0 and +z.
+// triangle each. A sphere of 0.16 whose centre came inside, 0.1 m from the back face, touches
+// only that face, from behind: the way out is through it, -z (it was turned into the wall, +z,
+// against a way out towards -z). Deeper inside, 0.5 m from each face, nothing touches and a
+// sweep towards +z meets the front face from behind: clear (it was stopped 0.34 m on, held
+// inside). From outside, at z = 1 towards -3, the front face stops it 0.84 m on with the normal
+// +z, and touching it from outside at z = 0.1 gives 0 and +z, as before.
 TEST(SphereSweepHit, LetsACentreInsideAClosedMeshLeave) {
   BulletWorld w;
   w.addTriangles({{-20, -20, 0}, {20, -20, 0}, {-20, 20, 0}});
@@ -270,7 +271,10 @@ TEST(SphereSweepHit, LetsACentreInsideAClosedMeshLeave) {
   const SphereContacts inside = sphereContacts(w.world, {0, 0, -0.9f}, 0.16f);
   ASSERT_EQ(inside.count, 1);
   EXPECT_TRUE(inside.contacts[0].behind);
-  EXPECT_FALSE(sphereSweepHit(w.world, {0, 0, -0.9f}, {0, 0, -3}, 0.16f));
+  const auto out = sphereSweepHit(w.world, {0, 0, -0.9f}, {0, 0, 2}, 0.16f);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out->distance, 0.0f);
+  EXPECT_NEAR((out->normal - V(0, 0, -1)).norm(), 0.0f, 1e-6f);
   EXPECT_FALSE(sphereSweepHit(w.world, {0, 0, -0.5f}, {0, 0, 2}, 0.16f));
   const auto outside = sphereSweepHit(w.world, {0, 0, 1}, {0, 0, -3}, 0.16f);
   ASSERT_TRUE(outside);

@@ -439,7 +439,7 @@ std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eige
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int front = 0;
   for (const Contact& contact : contacts.contacts) {
-    if (contact.behind) continue;  // (inside a closed mesh: not held in there)
+    if (contact.behind) continue;
     sum += contact.point.cast<double>();
     ++front;
   }
@@ -447,6 +447,15 @@ std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eige
     const Eigen::Vector3f away = from - (sum / front).cast<float>();
     return SweepHit{
         0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized()) : Eigen::Vector3f::Zero()};
+  }
+  if (contacts.count > 0) {  // all seen from behind (inside): out through the nearest one
+    const Contact* nearest = &contacts.contacts[0];
+    for (const Contact& c : contacts.contacts) {
+      if (c.distance < nearest->distance) nearest = &c;
+    }
+    const Eigen::Vector3f out = nearest->point - from;
+    return SweepHit{
+        0.0f, out.norm() > 1e-6f ? Eigen::Vector3f(out.normalized()) : Eigen::Vector3f::Zero()};
   }
   const SweepTouch touch = SweepWorld(world, from, to, radius, filter, true);
   if (!std::isfinite(touch.t)) return std::nullopt;

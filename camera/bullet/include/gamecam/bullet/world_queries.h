@@ -102,10 +102,12 @@ std::optional<float> sphereSweep(const btCollisionWorld& world, const Eigen::Vec
                                  const QueryFilter& filter = {});
 
 /// sphereSweep() with the contact's normal, for a body that keeps out of closed meshes (the
-/// camera's motion sweep): a sphere touching at `from` gives distance 0 and the direction from
-/// the touching contacts' mean point to `from`. Triangles whose face the centre lies behind
-/// (counter-clockwise seen from outside: inside a closed mesh) do not count, at the start nor
-/// along the way: a centre inside a closed mesh is not held in there, it leaves freely.
+/// camera's motion sweep); triangles count from the front only (counter-clockwise seen from
+/// outside). A sphere touching at `from` gives distance 0 and the direction from the mean point
+/// of the touching triangles whose face the centre lies in front of to `from`; touching only
+/// triangles it lies behind (its centre inside a closed mesh), the direction from `from` to the
+/// nearest of them: out through it. Along the way a triangle met from behind does not count, so
+/// a centre inside a closed mesh is not held in there by its far side.
 std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eigen::Vector3f& from,
                                        const Eigen::Vector3f& to, float radius,
                                        const QueryFilter& filter = {});
