@@ -289,5 +289,36 @@ TEST(SphereSweepHit, LetsACentreInsideAClosedMeshLeave) {
   EXPECT_NEAR((start->normal - V(0, 0, 1)).norm(), 0.0f, 1e-6f);
 }
 
+// A static plane's own triangles face down (Bullet's winding), yet it is solid below y = 0:
+// it counts from either side. Touching it from 0.1 m above gives 0 and +Y; from 1 m above
+// towards -3 it stops the sphere 0.84 m down, normal +Y. A mesh wall x = 1 wound to face +x
+// (solid towards -x), mirrored by the scale (-1, 1, 1): the wall x = -1, facing -x, solid
+// towards +x. From x = -3 towards 0 it stops the sphere 1.84 m on, normal -X; from x = 0
+// (the solid side) towards -3 nothing counts.
+TEST(SphereSweepHit, CountsAStaticPlaneAndAMirroredMeshFromTheirSolidSide) {
+  BulletWorld w;
+  w.add(std::make_unique<btStaticPlaneShape>(btVector3(0, 1, 0), 0), btTransform::getIdentity());
+  const auto touching = sphereSweepHit(w.world, {0, 0.1f, 0}, {3, 0.1f, 0}, 0.16f);
+  ASSERT_TRUE(touching);
+  EXPECT_EQ(touching->distance, 0.0f);
+  EXPECT_NEAR((touching->normal - V(0, 1, 0)).norm(), 0.0f, 1e-6f);
+  const auto falling = sphereSweepHit(w.world, {0, 1, 0}, {0, -3, 0}, 0.16f);
+  ASSERT_TRUE(falling);
+  EXPECT_NEAR(falling->distance, 0.84f, 1e-5f);
+  EXPECT_NEAR((falling->normal - V(0, 1, 0)).norm(), 0.0f, 1e-5f);
+  auto mesh = std::make_unique<btTriangleMesh>();  // outlives the world's shapes
+  BulletWorld m;
+  mesh->addTriangle(btVector3(1, -20, -20), btVector3(1, 40, -20), btVector3(1, -20, 40));
+  auto unit = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  auto mirrored = std::make_unique<btScaledBvhTriangleMeshShape>(unit.get(), btVector3(-1, 1, 1));
+  m.own(std::move(unit));
+  m.add(std::move(mirrored), btTransform::getIdentity());
+  const auto wall = sphereSweepHit(m.world, {-3, 0, 0}, {0, 0, 0}, 0.16f);
+  ASSERT_TRUE(wall);
+  EXPECT_NEAR(wall->distance, 1.84f, 1e-5f);
+  EXPECT_NEAR((wall->normal - V(-1, 0, 0)).norm(), 0.0f, 1e-5f);
+  EXPECT_FALSE(sphereSweepHit(m.world, {0, 0, 0}, {-3, 0, 0}, 0.16f)) << "from the solid side";
+}
+
 }  // namespace
 }  // namespace gamecam::bullet

@@ -49,6 +49,21 @@ class Placement {
   Vec3d origin_;
 };
 
+/// Which way a concave object's triangle faces the outside: +1 counter-clockwise seen from
+/// outside (a triangle mesh, as modelled), -1 mirrored by its scaling or placement, 0 when the
+/// winding tells nothing (a static plane's or a height field's own triangles).
+int Winding(const btCollisionObject& object) {
+  const btCollisionShape* shape = object.getCollisionShape();
+  const int type = shape->getShapeType();
+  if (type != TRIANGLE_MESH_SHAPE_PROXYTYPE && type != SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE) {
+    return 0;
+  }
+  const btVector3& k = shape->getLocalScaling();
+  const double mirror = double(k.x()) * double(k.y()) * double(k.z()) *
+                        double(object.getWorldTransform().getBasis().determinant());
+  return mirror < 0.0 ? -1 : 1;
+}
+
 bool Passes(const btBroadphaseProxy& proxy, const QueryFilter& filter) {
   return (proxy.m_collisionFilterGroup & filter.mask) != 0 &&
          (filter.group & proxy.m_collisionFilterMask) != 0;
@@ -142,8 +157,8 @@ double ClosestRay(const btCollisionWorld& world, const Vec3d& o, const Vec3d& d,
 class TriangleContactCallback : public btTriangleCallback {
  public:
   TriangleContactCallback(const Vec3d& c, double r, const Placement& placement, int object,
-                          std::vector<Contact>& out)
-      : c_(c), r2_(r * r), placement_(placement), object_(object), out_(out) {}
+                          int winding, std::vector<Contact>& out)
+      : c_(c), r2_(r * r), placement_(placement), object_(object), winding_(winding), out_(out) {}
   void processTriangle(btVector3* tri, int part, int index) override {
     const Vec3d q = ClosestPointOnTriangle(c_, placement_.toWorld(tri[0]),
                                            placement_.toWorld(tri[1]), placement_.toWorld(tri[2]));
@@ -152,7 +167,7 @@ class TriangleContactCallback : public btTriangleCallback {
     const Vec3d a = placement_.toWorld(tri[0]);
     const Vec3d face = (placement_.toWorld(tri[1]) - a).cross(placement_.toWorld(tri[2]) - a);
     Contact contact;
-    contact.behind = (c_ - a).dot(face) < 0.0;
+    contact.behind = winding_ * (c_ - a).dot(face) < 0.0;
     contact.point = q.cast<float>();
     contact.distance = static_cast<float>(std::sqrt(d2));
     contact.object = object_;
@@ -166,6 +181,7 @@ class TriangleContactCallback : public btTriangleCallback {
   double r2_;
   const Placement& placement_;
   int object_;
+  int winding_;
   std::vector<Contact>& out_;
 };
 
@@ -204,7 +220,7 @@ void ObjectContacts(const btCollisionWorld& world, const btCollisionObject& obje
   if (shape->isConcave()) {
     const Placement placement(object.getWorldTransform());
     const Vec3d local = placement.toLocal(c);
-    TriangleContactCallback callback(c, r, placement, index, out);
+    TriangleContactCallback callback(c, r, placement, index, Winding(object), out);
     static_cast<const btConcaveShape*>(shape)->processAllTriangles(
         &callback, ToBt(local - Vec3d::Constant(r)), ToBt(local + Vec3d::Constant(r)));
     return;
@@ -231,7 +247,7 @@ struct SweepTouch {
 class TriangleSweepCallback : public btTriangleCallback {
  public:
   TriangleSweepCallback(const Vec3d& from, const Vec3d& motion, double r,
-                        const Placement& placement, bool frontOnly, SweepTouch& best)
+                        const Placement& placement, int frontOnly, SweepTouch& best)
       : from_(from),
         motion_(motion),
         r_(r),
@@ -241,7 +257,7 @@ class TriangleSweepCallback : public btTriangleCallback {
   void processTriangle(btVector3* tri, int, int) override {
     const Vec3d a = placement_.toWorld(tri[0]), b = placement_.toWorld(tri[1]),
                 c = placement_.toWorld(tri[2]);
-    if (frontOnly_ && (from_ - a).dot((b - a).cross(c - a)) < 0.0) return;  // from behind
+    if (frontOnly_ * (from_ - a).dot((b - a).cross(c - a)) < 0.0) return;  // from behind
     const std::optional<TriangleTouch> touch = SweepSphereTriangle(from_, motion_, r_, a, b, c);
     if (!touch || !(touch->t < best_.t)) return;
     best_.t = touch->t;
@@ -253,7 +269,7 @@ class TriangleSweepCallback : public btTriangleCallback {
   Vec3d from_, motion_;
   double r_;
   const Placement& placement_;
-  bool frontOnly_;
+  int frontOnly_;  // the winding (Winding()) of triangles met from the front only; 0: all
   SweepTouch& best_;
 };
 
@@ -265,7 +281,8 @@ void SweepObject(const btCollisionObject& object, const Vec3d& from, const Vec3d
   const double r = radius;
   if (shape->isConcave()) {
     const Placement placement(object.getWorldTransform());
-    TriangleSweepCallback callback(from, motion, r, placement, frontOnly, best);
+    TriangleSweepCallback callback(from, motion, r, placement, frontOnly ? Winding(object) : 0,
+                                   best);
     const Vec3d a = placement.toLocal(from), b = placement.toLocal(from + motion);
     if (shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE) {
       // performConvexcast only walks the tree; Bullet does not declare it const.

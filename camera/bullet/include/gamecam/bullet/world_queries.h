@@ -36,8 +36,10 @@ struct Contact {
   int object = 0;                  ///< the object's index in the world's object array
   int part = -1;                   ///< mesh part of a concave shape (-1: a convex shape)
   int index = -1;                  ///< triangle of that part (-1: a convex shape)
-  bool behind = false;             ///< the centre lies behind the triangle's face (its winding seen
-                                   ///< clockwise: inside a closed mesh); false for a convex shape
+  /// The centre lies behind the triangle's face (its winding seen clockwise: inside a closed
+  /// mesh); false for a convex shape, a static plane, a height field (their winding tells
+  /// nothing).
+  bool behind = false;
 };
 
 /// Everything within a sphere: the thesis's collision report (fig. 4.4, eq. 4.11).
@@ -102,12 +104,13 @@ std::optional<float> sphereSweep(const btCollisionWorld& world, const Eigen::Vec
                                  const QueryFilter& filter = {});
 
 /// sphereSweep() with the contact's normal, for a body that keeps out of closed meshes (the
-/// camera's motion sweep); triangles count from the front only (counter-clockwise seen from
-/// outside). A sphere touching at `from` gives distance 0 and the direction from the mean point
-/// of the touching triangles whose face the centre lies in front of to `from`; touching only
-/// triangles it lies behind (its centre inside a closed mesh), the direction from `from` to the
-/// nearest of them: out through it. Along the way a triangle met from behind does not count, so
-/// a centre inside a closed mesh is not held in there by its far side.
+/// camera's motion sweep); a triangle mesh's triangles count from the front only
+/// (counter-clockwise seen from outside; a mirroring scale or placement turns that round). A sphere
+/// touching at `from` gives distance 0 and the direction from the mean point of the touching
+/// triangles whose face the centre lies in front of to `from`; touching only triangles it lies
+/// behind (its centre inside a closed mesh), the direction from `from` to the nearest of them: out
+/// through it. Along the way a triangle met from behind does not count, so a centre inside a closed
+/// mesh is not held in there by its far side.
 std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eigen::Vector3f& from,
                                        const Eigen::Vector3f& to, float radius,
                                        const QueryFilter& filter = {});
