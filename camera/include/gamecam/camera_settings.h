@@ -126,8 +126,8 @@ struct ViewpointSearchSettings {
   float swingRate = 150.0f;      ///< deg/s, the planned viewpoint's top angular speed around the
                                  ///< player; typical 60 .. 300
   float swingAcceleration = 1000.0f;  ///< deg/s^2, its angular acceleration; typical 200 .. 2000
-  float minElevation = -20.0f;       ///< deg, lowest candidate elevation above the focus
-  float maxElevation = 85.0f;        ///< deg, highest candidate elevation (89.9 at most)
+  float minElevation = -20.0f;        ///< deg, lowest candidate elevation above the focus
+  float maxElevation = 85.0f;         ///< deg, highest candidate elevation (89.9 at most)
   float aimStiffness = 400.0f;       ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
                                      ///< from where the camera is, with this stiffness (omega^2);
                                      ///< typical 36 .. 400
