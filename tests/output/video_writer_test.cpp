@@ -441,9 +441,15 @@ TEST(VideoWriter, RunsFfmpegAsAnOrdinaryProcessWhenToldTo) {
 }
 
 TEST(VideoWriter, MakesAStarvedBackgroundFfmpegAnOrdinaryProcess) {
-  // A busy thread on every CPU leaves a SCHED_IDLE ffmpeg no time even to start, so its
+  // A busy thread on every CPU leaves a SCHED_IDLE ffmpeg next to no time (its share is a few
+  // thousandths of a CPU, more when other processes leave a CPU idle now and then), so its
   // buffers fill and a frame waits; after 0.5 s ffmpeg is made Normal, and the video completes.
+  // The frames are 720p (x264 ~3 ms of CPU each, ~0.1 s for all 30), so that share cannot keep
+  // up: at 320 x 180 it could, on a machine busy with other tests, and the wait never came.
   ScratchFolder folder;
+  VideoSettings settings = smallVideo();
+  settings.width = 1280;
+  settings.height = 720;
   std::atomic<bool> stop{false};
   std::vector<std::thread> hogs;
   const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
@@ -455,10 +461,10 @@ TEST(VideoWriter, MakesAStarvedBackgroundFfmpegAnOrdinaryProcess) {
   }
   bool startedInBackground = false, stillInBackground = true;
   {
-    VideoWriter video(folder / "v.mp4", smallVideo());
+    VideoWriter video(folder / "v.mp4", settings);
     startedInBackground = video.encoderInBackground();
     for (int i = 0; i < 30 && startedInBackground; ++i) {
-      video.addFrame(makeSyntheticFrame(320, 180, i / 10.0));
+      video.addFrame(makeSyntheticFrame(1280, 720, i / 10.0));
     }
     stillInBackground = video.encoderInBackground();
     if (startedInBackground) {
