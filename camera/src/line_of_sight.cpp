@@ -87,11 +87,13 @@ Eigen::Vector3d clampIntoCapsules(const Eigen::Vector3d& point, const FreeCapsul
   return best;
 }
 
+bool insideCapsules(const Eigen::Vector3d& point, const FreeCapsule* capsules, int count) {
+  return clampIntoCapsules(point, capsules, count) == point;
+}
+
 Eigen::Vector3d freeAlongSegment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                  const FreeCapsule* capsules, int count) {
-  const auto inside = [&](const Eigen::Vector3d& p) {
-    return clampIntoCapsules(p, capsules, count) == p;
-  };
+  const auto inside = [&](const Eigen::Vector3d& p) { return insideCapsules(p, capsules, count); };
   if (inside(to)) return to;
   if (!inside(from)) return from;
   double lo = 0.0, hi = 1.0;  // held at lo, not at hi

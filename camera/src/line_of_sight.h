@@ -84,6 +84,8 @@ FreeCapsule freeCapsule(const SweepD& sweep, double contactDistance, double near
 /// first on a tie). count == 0: `point`.
 Eigen::Vector3d clampIntoCapsules(const Eigen::Vector3d& point, const FreeCapsule* capsules,
                                   int count);
+/// Whether `point` lies in one of the `count` capsules.
+bool insideCapsules(const Eigen::Vector3d& point, const FreeCapsule* capsules, int count);
 /// The furthest point of the segment from `from` to `to` that the `count` capsules hold with
 /// all of the segment before it, found to 1/256 of the segment by bisection: `to` when it lies
 /// in them, `from` when `from` does not (the free part of a line is taken as one piece).

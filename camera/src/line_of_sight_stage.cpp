@@ -279,7 +279,7 @@ void LineOfSightStage::afterSubstep(const Frame& f, Body& body,
 }
 
 bool LineOfSightStage::free(const Eigen::Vector3d& point) const {
-  return capsuleCount_ == 0 || clampIntoCapsules(point, capsules_, capsuleCount_) == point;
+  return insideCapsules(point, capsules_, capsuleCount_);  // (none proved: inside)
 }
 
 Eigen::Vector3d LineOfSightStage::freeTowards(const Eigen::Vector3d& from,

@@ -46,14 +46,15 @@ std::uint64_t stateHashStep(std::uint64_t h, const std::string& line) {
 
 namespace {
 
-// Counts reversals of x with hysteresis: a reversal is a change between rising
+// Counts reversals of x[0, n) with hysteresis: a reversal is a change between rising
 // and falling, each move at least `amplitude` long (smaller wiggles are noise).
-int countReversals(const std::vector<double>& x, double amplitude) {
-  if (x.empty()) return 0;
+int countReversals(const double* x, std::size_t n, double amplitude) {
+  if (n == 0) return 0;
   int reversals = 0;
   int direction = 0;  // +1 rising, -1 falling, 0 not yet known
   double hi = x[0], lo = x[0], extreme = x[0];
-  for (double v : x) {
+  for (const double* p = x; p != x + n; ++p) {
+    const double v = *p;
     if (direction == 0) {
       hi = std::max(hi, v);
       lo = std::min(lo, v);
@@ -149,9 +150,10 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   s.stateHash = kStateHashStart;
   int run = 0, longestRun = 0, badRun = 0, longestBadRun = 0;
   double seenSum = 0.0;
-  std::vector<double> distances, judgedStretch;
+  std::vector<double> distances;
   distances.reserve(rows.size());
   int judgedReversals = 0;
+  std::size_t judgedFrom = 0;  // where the current stretch of judged frames began
   for (size_t i = 0; i < rows.size(); ++i) {
     const TelemetryRow& r = rows[i];
     s.stateHash = stateHashStep(s.stateHash, telemetryLine(r));
@@ -163,11 +165,10 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
     }
     if (!rowFinite(r)) ++s.nonFiniteValues;
     distances.push_back((r.camera - r.focus).cast<double>().norm());
-    if (r.mode != "first_person") {
-      judgedStretch.push_back(distances.back());
-    } else if (!judgedStretch.empty()) {
-      judgedReversals += countReversals(judgedStretch, th.reversalAmplitude);
-      judgedStretch.clear();
+    if (r.mode == "first_person") {  // a stretch of judged frames ends before this one
+      judgedReversals +=
+          countReversals(distances.data() + judgedFrom, i - judgedFrom, th.reversalAmplitude);
+      judgedFrom = i + 1;
     }
     addMotion(s, rows, i, dt, th);
     addShot(s, r, badRun, longestBadRun, seenSum);
@@ -183,9 +184,11 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   s.longestOccluded = longestRun * dt;
   s.longestBadShot = longestBadRun * dt;
   if (s.duration > 0) {
-    s.distanceReversalsPerSecond = countReversals(distances, th.reversalAmplitude) / s.duration;
+    s.distanceReversalsPerSecond =
+        countReversals(distances.data(), distances.size(), th.reversalAmplitude) / s.duration;
   }
-  judgedReversals += countReversals(judgedStretch, th.reversalAmplitude);
+  judgedReversals += countReversals(distances.data() + judgedFrom, distances.size() - judgedFrom,
+                                    th.reversalAmplitude);
   if (s.judgedFrames > 0) s.judgedReversalsPerSecond = judgedReversals / (s.judgedFrames * dt);
   return s;
 }

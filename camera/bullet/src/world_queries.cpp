@@ -160,14 +160,13 @@ class TriangleContactCallback : public btTriangleCallback {
                           int winding, std::vector<Contact>& out)
       : c_(c), r2_(r * r), placement_(placement), object_(object), winding_(winding), out_(out) {}
   void processTriangle(btVector3* tri, int part, int index) override {
-    const Vec3d q = ClosestPointOnTriangle(c_, placement_.toWorld(tri[0]),
-                                           placement_.toWorld(tri[1]), placement_.toWorld(tri[2]));
+    const Vec3d a = placement_.toWorld(tri[0]), b = placement_.toWorld(tri[1]),
+                c = placement_.toWorld(tri[2]);
+    const Vec3d q = ClosestPointOnTriangle(c_, a, b, c);
     const double d2 = (q - c_).squaredNorm();
     if (!(d2 <= r2_)) return;
-    const Vec3d a = placement_.toWorld(tri[0]);
-    const Vec3d face = (placement_.toWorld(tri[1]) - a).cross(placement_.toWorld(tri[2]) - a);
     Contact contact;
-    contact.behind = winding_ * (c_ - a).dot(face) < 0.0;
+    contact.behind = winding_ != 0 && winding_ * (c_ - a).dot((b - a).cross(c - a)) < 0.0;
     contact.point = q.cast<float>();
     contact.distance = static_cast<float>(std::sqrt(d2));
     contact.object = object_;
