@@ -128,19 +128,35 @@ Eigen::Vector3d ViewpointSearch::unit(const Bearing& b) {
 }
 
 namespace {
-// cos and sin of each candidate's heading offset, computed once
+// cos and sin of each candidate's heading and elevation offset, computed once
 struct OffsetTrig {
   double c[kCandidates], s[kCandidates];
+  double ce[kCandidates], se[kCandidates];
   OffsetTrig() {
     for (int i = 0; i < kCandidates; ++i) {
       c[i] = std::cos(kCandidateOffsets[i].yawDeg * kDegToRad);
       s[i] = std::sin(kCandidateOffsets[i].yawDeg * kDegToRad);
+      ce[i] = std::cos(kCandidateOffsets[i].elevationDeg * kDegToRad);
+      se[i] = std::sin(kCandidateOffsets[i].elevationDeg * kDegToRad);
     }
   }
 };
 
 // Whether two doubles are the same value to the bit (0 and -0 differ: their sines do).
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// cos and sin of an angle (deg), computed on first use.
+struct LazyTrig {
+  double deg;
+  bool known = false;
+  double c = 1.0, s = 0.0;
+  void get() {
+    if (known) return;
+    c = std::cos(deg * kDegToRad);
+    s = std::sin(deg * kDegToRad);
+    known = true;
+  }
+};
 }  // namespace
 
 Eigen::Vector3d ViewpointSearch::unitOf(const Bearing& b) {
@@ -159,12 +175,15 @@ Eigen::Vector3d ViewpointSearch::unitOf(const Bearing& b) {
 }
 
 void ViewpointSearch::placeCandidates(const SearchContext& ctx, const ViewpointSearchSettings& s) {
-  // the directions by angle addition on the base heading's cos and sin, and each candidate's
-  // elevation's cos and sin kept while it stays (the user's elevation changes seldom): the
-  // search's update is mostly trigonometry otherwise
+  // the directions by angle addition: the heading's on the base heading's cos and sin, an
+  // elevation's on the cos and sin of the elevation it is offset from (the user's, or the bound
+  // lowered ones go down from), a clamped one's kept while it stays: the search's update is
+  // mostly trigonometry otherwise
   static const OffsetTrig offsets;
   const double h = ctx.baseHeadingDeg * kDegToRad;
   const double ch = std::cos(h), sh = std::sin(h);
+  LazyTrig base{ctx.baseElevationDeg};
+  LazyTrig lowered{std::min(ctx.baseElevationDeg, ctx.loweredFromDeg)};
   const double since = clock_ - s.probeMaxAge;
   for (int i = 0; i < kCandidates; ++i) {
     bearings_[i] = bearingOf(ctx, kCandidateOffsets[i], s);
@@ -172,8 +191,15 @@ void ViewpointSearch::placeCandidates(const SearchContext& ctx, const ViewpointS
     if (!elevationKnown_[i] || !sameBits(elevations_[i], e)) {
       elevations_[i] = e;
       elevationKnown_[i] = true;
-      cosElevation_[i] = std::cos(e * kDegToRad);
-      sinElevation_[i] = std::sin(e * kDegToRad);
+      LazyTrig& from = kCandidateOffsets[i].elevationDeg < 0.0 ? lowered : base;
+      if (sameBits(from.deg + kCandidateOffsets[i].elevationDeg, e)) {  // not clamped
+        from.get();
+        cosElevation_[i] = from.c * offsets.ce[i] - from.s * offsets.se[i];
+        sinElevation_[i] = from.s * offsets.ce[i] + from.c * offsets.se[i];
+      } else {
+        cosElevation_[i] = std::cos(e * kDegToRad);
+        sinElevation_[i] = std::sin(e * kDegToRad);
+      }
     }
     const double ce = cosElevation_[i], se = sinElevation_[i];
     const double cosHeading = ch * offsets.c[i] - sh * offsets.s[i];
