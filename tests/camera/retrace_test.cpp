@@ -2,7 +2,8 @@
 // trail after a 5 m jump), the retrace starting after 0.5 s outside the line of sight's free
 // space and ending after 0.1 s inside, the trail probe from the camera searching the newest
 // reachable trail point (back 0, 1, 3, 7 ... points while none is known, then halfway to the
-// oldest found blocked), and no target nearer the player than asked.
+// oldest found blocked), and no target nearer the player than asked; from a roof over the trail
+// the point raised to the camera's height with a free way down and across.
 #include "retrace.h"
 
 #include <gtest/gtest.h>
@@ -120,6 +121,76 @@ TEST(Retrace, TargetsNoPointNearerThePlayerThanAsked) {
   ASSERT_TRUE(r.target(Eigen::Vector3d(4.5, 1.5, 0), 2.2, to));
   EXPECT_DOUBLE_EQ(to.x(), 2.0);  // 2.5 m back along the trail: the newest >= 2.2 m away
   EXPECT_FALSE(r.target(Eigen::Vector3d(4.5, 1.5, 0), 10.0, to));  // none that far
+}
+
+// The probe published now, from and to.
+void probed(Retrace& r, const Eigen::Vector3d& camera, Eigen::Vector3d& from, Eigen::Vector3d& to) {
+  r.publish(camera);
+  ASSERT_EQ(r.probeCount(), 1);
+  from = r.probe().from.cast<double>();
+  to = r.probe().to.cast<double>();
+}
+
+TEST(Retrace, FromARoofGoesAcrossToARaisedPointWithAFreeWayDown) {
+  Retrace r = walked(4);  // x = 0 .. 1.5 at 1.5 m, under a roof from x = 0.5 on
+  trap(r);
+  const Eigen::Vector3d camera(1.5, 4.0, 0);  // on the roof, 2.5 m above the newest point
+  // every trail point blocked (x 1.5, 1.0 and 0: back 0, 1, 3): none left to try
+  for (double x : {1.5, 1.0, 0.0}) {
+    EXPECT_DOUBLE_EQ(probedX(r, camera), x);
+    answer(r, false);
+  }
+  Eigen::Vector3d from, to;
+  // the way down from the newest raised to 4 m: through the roof
+  probed(r, camera, from, to);
+  EXPECT_EQ(from, Eigen::Vector3d(1.5, 4.0, 0));
+  EXPECT_EQ(to, Eigen::Vector3d(1.5, 1.5, 0));
+  answer(r, false);
+  probed(r, camera, from, to);  // one back, x = 1: through the roof
+  EXPECT_EQ(from, Eigen::Vector3d(1.0, 4.0, 0));
+  answer(r, false);
+  probed(r, camera, from, to);  // three back, x = 0: clear of the roof
+  EXPECT_EQ(from, Eigen::Vector3d(0.0, 4.0, 0));
+  EXPECT_EQ(to, Eigen::Vector3d(0.0, 1.5, 0));
+  EXPECT_FALSE(r.reachedAny());
+  answer(r, true);
+  probed(r, camera, from, to);  // then the way across, from the camera at its height
+  EXPECT_EQ(from, camera);
+  EXPECT_EQ(to, Eigen::Vector3d(0.0, 4.0, 0));
+  answer(r, true);
+  EXPECT_TRUE(r.reachedAny());
+  Eigen::Vector3d target;
+  const Eigen::Vector3d focus(1.5, 1.5, 0);
+  ASSERT_TRUE(r.target(focus, 1.0, target));  // 2.92 m from the focus
+  EXPECT_EQ(target, Eigen::Vector3d(0.0, 4.0, 0));
+  EXPECT_FALSE(r.target(focus, 3.0, target));  // not nearer than asked
+  r.publish(camera);
+  EXPECT_EQ(r.probeCount(), 0);  // found: nothing more until the retry
+  // there, after 0.25 s: the point below is reachable, and the target
+  for (int i = 0; i < 15; ++i) r.track(true, true, kDt);
+  const Eigen::Vector3d there(0.0, 4.0, 0);
+  for (double x : {1.5, 1.0}) {
+    EXPECT_DOUBLE_EQ(probedX(r, there), x);
+    answer(r, false);
+  }
+  EXPECT_DOUBLE_EQ(probedX(r, there), 0.0);
+  answer(r, true);
+  ASSERT_TRUE(r.target(focus, 1.0, target));
+  EXPECT_EQ(target, Eigen::Vector3d(0.0, 1.5, 0));
+}
+
+TEST(Retrace, RaisesNoPointForACameraLessThanHalfAMetreAboveIt) {
+  Retrace r = walked(2);  // x = 0, 0.5 at 1.5 m
+  trap(r);
+  const Eigen::Vector3d camera(0.5, 1.99, 5);  // 0.49 m above
+  for (double x : {0.5, 0.0}) {
+    EXPECT_DOUBLE_EQ(probedX(r, camera), x);
+    answer(r, false);
+  }
+  r.publish(camera);
+  EXPECT_EQ(r.probeCount(), 0);
+  r.publish(Eigen::Vector3d(0.5, 2.01, 5));  // 0.51 m above: the newest raised
+  EXPECT_EQ(r.probeCount(), 1);
 }
 
 TEST(Retrace, EndsAfterATenthOfASecondInsideTheFreeSpace) {
