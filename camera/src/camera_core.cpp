@@ -494,6 +494,9 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
   }
   const bool aim = aiming(f);
   const bool follow = following(f);
+  // a retrace drives the camera its own way, past the line of sight: its pull-in shadows the
+  // camera anew afterwards (one kept from before would pull it in from a stale distance)
+  if (retracing) lineOfSight_.placed();
   // a followed path goes on from where the camera is (the last desired pose may lie elsewhere:
   // first person's spring lags a walking player's head by metres)
   const Eigen::Vector3d start = body_.position;

@@ -95,5 +95,31 @@ TEST(RandomTuningLevel, ACameraHeldBehindAWallGoesBackAlongThePlayersTrail) {
   std::filesystem::remove_all(dir);
 }
 
+// Level 2095 of the tuning set (2001-2300): at 17 s the isometric camera comes down onto a
+// slab the player walks under, and no trail point is reachable from there. It stayed on the slab
+// 5.8 s (6.8 % bad shots, 82 penetrating frames) until it went across to a trail point raised to
+// its height and down; then, as that retrace ended at 23.3 s, the line of sight's pull-in, kept
+// from before the retrace, pulled the camera from 6.8 m into the player in four frames (a cut of
+// 5,344 m/s^2, 57 frames inside the player). Now the pull-in shadows the camera anew after a
+// retrace: 1.35 % bad shots, longest 0.87 s, no cut, 8 frames inside.
+TEST(RandomTuningLevel, ACameraOnARoofGoesDownAndARetraceEndsWithoutADive) {
+  const std::filesystem::path dir = test::tempDir("random_roof");
+  RandomRunOptions options;
+  options.levelSeeds = {2095};
+  options.strategies = {"smart"};
+  options.outDir = dir.string();
+  options.quiet = true;
+  RandomRunResult r;
+  ASSERT_NO_THROW(r = runRandom(options));
+  ASSERT_EQ(r.runs.size(), 1u);
+  const Summary& s = r.runs[0].summary;
+  EXPECT_LT(s.longestBadShot, 2.0);
+  EXPECT_LT(double(s.badShotFrames) / double(s.judgedFrames), 0.03);
+  EXPECT_LE(s.insideFrames, 20);
+  EXPECT_LE(s.penetratingFrames, 5);
+  EXPECT_EQ(s.cuts, 0);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gamecam::game
