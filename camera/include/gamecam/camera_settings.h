@@ -49,7 +49,7 @@ struct LineOfSightSettings {
   float pullInFrequency = 15.0f;         ///< 1/s: omega of the critically damped spring the
                                          ///< camera's distance limit follows the hysteresis limit
                                          ///< with (the camera is kept within it); typical 10 .. 40
-  float pullInMaxAcceleration = 300.0f;  ///< m/s^2: bound on that spring's acceleration (the
+  float pullInMaxAcceleration = 600.0f;  ///< m/s^2: bound on that spring's acceleration (the
                                          ///< largest change of the camera's acceleration a
                                          ///< pull-in causes); typical 200 .. 1500
   float modeBlendTime = 1.0f;  ///< s: with sweeps reported, a switch between third person and
