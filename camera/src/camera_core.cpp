@@ -595,8 +595,12 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
                                      ? Eigen::Vector3d(body_.position + body_.velocity * lastDt_)
                                      : predictedPosition(body_, step_, aim, n, 0.0);
   const Eigen::Vector3d nextFocus = f.player + f.playerVelocity * lastDt_;
+  // (pulled in: as far as the pull-in gets, not the limit it heads for)
   Eigen::Vector3d next =
-      retracing ? spring : limitAlongLine(nextFocus, spring, lineOfSight_.limit());
+      retracing ? spring
+      : lineOfSight_.pulling() && !following(f)
+          ? lineOfSight_.predictedPullIn(f, body_, step_, aim, n, settings_.lineOfSight)
+          : limitAlongLine(nextFocus, spring, lineOfSight_.limit());
   // and where the line of sight's rescue will move it from there
   if (uses(Avoidance::Guard) && !following(f) && !retracing) {
     next += lineOfSight_.rescueStep(next, nextFocus, lastDt_, settings_.guard.rescueSpeed,

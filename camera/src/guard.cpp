@@ -2,10 +2,16 @@
 #include "guard.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "line_of_sight.h"
 
 namespace gamecam::detail {
+
+namespace {
+constexpr double kSameNormal = 0.999;  // cosine: a start contact's normal is the last plane's
+constexpr double kOnPlane = 1e-3;      // m: the sweep starts on the last plane
+}  // namespace
 
 SphereSweep Guard::sweep() const {
   return SphereSweep{from_.cast<float>(), to_.cast<float>(), static_cast<float>(radius_)};
@@ -18,6 +24,7 @@ void Guard::report(double contactDistance, const Eigen::Vector3d& normal) {
 }
 
 bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
+  const bool hadPlane = planeActive_;
   planeActive_ = false;
   if (!pending_) {
     outSpeed_ = 0.0;
@@ -33,14 +40,22 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
   const Eigen::Vector3d along = (to_ - from_) / length;
   const Eigen::Vector3d n =
       normal_.norm() > 1e-9 ? Eigen::Vector3d(normal_.normalized()) : Eigen::Vector3d(-along);
-  const Eigen::Vector3d contact = from_ + along * std::max(0.0, contact_);
+  Eigen::Vector3d contact = from_ + along * std::max(0.0, contact_);
   bool moved = false;
   if (contact_ <= 0.0 && normal_.norm() > 1e-9) {  // too near already: out, gradually
     outSpeed_ = std::min(double(s.rescueSpeed), outSpeed_ + double(s.rescueAcceleration) * dt);
     body.position += n * (outSpeed_ * dt);
+    // the plane goes out with it: whatever moved the camera in this update, it ends out there;
+    // not from a plane that held the sphere touching a face, met again with its normal (not
+    // inside: pushed off it, the camera would come back onto it the next update)
+    const bool touching = hadPlane && touching_ && n.dot(planeNormal_) > kSameNormal &&
+                          std::abs(planeNormal_.dot(from_ - planePoint_)) < kOnPlane;
+    if (!touching) contact += n * (outSpeed_ * dt);
+    touching_ = touching;
     moved = true;
   } else {
     outSpeed_ = 0.0;
+    touching_ = true;  // the sphere's centre where it touches the face
   }
   planeActive_ = true;
   planePoint_ = contact;

@@ -37,6 +37,7 @@ class Guard {
   void reset() {
     pending_ = false;
     planeActive_ = false;
+    touching_ = false;
     outSpeed_ = 0.0;
   }
 
@@ -51,6 +52,7 @@ class Guard {
   bool planeActive_ = false;  // constrain() found a contact: the plane below holds
   Eigen::Vector3d planePoint_{0, 0, 0};
   Eigen::Vector3d planeNormal_{0, 0, 0};  // unit, towards the free side
+  bool touching_ = false;  // the plane holds the sphere touching a face (not pushed out of one)
 };
 
 }  // namespace gamecam::detail

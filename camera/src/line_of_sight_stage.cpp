@@ -8,6 +8,8 @@
 
 #include "angles.h"
 #include "control_routines.h"
+#include "leapfrog.h"
+#include "servo.h"
 
 namespace gamecam::detail {
 
@@ -276,6 +278,26 @@ void LineOfSightStage::afterSubstep(const Frame& f, Body& body,
     pinned_ = (targetPosition - focus).norm() >=
               std::min(pullIn_.distance, effectiveLimit()) - kPinTolerance;
   }
+}
+
+Eigen::Vector3d LineOfSightStage::predictedPullIn(const Frame& f, const Body& body,
+                                                  const StepCoefficients& c,
+                                                  const Eigen::Vector3d& target, int substeps,
+                                                  const LineOfSightSettings& settings) const {
+  LineOfSightStage next = *this;  // a trial of the next update, on a copy
+  Frame ahead = f;
+  ahead.dt = c.h * substeps;
+  ahead.previousPlayer = f.player;
+  ahead.player = f.player + f.playerVelocity * ahead.dt;
+  Body b = body;
+  for (int i = 0; i < substeps; ++i) {
+    const double s = static_cast<double>(i) / substeps;
+    next.beforeSubstep(ahead, b, target, s, c.h, settings);
+    leapfrogStep(b.position, b.velocity, positionForce(c.kPos, target, b.position), c.decayPos,
+                 c.gPos, c.h);
+    next.afterSubstep(ahead, b, target, static_cast<double>(i + 1) / substeps);
+  }
+  return b.position;
 }
 
 bool LineOfSightStage::free(const Eigen::Vector3d& point) const {

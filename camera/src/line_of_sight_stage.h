@@ -10,6 +10,7 @@
 #include "camera_state.h"
 #include "gamecam/camera_settings.h"
 #include "gamecam/camera_types.h"
+#include "integrator.h"
 #include "line_of_sight.h"
 
 namespace gamecam::detail {
@@ -88,6 +89,13 @@ class LineOfSightStage {
   /// more (zero when there is nothing to rescue): the guard sweeps it ahead of time.
   Eigen::Vector3d rescueStep(const Eigen::Vector3d& position, const Eigen::Vector3d& focus,
                              double dt, double maxSpeed, double acceleration) const;
+  /// Where `body` will be after `substeps` more sub-steps of the spring (`c`) towards `target`
+  /// held still, the focus going on at this update's velocity, kept on or within the pull-in as
+  /// the next update's sub-steps keep it (this update's limit, pull-in and capsules carried on):
+  /// the distance the pull-in reaches, not the limit it heads for, m.
+  Eigen::Vector3d predictedPullIn(const Frame& frame, const Body& body, const StepCoefficients& c,
+                                  const Eigen::Vector3d& target, int substeps,
+                                  const LineOfSightSettings& settings) const;
   /// Whether `point` lies in this update's free capsules (or none were proved).
   bool free(const Eigen::Vector3d& point) const;
   /// The furthest point of the segment from `from` to `to` this update's free capsules hold

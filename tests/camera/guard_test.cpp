@@ -98,6 +98,50 @@ TEST(Guard, MovesACameraTouchingGeometryOutAtARampedSpeed) {
   EXPECT_NEAR(body.position.y(), 0.53333 + 0.05556, 1e-5);
 }
 
+// Touching at the start (normal +Y) while another stage (the line of sight's rescue) moved the
+// camera 0.3 m down into the floor this update: the way out still takes it 3.333 m/s x 1/60 s =
+// 0.0556 m above where it started, the plane going out with it (before, the plane through the
+// start held it at y = 0 however long the rescue pulled: 60 frames 0.13 m deep on a level).
+TEST(Guard, AWayOutIsNotUndoneByAnotherStagesMoveIn) {
+  Guard guard;
+  Body body;
+  guard.publish(true, body.position, body.position + Eigen::Vector3d(0, -1, 0), settings());
+  guard.report(0.0, {0, 1, 0});
+  body.position.y() = -0.3;
+  body.velocity = {0, -12, 0};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  EXPECT_NEAR(body.position.y(), 0.05556, 1e-5);
+  EXPECT_NEAR(body.velocity.y(), 0.0, 1e-12);
+}
+
+// A sweep from y = 0.5 down meets the floor 0.5 m along (normal +Y): the plane y = 0 holds the
+// sphere touching the floor. The next sweep starts there and touches at its start with the same
+// normal: that is the touch, not a camera inside, so the plane stays at y = 0 (pushed to 0.0556
+// it would come back the update after: a camera on a roof over the player jittered 5.6 cm at
+// 30 Hz). A start contact with another normal (a second face, a corner) is a camera inside:
+// out by 0.1111 m (the ramp's second update) past where it started.
+TEST(Guard, ASphereHeldTouchingAFaceIsNotPushedOffIt) {
+  Guard guard;
+  Body body;
+  body.position = {0, 0.5, 0};
+  guard.publish(true, body.position, {0, -0.5, 0}, settings());
+  guard.report(0.5, {0, 1, 0});
+  body.position.y() = -0.2;
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  EXPECT_NEAR(body.position.y(), 0.0, 1e-12);
+  guard.publish(true, body.position, {0, -1, 0}, settings());
+  guard.report(0.0, {0, 1, 0});
+  body.position.y() = -0.3;
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  EXPECT_NEAR(body.position.y(), 0.0, 1e-12);
+  guard.publish(true, body.position, {0, -1, 0}, settings());
+  guard.report(0.0, {0.6, 0.8, 0});
+  body.position = {0, -0.3, 0};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  // on the plane through (0.6, 0.8, 0) x 0.1111 m with normal (0.6, 0.8, 0)
+  EXPECT_NEAR(Eigen::Vector3d(0.6, 0.8, 0).dot(body.position), 0.11111, 1e-5);
+}
+
 // dt 0.01 s, at most 3000 m/s^2: the velocity changes by at most 30 m/s an update.
 TEST(MotionLimit, BoundsTheChangeOfVelocityBetweenUpdates) {
   MotionLimit limit;

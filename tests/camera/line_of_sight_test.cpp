@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "angles.h"
+#include "integrator.h"
+#include "line_of_sight_stage.h"
 
 namespace gamecam {
 namespace {
@@ -248,3 +250,39 @@ TEST(LimitedDisplacement, ShortensOnlyLongerDisplacements) {
 
 }  // namespace
 }  // namespace gamecam::detail
+
+namespace gamecam {
+namespace {
+
+// The guard sweeps where the next update takes the camera. Focus at rest at the origin, the
+// camera at rest 5 m out on +X, its desired line blocked 3 m out: the limit is 3 m, but the
+// pull-in gets there at up to 600 m/s^2 from the camera's own distance, over the next update's
+// four sub-steps of 1/240 s (omega 15/s, e = -2 m: a = 2 x 15 x (-15 - rate), 450, 392.0, 339.7,
+// 292.6 m/s^2): 4.99219, 4.97757, 4.95705, 4.93146 m. The camera's spring alone would move it
+// 1.2 mm in the first sub-step, so the pull-in holds it from then on: the camera will be at
+// x = 4.93146, not at the limit's 3 m (a sweep to there missed the wall beside the camera's
+// real way: 0.13 m deep on a level).
+TEST(LineOfSightStage, PredictsThePullInsDistanceNotItsLimit) {
+  detail::LineOfSightStage stage;
+  const LineOfSightSettings s;
+  detail::Frame f;
+  f.dt = 1.0 / 60.0;
+  stage.publish(true, false, f, {5, 0, 0}, {5, 0, 0}, s);
+  stage.report(SweepKind::Desired, 3.0);
+  detail::Target target;
+  target.from.position = target.to.position = {5, 0, 0};
+  std::uint64_t ignored = 0;
+  stage.limitTarget(f, {5, 0, 0}, s, 0.138, detail::LineOfSightUpdate{}, target, ignored);
+  ASSERT_TRUE(stage.pulling());
+  EXPECT_NEAR(stage.limit(), 3.0, 1e-12);
+  const detail::StepCoefficients c = detail::stepCoefficients(CameraSettings{}, 1.0 / 240.0);
+  detail::Body body;
+  body.position = {5, 0, 0};
+  const Eigen::Vector3d next = stage.predictedPullIn(f, body, c, target.to.position, 4, s);
+  expectNear(next, {4.93146, 0, 0}, 1e-5);
+  // (the stage itself is not moved by the trial)
+  EXPECT_NEAR(stage.predictedPullIn(f, body, c, target.to.position, 4, s).x(), next.x(), 1e-15);
+}
+
+}  // namespace
+}  // namespace gamecam
