@@ -3,6 +3,7 @@
 // strategy meets issue 13's goals for unscripted play where it does. CTest label `random`.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -72,27 +73,48 @@ TEST(RandomCiSet, TwentyLevelsAndTheTourPlayTwoMinutesUnderEveryStrategy) {
   std::filesystem::remove_all(dir);  // ~150 MB of telemetry
 }
 
+// The summary of `smart` playing generated level `seed` with its random script (play seed 1),
+// in a temporary folder `name` removed afterwards.
+Summary playTuningLevel(std::uint64_t seed, const char* name) {
+  const std::filesystem::path dir = test::tempDir(name);
+  RandomRunOptions options;
+  options.levelSeeds = {seed};
+  options.strategies = {"smart"};
+  options.outDir = dir.string();
+  options.quiet = true;
+  RandomRunResult r;
+  EXPECT_NO_THROW(r = runRandom(options));
+  std::filesystem::remove_all(dir);
+  if (r.runs.size() != 1u) ADD_FAILURE() << "level " << seed << ": " << r.runs.size() << " runs";
+  return r.runs.size() == 1u ? r.runs[0].summary : Summary{};
+}
+
+// What a tuning level's run must stay within: its longest bad stretch (s), bad-shot fraction,
+// frames inside the player and frames penetrating; never a cut.
+struct TuningBounds {
+  double longestBad = 2.0;
+  double badFraction = 0.06;
+  int inside = 1 << 30;
+  int penetrating = 0;
+};
+
+void expectWithin(const Summary& s, const TuningBounds& b) {
+  EXPECT_LT(s.longestBadShot, b.longestBad);
+  EXPECT_LT(double(s.badShotFrames) / double(s.judgedFrames), b.badFraction);
+  EXPECT_LE(s.insideFrames, b.inside);
+  EXPECT_LE(s.penetratingFrames, b.penetrating);
+  EXPECT_EQ(s.cuts, 0);
+}
+
 // Level 1012 of the tuning set (not the CI set nor the validation set): the player walks into a
 // room through its door while the camera, outside, is held against the room's wall by the
 // guard, the player behind it. Without the way back along the player's trail the camera stayed
 // there 10.4 s (16 % bad shots, 34 penetrating frames); with it the camera follows through the
 // door (longest bad stretch 0.83 s, 3.7 %, none penetrating).
 TEST(RandomTuningLevel, ACameraHeldBehindAWallGoesBackAlongThePlayersTrail) {
-  const std::filesystem::path dir = test::tempDir("random_trail");
-  RandomRunOptions options;
-  options.levelSeeds = {1012};
-  options.strategies = {"smart"};
-  options.outDir = dir.string();
-  options.quiet = true;
-  RandomRunResult r;
-  ASSERT_NO_THROW(r = runRandom(options));
-  ASSERT_EQ(r.runs.size(), 1u);
-  const Summary& s = r.runs[0].summary;
-  EXPECT_LT(s.longestBadShot, 2.0);
-  EXPECT_LT(double(s.badShotFrames) / double(s.judgedFrames), 0.06);
-  EXPECT_EQ(s.penetratingFrames, 0);
-  EXPECT_EQ(s.cuts, 0);
-  std::filesystem::remove_all(dir);
+  Summary s;
+  ASSERT_NO_FATAL_FAILURE(s = playTuningLevel(1012, "random_trail"));
+  expectWithin(s, TuningBounds{});
 }
 
 // Level 2095 of the tuning set (2001-2300): at 17 s the isometric camera comes down onto a
@@ -103,22 +125,9 @@ TEST(RandomTuningLevel, ACameraHeldBehindAWallGoesBackAlongThePlayersTrail) {
 // 5,344 m/s^2, 57 frames inside the player). Now the pull-in shadows the camera anew after a
 // retrace: 1.35 % bad shots, longest 0.87 s, no cut, 8 frames inside.
 TEST(RandomTuningLevel, ACameraOnARoofGoesDownAndARetraceEndsWithoutADive) {
-  const std::filesystem::path dir = test::tempDir("random_roof");
-  RandomRunOptions options;
-  options.levelSeeds = {2095};
-  options.strategies = {"smart"};
-  options.outDir = dir.string();
-  options.quiet = true;
-  RandomRunResult r;
-  ASSERT_NO_THROW(r = runRandom(options));
-  ASSERT_EQ(r.runs.size(), 1u);
-  const Summary& s = r.runs[0].summary;
-  EXPECT_LT(s.longestBadShot, 2.0);
-  EXPECT_LT(double(s.badShotFrames) / double(s.judgedFrames), 0.03);
-  EXPECT_LE(s.insideFrames, 20);
-  EXPECT_LE(s.penetratingFrames, 5);
-  EXPECT_EQ(s.cuts, 0);
-  std::filesystem::remove_all(dir);
+  Summary s;
+  ASSERT_NO_FATAL_FAILURE(s = playTuningLevel(2095, "random_roof"));
+  expectWithin(s, TuningBounds{2.0, 0.03, 20, 5});
 }
 
 }  // namespace
