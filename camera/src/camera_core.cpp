@@ -563,11 +563,6 @@ bool CameraCore::constrain(const Frame& f, const SearchContext& context, const T
   return guarded;
 }
 
-Eigen::Vector3d CameraCore::predictedCamera(const Eigen::Vector3d& target) const {
-  const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;
-  return predictedPosition(body_, step_, target, n, settings_.lineOfSight.sweepLookAhead);
-}
-
 void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchContext& context) {
   ray_.publish(uses(Avoidance::Ray), mode_, f.player, uncorrected, icLookDir_, settings_.ray);
   search_.publish(uses(Avoidance::ViewpointSearch), f, context, settings_.search);
@@ -577,7 +572,11 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
   // on the way out of the head the desired line is tested to where the way ends, so a way
   // blocked further on is left while the camera is still slow
   const Eigen::Vector3d tested = search_.exiting() ? search_.exitEnd() : uncorrected.position;
-  Eigen::Vector3d current = predictedCamera(aim);
+  // where one more update like the last (its sub-steps) takes the spring towards `aim` held still
+  const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;
+  const Body ahead = predictedBody(body_, step_, aim, n);
+  Eigen::Vector3d current =
+      ahead.position + ahead.velocity * double(settings_.lineOfSight.sweepLookAhead);
   if (uses(Avoidance::ViewpointSearch)) {
     // tested out to the desired distance: the keep-out moves a camera that came in too near
     // out along its line only into space a sweep proved free
@@ -589,11 +588,9 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
                        current, settings_.lineOfSight);
   // the guard sweeps where the spring will take the camera, kept within the line of sight's
   // limit as the pull-in will keep it
-  const int n = step_.h > 0.0 && lastDt_ > 0.0 ? substepCount(lastDt_, settings_.maxSubstep) : 0;
   // (a path followed exactly goes on at its own velocity)
-  const Eigen::Vector3d spring = following(f)
-                                     ? Eigen::Vector3d(body_.position + body_.velocity * lastDt_)
-                                     : predictedPosition(body_, step_, aim, n, 0.0);
+  const Eigen::Vector3d spring =
+      following(f) ? Eigen::Vector3d(body_.position + body_.velocity * lastDt_) : ahead.position;
   const Eigen::Vector3d nextFocus = f.player + f.playerVelocity * lastDt_;
   // (pulled in: as far as the pull-in gets, not the limit it heads for)
   Eigen::Vector3d next =

@@ -89,7 +89,6 @@ class CameraCore {
   void integrate(const Frame& frame, const Target& target, const Eigen::Vector3d& penalty,
                  bool retracing);
   void publish(const Frame& frame, const Pose& uncorrected, const SearchContext& context);
-  Eigen::Vector3d predictedCamera(const Eigen::Vector3d& target) const;
   /// The constraints after the integration; whether the guard moved the camera.
   bool constrain(const Frame& frame, const SearchContext& context, const Target& target,
                  bool retracing);

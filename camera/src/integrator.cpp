@@ -43,14 +43,17 @@ void integrateSubstep(Body& b, const StepCoefficients& c, const Pose& target,
   }
 }
 
-Eigen::Vector3d predictedPosition(const Body& body, const StepCoefficients& c,
-                                  const Eigen::Vector3d& target, int substeps, double extrapolate) {
-  Eigen::Vector3d p = body.position;
-  Eigen::Vector3d v = body.velocity;
-  for (int i = 0; i < substeps; ++i) {
-    leapfrogStep(p, v, positionForce(c.kPos, target, p), c.decayPos, c.gPos, c.h);
-  }
-  return p + v * extrapolate;
+void springSubstep(Eigen::Vector3d& position, Eigen::Vector3d& velocity, const StepCoefficients& c,
+                   const Eigen::Vector3d& target) {
+  leapfrogStep(position, velocity, positionForce(c.kPos, target, position), c.decayPos, c.gPos,
+               c.h);
+}
+
+Body predictedBody(const Body& body, const StepCoefficients& c, const Eigen::Vector3d& target,
+                   int substeps) {
+  Body b = body;
+  for (int i = 0; i < substeps; ++i) springSubstep(b.position, b.velocity, c, target);
+  return b;
 }
 
 }  // namespace gamecam::detail

@@ -29,9 +29,14 @@ StepCoefficients stepCoefficients(const CameraSettings& settings, double h,
 void integrateSubstep(Body& body, const StepCoefficients& c, const Pose& target,
                       const Eigen::Vector3d& extraForce);
 
-/// Where the position would be after `substeps` more sub-steps towards `target` held still
-/// (no extra force), then `extrapolate` seconds further along the velocity it would have, m.
-Eigen::Vector3d predictedPosition(const Body& body, const StepCoefficients& c,
-                                  const Eigen::Vector3d& target, int substeps, double extrapolate);
+/// One leap-frog sub-step of the position alone (`position`, m; `velocity`, m/s) towards
+/// `target` (m), no extra force.
+void springSubstep(Eigen::Vector3d& position, Eigen::Vector3d& velocity, const StepCoefficients& c,
+                   const Eigen::Vector3d& target);
+
+/// The position and velocity after `substeps` more sub-steps towards `target` held still (no
+/// extra force; the orientation left as it is).
+Body predictedBody(const Body& body, const StepCoefficients& c, const Eigen::Vector3d& target,
+                   int substeps);
 
 }  // namespace gamecam::detail

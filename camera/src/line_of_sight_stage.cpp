@@ -8,8 +8,6 @@
 
 #include "angles.h"
 #include "control_routines.h"
-#include "leapfrog.h"
-#include "servo.h"
 
 namespace gamecam::detail {
 
@@ -293,8 +291,7 @@ Eigen::Vector3d LineOfSightStage::predictedPullIn(const Frame& f, const Body& bo
   for (int i = 0; i < substeps; ++i) {
     const double s = static_cast<double>(i) / substeps;
     next.beforeSubstep(ahead, b, target, s, c.h, settings);
-    leapfrogStep(b.position, b.velocity, positionForce(c.kPos, target, b.position), c.decayPos,
-                 c.gPos, c.h);
+    springSubstep(b.position, b.velocity, c, target);
     next.afterSubstep(ahead, b, target, static_cast<double>(i + 1) / substeps);
   }
   return b.position;
