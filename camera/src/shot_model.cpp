@@ -39,20 +39,30 @@ void sightTargets(const Subject& s, const Eigen::Vector3d& eye, Eigen::Vector3f*
 double screenHeightFrom(const Subject& s, const Eigen::Vector3d& eye, const Lens& lens,
                         double behind) {
   // In the vertical plane through the subject's axis and the eye: the eye rho from the axis and
-  // eta above the focus; f = -(rho, eta) / d aims at the focus, up = (-eta, rho) / d. The crown,
-  // hc above the focus, lies at depth (d^2 - eta hc) / d and height rho hc / d; the feet, hf
-  // below it, at (d^2 + eta hf) / d and -rho hf / d.
+  // eta above the focus; f = -(rho, eta) / d aims at the focus, up = (-eta, rho) / d. The end
+  // spheres' centres, z above the focus, lie w = (d^2 - eta z) / d deep and y = rho z / d up; a
+  // sphere of radius r there spans the tan-heights (y w +- r sqrt(y^2 + w^2 - r^2)) / (w^2 - r^2)
+  // (the lines through the eye touching it). The capsule's outline is their hull.
   const double dx = eye.x() - s.focus.x(), dz = eye.z() - s.focus.z();
   const double rho = std::sqrt(dx * dx + dz * dz);
   const double eta = eye.y() - s.focus.y();
   const double d2 = rho * rho + eta * eta;
   if (!(d2 > 1e-18)) return behind;
   const double d = std::sqrt(d2);
-  const double hc = s.feet.y() + s.height - s.focus.y(), hf = s.focus.y() - s.feet.y();
-  const double zc = d2 - eta * hc, zf = d2 + eta * hf;  // depths times d
-  if (zc < lens.nearPlane * d || zf < lens.nearPlane * d) return behind;
-  const double extent = rho * std::abs(hc / zc + hf / zf) / (2.0 * lens.tanHalfFovY);
-  return std::min(extent, behind);
+  const double r = s.radius;
+  const double centres[2] = {s.feet.y() + r - s.focus.y(), s.feet.y() + s.height - r - s.focus.y()};
+  double lo = 0.0, hi = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const double z = centres[i];
+    const double w = (d2 - eta * z) / d, y = rho * z / d;
+    if (!(w - r >= lens.nearPlane)) return behind;  // the sphere reaches the near plane
+    const double root = r * std::sqrt(std::max(0.0, y * y + w * w - r * r));
+    const double den = w * w - r * r;
+    const double top = (y * w + root) / den, bottom = (y * w - root) / den;
+    lo = i == 0 ? bottom : std::min(lo, bottom);
+    hi = i == 0 ? top : std::max(hi, top);
+  }
+  return std::min((hi - lo) / (2.0 * lens.tanHalfFovY), behind);
 }
 
 double openShotHeight(const Subject& s, double distance, double angleDeg, const Lens& lens) {
@@ -67,36 +77,69 @@ bool insideSubject(const Subject& s, const Eigen::Vector3d& eye, double nearRadi
   return (eye - nearest).norm() < s.radius + nearRadius;
 }
 
+namespace {
+
+// An upper bound on the tan-height extent of the subject's outline (screenHeightFrom() times
+// 2 tan) from any eye `dist` from the focus, the end spheres' centres `a` and `b` (m, >= 0) from
+// it, radius r. A centre z from the focus lies w >= dist - z deep, at most dist + z from the eye
+// and |y| <= z up, so its sphere's tan-heights are at most T = (z w + r (dist + z)) / (w^2 - r^2)
+// (decreasing in w) from the centre of the picture, and one sphere spans at most
+// W = 2 r (dist + z) / (w^2 - r^2): the outline spans at most max(T(a) + T(b), W(max(a, b))).
+// Decreasing in dist; infinite where a sphere may reach the eye.
+double outlineBound(double dist, double a, double b, double r) {
+  const auto tipOf = [&](double z) {
+    const double w = dist - z;
+    return w > r ? (z * w + r * (dist + z)) / (w * w - r * r)
+                 : std::numeric_limits<double>::infinity();
+  };
+  const double m = std::max(a, b), w = dist - m;
+  const double width =
+      w > r ? 2.0 * r * (dist + m) / (w * w - r * r) : std::numeric_limits<double>::infinity();
+  return std::max(tipOf(a) + tipOf(b), width);
+}
+
+}  // namespace
+
 double surelyFramedFrom(const Subject& s, const Lens& lens, double limit, double nearRadius) {
-  // From an eye d from the focus (rho <= d across, |eta| <= d above) the depths times d in
-  // screenHeightFrom() are at least d (d - a) and d (d - b), a and b the crown's and the feet's
-  // distances from the focus, so the extent is at most (a / (d - a) + b / (d - b)) / (2 tan):
-  // d at or beyond the larger root of a / (d - a) + b / (d - b) = K frames the subject within
-  // K / (2 tan) and, beyond max(a, b) + near, nothing lies behind the near plane. The grown
-  // capsule's axis lies within `reach` of the focus: an eye further than reach + its radius is
-  // outside. Relative slack (the depths' margin over the near plane grows with d, so their
-  // rounding cannot matter) and absolute slack (the eye's coordinates) cover the rounding.
+  // From an eye d from the focus the outline spans at most outlineBound() (the end spheres at
+  // least d - max(a, b) deep): d where that meets K = 2 tan x limit frames the subject within the
+  // limit, and beyond max(a, b) + r + near no sphere reaches the near plane. The grown capsule's
+  // axis lies within `reach` of the focus: an eye further than reach + its radius is outside.
+  // Relative slack (the depths' margin over the near plane grows with d, so their rounding cannot
+  // matter) and absolute slack (the eye's coordinates) cover the rounding.
   constexpr double kRelative = 1e-9;
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  const double a = std::abs(s.feet.y() + s.height - s.focus.y());
-  const double b = std::abs(s.focus.y() - s.feet.y());
+  const double r = s.radius;
+  const double a = std::abs(s.feet.y() + s.height - r - s.focus.y());
+  const double b = std::abs(s.feet.y() + r - s.focus.y());
   const double k = 2.0 * lens.tanHalfFovY * limit * (1.0 - kRelative);
-  if (!(k > 0.0) || !std::isfinite(k) || !std::isfinite(a) || !std::isfinite(b)) return kInfinity;
-  const double root =
-      ((k + 1.0) * (a + b) + std::sqrt((k + 1.0) * (k + 1.0) * (a - b) * (a - b) + 4.0 * a * b)) /
-      (2.0 * k);
-  const double bottom = s.feet.y() + s.radius, top = s.feet.y() + s.height - s.radius;
+  if (!(k > 0.0) || !std::isfinite(k) || !std::isfinite(a) || !std::isfinite(b) ||
+      !std::isfinite(r)) {
+    return kInfinity;
+  }
+  const double m = std::max(a, b);
+  // the bound falls from infinity just beyond m + r: bracket its meeting with k, then bisect
+  double lo = m + r, hi = std::max(2.0 * (m + r), 1e-3);
+  while (outlineBound(hi, a, b, r) > k) {
+    lo = hi;
+    hi *= 2.0;
+    if (!(hi < 1e15)) return kInfinity;
+  }
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (outlineBound(mid, a, b, r) > k ? lo : hi) = mid;
+  }
+  const double bottom = s.feet.y() + r, top = s.feet.y() + s.height - r;
   const double across = std::hypot(s.feet.x() - s.focus.x(), s.feet.z() - s.focus.z());
   const double along = std::max(std::abs(s.focus.y() - bottom), std::abs(top - s.focus.y()));
   const double reach = std::hypot(across, along);
   const double scale =
       1.0 + s.focus.cwiseAbs().maxCoeff() + std::abs(s.feet.x()) + std::abs(s.feet.z());
   const double from =
-      std::max({root, std::max(a, b) + lens.nearPlane, reach + s.radius + nearRadius}) *
-          (1.0 + 4.0 * kRelative) +
+      std::max({hi, m + r + lens.nearPlane, reach + r + nearRadius}) * (1.0 + 4.0 * kRelative) +
       kRelative * scale;
-  // the root checked as computed (its own rounding)
-  if (!std::isfinite(from) || !(a / (from - a) + b / (from - b) <= k)) return kInfinity;
+  // the bound checked where it is returned (its own rounding)
+  if (!std::isfinite(from) || !(outlineBound(from, a, b, r) <= k)) return kInfinity;
   return from;
 }
 

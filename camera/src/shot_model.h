@@ -35,9 +35,10 @@ struct Lens {
   double nearPlane = 0.1;          ///< m
 };
 
-/// The subject's feet-to-crown extent in picture heights seen from `eye` aiming at its focus
-/// (above its feet, as subjectAt() puts it); `behind` when the feet or the crown lie behind the
-/// near plane.
+/// The subject's extent in picture heights seen from `eye` aiming at its focus (above its feet,
+/// as subjectAt() puts it): the vertical extent of its capsule's outline (the hull of the two end
+/// spheres' outlines), so a close shot from above, where the head fills the picture, counts as
+/// big as it looks; `behind` when an end sphere reaches the near plane.
 double screenHeightFrom(const Subject& subject, const Eigen::Vector3d& eye, const Lens& lens,
                         double behind = 9.99);
 

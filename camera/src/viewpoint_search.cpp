@@ -621,7 +621,8 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
 
 double ViewpointSearch::keptDistance(const SearchContext& ctx, const Eigen::Vector3d& eye) const {
   const double r = (eye - ctx.subject.focus).norm();
-  // the subject's height in the picture falls about as 1 / distance: where it fits
+  // the subject's height in the picture falls about as 1 / distance: where it fits (the outline
+  // falls a little faster near, so from close this errs outwards)
   const double height = r > 1e-3 ? screenHeightFrom(ctx.subject, eye, ctx.lens) : 9.0;
   const double framed = height < 9.0 ? r * height / (kKeepOutMargin * ctx.framingLimit) : 0.0;
   return std::max(framed, ctx.subject.radius + ctx.nearRadius + kInsideMargin);

@@ -58,13 +58,28 @@ bool inFrustum(const ShotView& view, const Eigen::Vector3f& p) {
 }
 
 float screenHeight(const ShotView& view, const PlayerCapsule& capsule, const ShotRules& rules) {
-  const Eigen::Vector4f feet = clip(view, capsule.feet);
-  const Eigen::Vector4f crown = clip(view, capsule.feet + Eigen::Vector3f(0, capsule.height, 0));
-  if (!inFront(feet) || !inFront(crown) || feet.z() < -feet.w() || crown.z() < -crown.w()) {
-    return rules.behindScreenHeight;
+  // The capsule's outline on the picture is the hull of its two end spheres' outlines; a sphere
+  // of radius r centred y up and w deep in the camera's frame spans tan-heights t (picture y =
+  // t / tan(fov/2)) between the planes through the eye and its right axis that touch it:
+  // (y - t w)^2 = r^2 (1 + t^2), t = (y w +- r sqrt(y^2 + w^2 - r^2)) / (w^2 - r^2).
+  const double r = std::max(capsule.radius, 0.0f);
+  const double h = std::max(capsule.height, 2.0f * capsule.radius);
+  const double near = nearPlaneOf(view.projection);
+  const double scale = view.projection(1, 1);  // 1 / tan(fov / 2): tan-heights to NDC
+  double lo = 0.0, hi = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3f centre = capsule.feet + Eigen::Vector3f(0, float(i == 0 ? r : h - r), 0);
+    const Eigen::Vector3f c = (view.view * centre.homogeneous()).head<3>();
+    const double y = c.y(), w = -double(c.z());
+    if (!(w - r > near) || !(w > 1e-6)) return rules.behindScreenHeight;  // reaches the near plane
+    const double root = r * std::sqrt(std::max(0.0, y * y + w * w - r * r));
+    const double d = w * w - r * r;
+    const double top = (y * w + root) / d, bottom = (y * w - root) / d;
+    lo = i == 0 ? bottom : std::min(lo, bottom);
+    hi = i == 0 ? top : std::max(hi, top);
   }
-  const float extent = std::abs(crown.y() / crown.w() - feet.y() / feet.w()) / 2.0f;
-  return std::min(extent, rules.behindScreenHeight);
+  const double extent = (hi - lo) * scale / 2.0;
+  return static_cast<float>(std::min(extent, double(rules.behindScreenHeight)));
 }
 
 float openSpaceScreenHeight(const PlayerCapsule& capsule, const Eigen::Vector3f& focus,

@@ -33,8 +33,8 @@ struct ShotRules {
   float minSeenFraction = 0.5f;      ///< of the samples that must be seen
   float maxScreenHeight = 0.8f;      ///< picture heights the player may cover (third person)
   float closeShotSlack = 1.1f;       ///< a closer tpc_distance allows this times its open shot
-  float behindScreenHeight = 9.99f;  ///< reported when the feet or crown lie behind the near
-                                     ///< plane (the player cannot be framed at all)
+  float behindScreenHeight = 9.99f;  ///< reported when an end sphere of the capsule reaches the
+                                     ///< near plane (the player cannot be framed at all)
 };
 
 /// Number of capsule samples judged: 5 on the axis, 5 on each silhouette edge, crown, feet.
@@ -58,8 +58,10 @@ Eigen::Vector3f sightStart(const ShotView& view, const Eigen::Vector3f& p, float
 /// and within the picture's edges (the far plane is not tested).
 bool inFrustum(const ShotView& view, const Eigen::Vector3f& p);
 
-/// The player's feet-to-crown extent on the picture, in picture heights (|y_ndc(crown) -
-/// y_ndc(feet)| / 2); rules.behindScreenHeight when either lies behind the near plane.
+/// The player's extent on the picture from its lowest to its highest point, in picture heights:
+/// the vertical extent of the capsule's outline (the hull of its two end spheres' outlines), so
+/// a close shot from above, where the head fills the picture, counts as big as it looks;
+/// rules.behindScreenHeight when either end sphere reaches the near plane.
 float screenHeight(const ShotView& view, const PlayerCapsule& capsule, const ShotRules& rules = {});
 
 /// The screen height a third-person camera at `distance` (m) and `angleDeg` above the focus's

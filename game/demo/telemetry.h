@@ -33,7 +33,7 @@ struct TelemetryRow {
   float rayHit = -1.0f;              ///< m, the t reported to the camera, -1: none
   int sphereContacts = 0;            ///< triangles touching the camera's sphere
   float seenFraction = 0.0f;         ///< of the player's 17 samples seen (shot_quality.h)
-  float screenHeight = 0.0f;         ///< picture heights the player's feet-to-crown covers
+  float screenHeight = 0.0f;         ///< picture heights the player's outline covers
   bool badShot = false;              ///< a judged frame (not first person) failing the rules
   unsigned shotFaults = 0;           ///< ShotFault bits of a bad shot
   float viewYaw = 0.0f;              ///< deg, the viewpoint search's chosen heading offset

@@ -330,11 +330,12 @@ struct LeavingTheHeadBeforeAWall {
 
 // Before the wall (LeavingTheHeadBeforeAWall) the switch to third person finds the user's line
 // (behind, 30 deg up) blocked at 0.588 m (the line of sight's floor), the camera 0.458 m out, a
-// framed shot needing 2.35 m. The way out waits in the head; the next update knows the viewpoint
-// raised by 50 deg (80 deg up: its 0.3 m probe meets the wall 0.2 / cos 80 = 1.152 m out), a
-// good shot from above, and leaves along it. 0.5 s after the switch the camera is 1.56 m from
-// the focus, above it, in front of the wall. Given up at once instead (exitPatience 0: the
-// spring takes the camera on from the head) it is held at the floor, 0.59-0.66 m from the
+// framed shot needing about 2.5 m. The way out waits in the head. The viewpoint raised by 50 deg
+// (80 deg up: its 0.3 m probe meets the wall 0.2 / cos 80 = 1.152 m out) is no good shot: from
+// there the head fills the picture. The swung ones are clear; after 5 updates the way out leaves
+// along the one swung 90 deg, and 0.5 s after the switch the camera is 4.41 m from the focus
+// beside the player, 29 deg up, in front of the wall. Given up at once instead (exitPatience 0:
+// the spring takes the camera on from the head) it is held near the floor, 0.57-0.72 m from the
 // focus, the player filling the picture.
 Eigen::Vector3f offsetAfterLeavingTheHeadBeforeAWall(float exitPatience) {
   CameraSettings s;
@@ -349,9 +350,9 @@ Eigen::Vector3f offsetAfterLeavingTheHeadBeforeAWall(float exitPatience) {
 
 TEST(GuardedCamera, AWayOutOfTheHeadBlockedByAWallLeavesAlongAnotherLine) {
   const Eigen::Vector3f waited = offsetAfterLeavingTheHeadBeforeAWall(0.2f);
-  EXPECT_NEAR(waited.norm(), 1.56, 0.05);
-  EXPECT_GT(waited.y(), 0.98f * waited.norm());  // above the player (more than 78 deg up)
-  EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 0.7);
+  EXPECT_NEAR(waited.norm(), 4.41, 0.05);
+  EXPECT_LT(waited.z(), -0.8f * waited.norm());  // beside the player (the user's line: -X)
+  EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 0.75);
 }
 
 // The keep-out moves a camera that came in nearer than a framed shot out along its own line,
@@ -392,10 +393,11 @@ TEST(GuardedCamera, UnderTheSearchTheCurrentSweepReachesOutToTheDesiredDistance)
 }
 
 // On the way out of the head the aim turns with exitAimStiffness (1600/s^2) instead of the
-// search's aimStiffness (400). Before the wall (LeavingTheHeadBeforeAWall) the way out leaves
-// along the line 80 deg up, the view turning from level to straight down. The angle between the
-// view and the focus 6 updates (0.1 s) after the switch: 6.1 deg (72.5 at the first update), and
-// 29.3 deg with 400; 0.15 s after it 2.3 against 15.7.
+// search's aimStiffness (400). Before the wall (LeavingTheHeadBeforeAWall) the view turns from
+// level down to the player while the way out waits in the head, then follows the camera out
+// along the line swung 90 deg. The angle between the view and the focus 6 updates (0.1 s) after
+// the switch: 5.3 deg (72.5 at the first update), and 28.4 deg with 400; 17 updates (0.28 s)
+// after it, the camera on its way out sideways, 2.8 against 14.8.
 std::vector<double> aimErrorsLeavingTheHeadBeforeAWall(float exitAimStiffness) {
   CameraSettings s;
   s.search.exitAimStiffness = exitAimStiffness;
@@ -421,8 +423,8 @@ TEST(GuardedCamera, TheAimTurnsRoundFastOnTheWayOutOfTheHead) {
   const std::vector<double> slow = aimErrorsLeavingTheHeadBeforeAWall(400.0f);
   EXPECT_LT(fast[5], 10.0);
   EXPECT_GT(slow[5], 20.0);
-  EXPECT_LT(fast[8], 4.0);
-  EXPECT_GT(slow[8], 10.0);
+  EXPECT_LT(fast[16], 4.0);
+  EXPECT_GT(slow[16], 10.0);
 }
 
 }  // namespace

@@ -70,57 +70,62 @@ TEST(SightTargets, TakeTheXAxisAcrossFromStraightAbove) {
 // Level with the focus at 8 m: forward f = +X, up u = +Y; crown - eye = (8, 0.6, 0), feet - eye
 // = (8, -1.2, 0), both 8 m deep: (0.6 + 1.2) / 8 = 0.225 of the tangent plane, over the picture's
 // 2 tan 25 = 0.9326154: 0.2412570 picture heights.
-TEST(ScreenHeightFrom, IsTheFeetToCrownExtentOverThePictureHeight) {
+// The end spheres (radius 0.35) have their centres 0.85 m below and 0.25 m above the focus; a
+// centre y up and w deep spans the tan-heights (y w +- r sqrt(y^2 + w^2 - r^2)) / (w^2 - r^2).
+// Level at 8 m: y -0.85 and 0.25, w 8: the lower sphere -0.1504927 .. -0.0624149, the upper
+// -0.0125034 .. 0.0751233, so (0.0751233 + 0.1504927) / 0.9326154 = 0.2419174 (feet to crown
+// alone: 0.2412570).
+TEST(ScreenHeightFrom, IsTheOutlinesExtentOverThePictureHeight) {
   const Lens lens;
-  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-8, 1.2, 0), lens), 0.2412570, 1e-6);
-  // at 1 m the same shot is 8 times taller: 1.8 / 0.9326154 = 1.930056
-  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-1, 1.2, 0), lens), 1.930056, 1e-6);
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-8, 1.2, 0), lens), 0.2419174, 1e-6);
+  // at 1 m: -1.4731839 .. 0.6716098, 2.1447937 / 0.9326154 = 2.299762 (feet to crown: 1.930)
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-1, 1.2, 0), lens), 2.299762, 1e-6);
   // the heading does not matter: from +Z at 8 m
-  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(0, 1.2, 8), lens), 0.2412570, 1e-6);
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(0, 1.2, 8), lens), 0.2419174, 1e-6);
 }
 
 // 30 deg above the focus at 8 m: eye (-8 cos 30, 1.2 + 4, 0); f = (cos 30, -sin 30, 0), u =
-// (sin 30, cos 30, 0). Crown - eye = (8 cos 30, -3.4, 0): depth 8 cos^2 30 + 3.4 sin 30 = 6 + 1.7
-// = 7.7, height cos 30 (8 sin 30 - 3.4) = 0.6 cos 30 = 0.5196152. Feet - eye = (8 cos 30, -5.2,
-// 0): depth 6 + 2.6 = 8.6, height cos 30 (4 - 5.2) = -1.0392305. (0.5196152 / 7.7 + 1.0392305 /
-// 8.6) / 0.9326154 = (0.0674825 + 0.1208408) / 0.9326154 = 0.2019302.
-TEST(ScreenHeightFrom, ProjectsFeetAndCrownAtTheirOwnDepths) {
+// (sin 30, cos 30, 0). The lower centre 8.425 m deep and 0.736122 m down spans -0.1292621 ..
+// -0.0457869, the upper 7.875 m deep and 0.216506 m up -0.016958 .. 0.0720525:
+// (0.0720525 + 0.1292621) / 0.9326154 = 0.2158603.
+TEST(ScreenHeightFrom, ProjectsTheEndSpheresAtTheirOwnDepths) {
   const double c30 = std::sqrt(3.0) / 2.0;
-  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-8 * c30, 5.2, 0), Lens{}), 0.2019302,
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-8 * c30, 5.2, 0), Lens{}), 0.2158603,
               1e-6);
 }
 
-// The model counts only the feet-to-crown extent: from straight above both lie on the line of
-// sight, 0 picture heights (the capsule's width is not counted).
-TEST(ScreenHeightFrom, IsZeroFromStraightAbove) {
-  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(0, 10, 0), Lens{}), 0.0, 1e-12);
+// From straight above the feet and crown lie on the line of sight (0 picture heights between
+// them) but the head does not vanish: at (0, 10, 0) the upper centre lies 8.55 m deep and spans
+// +-0.35 / sqrt(8.55^2 - 0.35^2) = +-0.0409700, so 0.0819400 / 0.9326154 = 0.0878605.
+TEST(ScreenHeightFrom, CountsTheHeadFromStraightAbove) {
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(0, 10, 0), Lens{}), 0.0878605, 1e-6);
 }
 
-// At 0.2 m (in front of the near plane) 1.8 / 0.2 / 0.9326154 = 9.650; at 0.15 m 12.87 is
-// capped at `behind`; at 0.05 m the feet and crown lie 0.05 m deep, behind the 0.1 m near plane.
+// At 0.6 m (the spheres 0.25 m in front of the eye, beyond the 0.1 m near plane):
+// -3.5912782 .. 1.438749, 5.0300272 / 0.9326154 = 5.393464; at 0.4 m the spheres reach within
+// 0.05 m of the eye, inside the near plane: `behind`.
 TEST(ScreenHeightFrom, GivesBehindForACloserEyeAndCapsAtIt) {
   const Lens lens;
-  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-0.2, 1.2, 0), lens), 9.650280, 1e-5);
-  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.15, 1.2, 0), lens), 9.99);
-  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), lens), 9.99);
-  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), lens, 5.0), 5.0);
-  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), lens, 50.0), 50.0)
-      << "behind the near plane, not just tall";
+  EXPECT_NEAR(screenHeightFrom(standing(), Eigen::Vector3d(-0.6, 1.2, 0), lens), 5.393464, 1e-5);
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.6, 1.2, 0), lens, 5.0), 5.0);
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.4, 1.2, 0), lens), 9.99);
+  EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(-0.4, 1.2, 0), lens, 50.0), 50.0)
+      << "within the near plane, not just tall";
   EXPECT_DOUBLE_EQ(screenHeightFrom(standing(), Eigen::Vector3d(0, 1.2, 0), lens), 9.99)
       << "at the focus: no direction";
-  // a 0.01 m near plane lets the 0.05 m eye see them: 36 / 0.9326154 = 38.60, below a `behind`
-  // of 50
+  // a 0.01 m near plane lets the 0.4 m eye see them: -17.203278 .. 5.6181258, 22.821404 /
+  // 0.9326154 = 24.47033, below a `behind` of 50
   EXPECT_NEAR(
-      screenHeightFrom(standing(), Eigen::Vector3d(-0.05, 1.2, 0), Lens{0.4663077, 0.01}, 50.0),
-      38.601121, 1e-5);
+      screenHeightFrom(standing(), Eigen::Vector3d(-0.4, 1.2, 0), Lens{0.4663077, 0.01}, 50.0),
+      24.47033, 1e-4);
 }
 
 // The third-person shot in open space: the eye at `distance` and `angle` on the -X side.
 TEST(OpenShotHeight, IsTheScreenHeightOfTheThirdPersonShot) {
-  EXPECT_NEAR(openShotHeight(standing(), 8.0, 30.0, Lens{}), 0.2019302, 1e-6);  // as above
-  EXPECT_NEAR(openShotHeight(standing(), 8.0, 0.0, Lens{}), 0.2412570, 1e-6);
-  // a 60 deg lens (tan 30 = 0.5773503): 0.225 / 1.1547005 = 0.1948557
-  EXPECT_NEAR(openShotHeight(standing(), 8.0, 0.0, Lens{0.5773503, 0.1}), 0.1948557, 1e-6);
+  EXPECT_NEAR(openShotHeight(standing(), 8.0, 30.0, Lens{}), 0.2158603, 1e-6);  // as above
+  EXPECT_NEAR(openShotHeight(standing(), 8.0, 0.0, Lens{}), 0.2419174, 1e-6);
+  // a 60 deg lens (tan 30 = 0.5773503): 0.225616 / 1.1547005 = 0.1953891
+  EXPECT_NEAR(openShotHeight(standing(), 8.0, 0.0, Lens{0.5773503, 0.1}), 0.1953891, 1e-6);
 }
 
 // The axis runs from y 0.35 to 1.45 (the hemispheres' centres). (0.4, 1, 0) is 0.4 m from it:
@@ -141,11 +146,12 @@ TEST(InsideSubject, TestsTheCapsuleGrownByTheNearSphere) {
   EXPECT_FALSE(insideSubject(there, Eigen::Vector3d(0.4, 1.0, 0), 0.138));
 }
 
-// The crown 0.6 m and the feet 1.2 m from the focus, K = 2 tan 25 deg x 0.68 = 0.63418: the
-// larger root of 0.6 / (d - 0.6) + 1.2 / (d - 1.2) = K is 3.8644 m (the capsule's grown reach,
-// 0.85 + 0.35 + 0.238 m, is nearer).
+// The end spheres' centres 0.25 m and 0.85 m from the focus, K = 2 tan 25 deg x 0.68 = 0.63418:
+// with T(z) = (z (d - z) + 0.35 (d + z)) / ((d - z)^2 - 0.35^2), T(0.85) + T(0.25) = K at
+// d = 3.93729 m (0.456989 + 0.177189; one sphere's width, 0.7 (d + 0.85) / ((d - 0.85)^2 -
+// 0.1225) = 0.3562, is less; the capsule's grown reach, 0.85 + 0.35 + 0.238 m, is nearer).
 TEST(SurelyFramedFrom, IsWhereTheBoundOnTheExtentMeetsTheLimit) {
-  EXPECT_NEAR(surelyFramedFrom(standing(), Lens{}, 0.68, 0.238), 3.8644, 1e-4);
+  EXPECT_NEAR(surelyFramedFrom(standing(), Lens{}, 0.68, 0.238), 3.93729, 1e-4);
 }
 
 // From there on, in any direction and far from the origin, the two tests it stands for agree:

@@ -265,13 +265,13 @@ TEST(ViewpointSearch, AGoodShotSeesTheMinimumFractionOfTheSightTargets) {
   EXPECT_TRUE(userShotGood(8.0, 0b0000011u | (1u << 9))) << "bits past targetCount do not count";
 }
 
-// Pulled in along the 30 deg line the subject covers 0.3928 picture heights at 4 m, 0.6127 at
-// 2.5 m (framed within 0.68) and 0.7563 at 2 m (not).
+// Pulled in along the 30 deg line the subject's outline covers 0.4236 picture heights at 4 m,
+// 0.6674 at 2.5 m (framed within 0.68) and 0.8294 at 2 m (not).
 TEST(ViewpointSearch, AGoodShotFramesTheSubjectWithinTheFramingLimit) {
   EXPECT_TRUE(userShotGood(4.0, 0u));
   EXPECT_TRUE(userShotGood(2.5, 0u));
   EXPECT_FALSE(userShotGood(2.0, 0u));
-  EXPECT_TRUE(userShotGood(2.0, 0u, 0.76));
+  EXPECT_TRUE(userShotGood(2.0, 0u, 0.83));
 }
 
 // With any framing allowed: 0.6 m along the line the eye is at (-0.5196, 1.5, 0), 0.522 m from
@@ -757,18 +757,20 @@ TEST(ViewpointSearch, EntersFirstPersonOnASmootherstepPath) {
 
 // ---- the keep-out ----
 
-// Level with the focus the subject's height is 1.8 / r / 0.9326154 picture heights, so it is
-// framed within kKeepOutMargin 0.98 x framingLimit 0.68 = 0.6664 from r = 1.8 / 0.9326154 /
-// 0.6664 = 2.896243 m on, from wherever the camera is: at 1 m (1.930056 high) and at 1.2 m alike.
+// Level with the focus the subject's outline is framed within kKeepOutMargin 0.98 x framingLimit
+// 0.68 = 0.6664 from 2.954792 m on (screenHeightFrom() there). The keep-out takes the height as
+// falling as 1 / r, which errs outwards from close: from 1 m (2.299762 picture heights)
+// 2.299762 / 0.6664 = 3.451024 m, from 1.2 m (1.815756) 3.269668 m.
 TEST(ViewpointSearchKeepOut, MovesACameraNearerThanAFramedShotOutAlongItsLine) {
   Scene scene;
   scene.step();
   Body body;
   Eigen::Vector3d out;
-  for (const double r : {1.0, 1.2}) {
+  const double kept[2][2] = {{1.0, 3.451024}, {1.2, 3.269668}};
+  for (const auto& [r, at] : kept) {
     body.position = kFocus + Eigen::Vector3d(-r, 0, 0);
     ASSERT_TRUE(scene.search.keepOut(body, scene.frame, scene.context, 8.0, out)) << r;
-    expectNear(out, kFocus + Eigen::Vector3d(-2.896243, 0, 0), 1e-6);
+    expectNear(out, kFocus + Eigen::Vector3d(-at, 0, 0), 1e-6);
   }
   // never further than the desired position (the line of sight's limit): 2 m
   ASSERT_TRUE(scene.search.keepOut(body, scene.frame, scene.context, 2.0, out));

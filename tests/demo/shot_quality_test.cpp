@@ -66,25 +66,44 @@ TEST(ShotFrustum, EndsAtThePicturesEdgesAndTheNearPlane) {
   EXPECT_FALSE(inFrustum(v, {-9, 1.2f, 0})) << "behind the eye";
 }
 
-TEST(ShotScreenHeight, IsTheFeetToCrownExtentInPictureHeights) {
-  // level at mid height, 8 m away: 1.8 / (2 * 8 * tan 25) = 0.24125
-  EXPECT_NEAR(screenHeight(lookingAlongX({-8, 0.9f, 0}), capsule()), 0.24125f, 1e-4f);
-  // 1 m away the crown and feet lie outside the picture: 1.8 / (2 tan 25) = 1.930
-  EXPECT_NEAR(screenHeight(lookingAlongX({-1, 0.9f, 0}), capsule()), 1.9300f, 1e-3f);
+TEST(ShotScreenHeight, IsTheOutlinesExtentInPictureHeights) {
+  // The end spheres (r 0.35, centres 0.35 and 1.45 m up) from y up and w deep span tan-heights
+  // (y w +- r sqrt(y^2 + w^2 - r^2)) / (w^2 - r^2). Level at mid height 8 m away: y = -+0.55,
+  // w = 8: -+(4.4 + 0.35 * 8.011242) / 63.8775 = -+0.112777, so 0.225555 / (2 tan 25) = 0.24185
+  // (feet to crown alone: 1.8 / (2 * 8 * tan 25) = 0.24125)
+  EXPECT_NEAR(screenHeight(lookingAlongX({-8, 0.9f, 0}), capsule()), 0.24185f, 1e-4f);
+  // 1 m away: -+(0.55 + 0.35 * 1.086278) / 0.8775 = -+1.060054, so 2.27329 (the crown and feet
+  // alone: 1.930)
+  EXPECT_NEAR(screenHeight(lookingAlongX({-1, 0.9f, 0}), capsule()), 2.2733f, 1e-3f);
   EXPECT_FLOAT_EQ(screenHeight(lookingAlongX({0.5f, 0.9f, 0}), capsule()), 9.99f)
       << "behind the camera";
+  EXPECT_FLOAT_EQ(screenHeight(lookingAlongX({-0.4f, 0.9f, 0}), capsule()), 9.99f)
+      << "the spheres reach the near plane (0.4 - 0.35 < 0.1 m)";
 }
 
 TEST(ShotScreenHeight, OfTheOpenSpaceThirdPersonShot) {
   const Eigen::Matrix4f p = lookingAlongX({0, 0, 0}).projection;
-  // 8 m at 30 deg: the eye at focus + (-6.928, 4, 0) pitched -30 deg. The crown lies 7.7 m deep
-  // and 0.5196 m up, the feet 8.6 m deep and 1.0392 m down: (0.14471 + 0.25913) / 2
-  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 8.0f, 30.0f, p), 0.20192f, 1e-4f);
-  // 1 m at 30 deg: 0.7 m deep and 0.5196 m up, 1.6 m deep and 1.0392 down: (1.5918 + 1.3929) / 2
-  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 1.0f, 30.0f, p), 1.4924f, 1e-3f);
-  // so the user's 1 m allows 1.1 x 1.4924, and 8 m allows the rule's 0.8
-  EXPECT_NEAR(allowedScreenHeight(capsule(), {0, 1.2f, 0}, 1.0f, 30.0f, p), 1.6416f, 1e-3f);
+  // 8 m at 30 deg: the eye at focus + (-6.928, 4, 0) pitched -30 deg. The lower sphere lies
+  // 8.425 m deep and 0.736122 m down (t -0.129262 .. -0.045787), the upper 7.875 m deep and
+  // 0.216506 m up (t -0.016958 .. 0.072053): (0.072053 + 0.129262) / (2 tan 25) = 0.21586
+  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 8.0f, 30.0f, p), 0.21586f, 1e-4f);
+  // 1 m at 30 deg: 1.425 m deep and 0.736122 down (t -0.836848 ..), 0.875 m deep and 0.216506
+  // up (.. 0.746628): 1.58348 / 0.932616 = 1.69789
+  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 1.0f, 30.0f, p), 1.6979f, 1e-3f);
+  // so the user's 1 m allows 1.1 x 1.69789, and 8 m allows the rule's 0.8
+  EXPECT_NEAR(allowedScreenHeight(capsule(), {0, 1.2f, 0}, 1.0f, 30.0f, p), 1.8677f, 1e-3f);
   EXPECT_FLOAT_EQ(allowedScreenHeight(capsule(), {0, 1.2f, 0}, 8.0f, 30.0f, p), 0.8f);
+}
+
+TEST(ShotScreenHeight, CountsAHeadSeenFromCloseAboveAsBigAsItLooks) {
+  const Eigen::Matrix4f p = lookingAlongX({0, 0, 0}).projection;
+  // 1 m at 75 deg the crown and feet lie nearly along the line of sight (0.5503 picture heights
+  // between them) while the head fills the picture: the lower sphere 1.821037 m deep and
+  // 0.219996 m down spans t -0.32277 .. 0.071886, the upper one 0.758519 m deep and 0.064705 m
+  // up -0.414124 .. 0.630883: (0.630883 + 0.414124) / (2 tan 25) = 1.12051
+  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 1.0f, 75.0f, p), 1.1205f, 1e-3f);
+  // 1.5 m: (0.345664 + 0.250227) / 0.932616 = 0.63895
+  EXPECT_NEAR(openSpaceScreenHeight(capsule(), {0, 1.2f, 0}, 1.5f, 75.0f, p), 0.6389f, 1e-3f);
 }
 
 TEST(JudgeShot, SeesTheWholePlayerInOpenSpace) {
@@ -95,7 +114,7 @@ TEST(JudgeShot, SeesTheWholePlayerInOpenSpace) {
       judgeShot(world, lookingAlongX({-8, 0.9f, 0}), subject(CamMode::ThirdPerson));
   EXPECT_TRUE(q.judged);
   EXPECT_FLOAT_EQ(q.seenFraction, 1.0f);
-  EXPECT_NEAR(q.screenHeight, 0.24125f, 1e-4f);
+  EXPECT_NEAR(q.screenHeight, 0.24185f, 1e-4f);
   EXPECT_FLOAT_EQ(q.allowedHeight, 0.8f);
   EXPECT_FALSE(q.bad());
 }
@@ -146,12 +165,13 @@ TEST(JudgeShot, FaultsACameraTooCloseOrInsideAndJudgesNoFirstPerson) {
   render::SceneData scene;
   test::addBox(scene, {50, -1, -1}, {51, 1, 1});  // far away
   const CollisionWorld world(scene);
-  // 1 m away: 1.93 picture heights, over the 0.8 allowed for the user's 8 m
+  // 1 m away: 2.27 picture heights, over the 0.8 allowed for the user's 8 m
   const ShotQuality close =
       judgeShot(world, lookingAlongX({-1, 0.9f, 0}), subject(CamMode::ThirdPerson));
   EXPECT_EQ(close.faults & kShotClose, unsigned(kShotClose));
-  // 1.5 m away, 1.8 / (2 * 1.5 * tan 25) = 1.2867: too close for the user's 8 m, but the
-  // user's own 1 m asks for such a shot (1.1 x 1.4924 allowed)
+  // 1.5 m away, (0.55 * 1.5 + 0.35 sqrt(0.3025 + 2.25 - 0.1225)) / 2.1275 = 0.644231, so 1.38155:
+  // too close for the user's 8 m, but the user's own 1 m asks for such a shot (1.1 x 1.69789
+  // allowed)
   EXPECT_EQ(
       judgeShot(world, lookingAlongX({-1.5f, 0.9f, 0}), subject(CamMode::ThirdPerson)).faults &
           kShotClose,
