@@ -100,35 +100,54 @@ double outlineBound(double dist, double a, double b, double r) {
 
 }  // namespace
 
-double surelyFramedFrom(const Subject& s, const Lens& lens, double limit, double nearRadius) {
-  // From an eye d from the focus the outline spans at most outlineBound() (the end spheres at
-  // least d - max(a, b) deep): d where that meets K = 2 tan x limit frames the subject within the
-  // limit, and beyond max(a, b) + r + near no sphere reaches the near plane. The grown capsule's
-  // axis lies within `reach` of the focus: an eye further than reach + its radius is outside.
-  // Relative slack (the depths' margin over the near plane grows with d, so their rounding cannot
-  // matter) and absolute slack (the eye's coordinates) cover the rounding.
-  constexpr double kRelative = 1e-9;
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  const double r = s.radius;
-  const double a = std::abs(s.feet.y() + s.height - r - s.focus.y());
-  const double b = std::abs(s.feet.y() + r - s.focus.y());
-  const double k = 2.0 * lens.tanHalfFovY * limit * (1.0 - kRelative);
-  if (!(k > 0.0) || !std::isfinite(k) || !std::isfinite(a) || !std::isfinite(b) ||
-      !std::isfinite(r)) {
-    return kInfinity;
-  }
-  const double m = std::max(a, b);
-  // the bound falls from infinity just beyond m + r: bracket its meeting with k, then bisect
-  double lo = m + r, hi = std::max(2.0 * (m + r), 1e-3);
-  while (outlineBound(hi, a, b, r) > k) {
+// From an eye d from the focus the outline spans at most outlineBound() (the end spheres at least
+// d - max(a, b) deep): d where that meets K = 2 tan x limit frames the subject within the limit,
+// and beyond max(a, b) + r + near no sphere reaches the near plane. The grown capsule's axis lies
+// within `reach` of the focus: an eye further than reach + its radius is outside. Relative slack
+// (the depths' margin over the near plane grows with d, so their rounding cannot matter) and
+// absolute slack (the eye's coordinates) cover the rounding.
+namespace {
+
+constexpr double kRelative = 1e-9;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The bound's inputs: the end spheres' centres a and b from the focus, the radius, K.
+struct BoundInputs {
+  double a = 0.0, b = 0.0, r = 0.0, k = 0.0;
+  bool valid = false;
+};
+
+BoundInputs boundInputs(const Subject& s, const Lens& lens, double limit) {
+  BoundInputs in;
+  in.r = s.radius;
+  in.a = std::abs(s.feet.y() + s.height - in.r - s.focus.y());
+  in.b = std::abs(s.feet.y() + in.r - s.focus.y());
+  in.k = 2.0 * lens.tanHalfFovY * limit * (1.0 - kRelative);
+  in.valid = in.k > 0.0 && std::isfinite(in.k) && std::isfinite(in.a) && std::isfinite(in.b) &&
+             std::isfinite(in.r);
+  return in;
+}
+
+// Where outlineBound() falls to k: it falls from infinity just beyond m + r, so bracketed by
+// doubling, then bisected; infinity when that lies beyond any level's reach.
+double outlineRoot(const BoundInputs& in) {
+  const double m = std::max(in.a, in.b);
+  double lo = m + in.r, hi = std::max(2.0 * (m + in.r), 1e-3);
+  while (outlineBound(hi, in.a, in.b, in.r) > in.k) {
     lo = hi;
     hi *= 2.0;
     if (!(hi < 1e15)) return kInfinity;
   }
   for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (outlineBound(mid, a, b, r) > k ? lo : hi) = mid;
+    (outlineBound(mid, in.a, in.b, in.r) > in.k ? lo : hi) = mid;
   }
+  return hi;
+}
+
+double framedFromRoot(const Subject& s, const Lens& lens, double nearRadius, const BoundInputs& in,
+                      double root) {
+  const double r = in.r, m = std::max(in.a, in.b);
   const double bottom = s.feet.y() + r, top = s.feet.y() + s.height - r;
   const double across = std::hypot(s.feet.x() - s.focus.x(), s.feet.z() - s.focus.z());
   const double along = std::max(std::abs(s.focus.y() - bottom), std::abs(top - s.focus.y()));
@@ -136,11 +155,33 @@ double surelyFramedFrom(const Subject& s, const Lens& lens, double limit, double
   const double scale =
       1.0 + s.focus.cwiseAbs().maxCoeff() + std::abs(s.feet.x()) + std::abs(s.feet.z());
   const double from =
-      std::max({hi, m + r + lens.nearPlane, reach + r + nearRadius}) * (1.0 + 4.0 * kRelative) +
+      std::max({root, m + r + lens.nearPlane, reach + r + nearRadius}) * (1.0 + 4.0 * kRelative) +
       kRelative * scale;
   // the bound checked where it is returned (its own rounding)
-  if (!std::isfinite(from) || !(outlineBound(from, a, b, r) <= k)) return kInfinity;
+  if (!std::isfinite(from) || !(outlineBound(from, in.a, in.b, r) <= in.k)) return kInfinity;
   return from;
+}
+
+}  // namespace
+
+double surelyFramedFrom(const Subject& s, const Lens& lens, double limit, double nearRadius) {
+  const BoundInputs in = boundInputs(s, lens, limit);
+  if (!in.valid) return kInfinity;
+  return framedFromRoot(s, lens, nearRadius, in, outlineRoot(in));
+}
+
+double SurelyFramed::from(const Subject& s, const Lens& lens, double limit, double nearRadius) {
+  const BoundInputs in = boundInputs(s, lens, limit);
+  if (!in.valid) return kInfinity;
+  if (!(known_ && a_ == in.a && b_ == in.b && r_ == in.r && k_ == in.k)) {
+    known_ = true;
+    a_ = in.a;
+    b_ = in.b;
+    r_ = in.r;
+    k_ = in.k;
+    root_ = outlineRoot(in);
+  }
+  return framedFromRoot(s, lens, nearRadius, in, root_);
 }
 
 }  // namespace gamecam::detail

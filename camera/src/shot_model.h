@@ -56,4 +56,17 @@ bool insideSubject(const Subject& subject, const Eigen::Vector3d& eye, double ne
 /// callers that test many viewpoints: the same answers without evaluating the two.
 double surelyFramedFrom(const Subject& subject, const Lens& lens, double limit, double nearRadius);
 
+/// surelyFramedFrom() for calls in a row (the search's, every update): the same values, the
+/// bisection for its bound redone only when the subject's proportions, the lens or the limit
+/// change.
+class SurelyFramed {
+ public:
+  double from(const Subject& subject, const Lens& lens, double limit, double nearRadius);
+
+ private:
+  bool known_ = false;
+  double a_ = 0.0, b_ = 0.0, r_ = 0.0, k_ = 0.0;  // the bound's inputs (m, m, m, tan-heights)
+  double root_ = 0.0;                             // m, where the bound meets k
+};
+
 }  // namespace gamecam::detail

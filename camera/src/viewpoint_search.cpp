@@ -563,7 +563,7 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   if (frame.mode == CamMode::FirstPerson) return enter(frame, ctx, routine, s);
   entering_ = false;
   framedFrom_ =
-      surelyFramedFrom(ctx.subject, ctx.lens, ctx.framingLimit, ctx.nearRadius + kInsideMargin);
+      surelyFramed_.from(ctx.subject, ctx.lens, ctx.framingLimit, ctx.nearRadius + kInsideMargin);
   takeReports(frame);
   if (!running_) {
     start(ctx, s);

@@ -231,6 +231,7 @@ class ViewpointSearch {
   // m from the focus at and beyond which any viewpoint gives a framed shot from outside the
   // subject (surelyFramedFrom()), for this update's context
   double framedFrom_ = std::numeric_limits<double>::infinity();
+  SurelyFramed surelyFramed_;
   const ProbeSample* known_[kCandidates] = {};
   double unreachableUntil_[kCandidates] = {};  // s: no free way there until then
 

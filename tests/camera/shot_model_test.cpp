@@ -180,6 +180,20 @@ TEST(SurelyFramedFrom, ProvesEveryEyeBeyondItOutsideAndFramed) {
   }
 }
 
+// The memo gives surelyFramedFrom()'s values to the bit while the subject moves, its proportions
+// and the limit change and change back.
+TEST(SurelyFramed, GivesSurelyFramedFromsValues) {
+  SurelyFramed memo;
+  const double limits[] = {0.68, 0.68, 0.9, 0.68, 0.0, 0.68};
+  for (int i = 0; i < 6; ++i) {
+    SubjectSettings settings;
+    settings.height = i == 3 ? 2.4f : 1.8f;
+    const Subject s = subjectAt(Eigen::Vector3d(0.37 * i, 1.2 + 0.11 * i, -5.0 * i), settings);
+    EXPECT_EQ(memo.from(s, Lens{}, limits[i], 0.238), surelyFramedFrom(s, Lens{}, limits[i], 0.238))
+        << i;
+  }
+}
+
 // No limit to frame within proves nothing.
 TEST(SurelyFramedFrom, IsInfiniteForNoLimit) {
   EXPECT_EQ(surelyFramedFrom(standing(), Lens{}, 0.0, 0.238),
