@@ -98,16 +98,6 @@ double outlineBound(double dist, double a, double b, double r) {
   return std::max(tipOf(a) + tipOf(b), width);
 }
 
-}  // namespace
-
-// From an eye d from the focus the outline spans at most outlineBound() (the end spheres at least
-// d - max(a, b) deep): d where that meets K = 2 tan x limit frames the subject within the limit,
-// and beyond max(a, b) + r + near no sphere reaches the near plane. The grown capsule's axis lies
-// within `reach` of the focus: an eye further than reach + its radius is outside. Relative slack
-// (the depths' margin over the near plane grows with d, so their rounding cannot matter) and
-// absolute slack (the eye's coordinates) cover the rounding.
-namespace {
-
 constexpr double kRelative = 1e-9;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -164,6 +154,12 @@ double framedFromRoot(const Subject& s, const Lens& lens, double nearRadius, con
 
 }  // namespace
 
+// From an eye d from the focus the outline spans at most outlineBound() (the end spheres at least
+// d - max(a, b) deep): d where that meets K = 2 tan x limit frames the subject within the limit,
+// and beyond max(a, b) + r + near no sphere reaches the near plane. The grown capsule's axis lies
+// within `reach` of the focus: an eye further than reach + its radius is outside. Relative slack
+// (the depths' margin over the near plane grows with d, so their rounding cannot matter) and
+// absolute slack (the eye's coordinates) cover the rounding.
 double surelyFramedFrom(const Subject& s, const Lens& lens, double limit, double nearRadius) {
   const BoundInputs in = boundInputs(s, lens, limit);
   if (!in.valid) return kInfinity;
