@@ -27,6 +27,8 @@ constexpr double kOwnShotSlack = 1.02;
 constexpr double kOutsideMargin = 0.1;
 // m: a keep-out shorter than this (the free space ends at the camera) is not made.
 constexpr double kMinKeepOut = 0.01;
+// m the keep-out stops short of the proved space's end beyond the guard's extra radius.
+constexpr double kKeepOutSlack = 0.01;
 // deg: third person's lowered viewpoints go down from at most this elevation.
 constexpr double kLoweredFromDeg = 30.0;
 
@@ -525,8 +527,15 @@ bool CameraCore::constrain(const Frame& f, const SearchContext& context, const T
     const bool tooNear =
         search_.keepOut(body_, f, context, (target.to.position - f.player).norm(), out);
     // out only as far as space a sweep proved free (a camera come in beside a pillar goes out
-    // as far as the pillar lets it)
-    if (tooNear) out = lineOfSight_.freeTowards(body_.position, out);
+    // as far as the pillar lets it), short of its end by what the guard's sphere exceeds the
+    // near-plane sphere it was proved for: else the guard, keeping its larger sphere off the
+    // same geometry, pushes the camera back in (in a tight spot they shook it by 5-8 cm at
+    // ~20 Hz)
+    const double clearance =
+        uses(Avoidance::Guard)
+            ? std::max(0.0, double(settings_.guard.radius) - nearSphereRadius_) + kKeepOutSlack
+            : 0.0;
+    if (tooNear) out = lineOfSight_.freeTowards(body_.position, out, clearance);
     if (tooNear && (out - body_.position).norm() > kMinKeepOut) {
       search_.moveOut(body_, f, out, settings_.guard.rescueSpeed,
                       settings_.search.keepOutAcceleration);

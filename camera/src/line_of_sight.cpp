@@ -92,7 +92,7 @@ bool insideCapsules(const Eigen::Vector3d& point, const FreeCapsule* capsules, i
 }
 
 Eigen::Vector3d freeAlongSegment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                                 const FreeCapsule* capsules, int count) {
+                                 const FreeCapsule* capsules, int count, double clearance) {
   const auto inside = [&](const Eigen::Vector3d& p) { return insideCapsules(p, capsules, count); };
   if (inside(to)) return to;
   if (!inside(from)) return from;
@@ -101,7 +101,8 @@ Eigen::Vector3d freeAlongSegment(const Eigen::Vector3d& from, const Eigen::Vecto
     const double mid = 0.5 * (lo + hi);
     (inside(from + (to - from) * mid) ? lo : hi) = mid;
   }
-  return from + (to - from) * lo;
+  const double length = (to - from).norm();
+  return from + (to - from) * std::max(0.0, lo - clearance / length);
 }
 
 Eigen::Vector3d velocityAfterClamp(const Eigen::Vector3d& velocity, const Eigen::Vector3d& before,

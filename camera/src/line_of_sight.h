@@ -88,9 +88,10 @@ Eigen::Vector3d clampIntoCapsules(const Eigen::Vector3d& point, const FreeCapsul
 bool insideCapsules(const Eigen::Vector3d& point, const FreeCapsule* capsules, int count);
 /// The furthest point of the segment from `from` to `to` that the `count` capsules hold with
 /// all of the segment before it, found to 1/256 of the segment by bisection: `to` when it lies
-/// in them, `from` when `from` does not (the free part of a line is taken as one piece).
+/// in them, `from` when `from` does not (the free part of a line is taken as one piece). Where
+/// the capsules end before `to`, the point `clearance` (m) short of that end, no nearer `from`.
 Eigen::Vector3d freeAlongSegment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                                 const FreeCapsule* capsules, int count);
+                                 const FreeCapsule* capsules, int count, double clearance = 0.0);
 
 /// The point of the capsule {x : dist(x, segment a-b) <= radius} nearest to `point` (the point
 /// itself when it is inside).

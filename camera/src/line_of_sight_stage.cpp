@@ -302,8 +302,8 @@ bool LineOfSightStage::free(const Eigen::Vector3d& point) const {
 }
 
 Eigen::Vector3d LineOfSightStage::freeTowards(const Eigen::Vector3d& from,
-                                              const Eigen::Vector3d& to) const {
-  return freeAlongSegment(from, to, capsules_, capsuleCount_);
+                                              const Eigen::Vector3d& to, double clearance) const {
+  return freeAlongSegment(from, to, capsules_, capsuleCount_, clearance);
 }
 
 void LineOfSightStage::clamp(Body& body, CameraDiagnostics& diagnostics) {

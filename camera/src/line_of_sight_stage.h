@@ -99,8 +99,9 @@ class LineOfSightStage {
   /// Whether `point` lies in this update's free capsules (or none were proved).
   bool free(const Eigen::Vector3d& point) const;
   /// The furthest point of the segment from `from` to `to` this update's free capsules hold
-  /// (freeAlongSegment(): `to` when none were proved).
-  Eigen::Vector3d freeTowards(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  /// (freeAlongSegment(): `to` when none were proved), `clearance` (m) short of where they end.
+  Eigen::Vector3d freeTowards(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                              double clearance = 0.0) const;
 
   /// The point the current sweep's prediction aims at: the uncorrected desired position
   /// limited along its line.

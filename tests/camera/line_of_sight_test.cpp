@@ -120,7 +120,8 @@ TEST(Capsule, UnionKeepsAPointInAnyAndOtherwiseTakesTheNearest) {
 
 // The capsule around (0,0,0)-(2,0,0), radius 0.5, holds the X axis up to x = 2.5. From x = 1
 // towards x = 3.6 the boundary is at t = 1.5 / 2.6 = 0.5769 of the segment; bisection to 1/256
-// keeps the largest held t on that grid, 147/256: x = 1 + 2.6 x 147/256 = 2.49297.
+// keeps the largest held t on that grid, 147/256: x = 1 + 2.6 x 147/256 = 2.49297 (less a
+// clearance asked for).
 TEST(Capsule, FreeAlongASegmentEndsWhereTheCapsulesStopHoldingIt) {
   const FreeCapsule c[1] = {{{0, 0, 0}, {2, 0, 0}, 0.5}};
   expectNear(detail::freeAlongSegment({1, 0, 0}, {3.6, 0, 0}, c, 1),
@@ -128,6 +129,12 @@ TEST(Capsule, FreeAlongASegmentEndsWhereTheCapsulesStopHoldingIt) {
   expectNear(detail::freeAlongSegment({1, 0, 0}, {2.2, 0.3, 0}, c, 1), {2.2, 0.3, 0}, 0.0);
   expectNear(detail::freeAlongSegment({3, 0, 0}, {4, 0, 0}, c, 1), {3, 0, 0}, 0.0);  // from out
   expectNear(detail::freeAlongSegment({3, 0, 0}, {9, 0, 0}, c, 0), {9, 0, 0}, 0.0);  // none
+  // 0.1 m short of where the capsules end: x = 2.49297 - 0.1; to a held `to`, none short
+  expectNear(detail::freeAlongSegment({1, 0, 0}, {3.6, 0, 0}, c, 1, 0.1),
+             {1.0 + 2.6 * 147.0 / 256.0 - 0.1, 0, 0}, 1e-12);
+  expectNear(detail::freeAlongSegment({1, 0, 0}, {2.2, 0.3, 0}, c, 1, 0.1), {2.2, 0.3, 0}, 0.0);
+  // no nearer than `from`: 2 m short of an end 1.49 m away
+  expectNear(detail::freeAlongSegment({1, 0, 0}, {3.6, 0, 0}, c, 1, 2.0), {1, 0, 0}, 0.0);
 }
 
 TEST(VelocityAfterClamp, LosesOnlyTheComponentThatPushedOut) {
