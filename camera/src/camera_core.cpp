@@ -531,11 +531,13 @@ bool CameraCore::constrain(const Frame& f, const SearchContext& context, const T
     // near-plane sphere it was proved for: else the guard, keeping its larger sphere off the
     // same geometry, pushes the camera back in (in a tight spot they shook it by 5-8 cm at
     // ~20 Hz)
-    const double clearance =
-        uses(Avoidance::Guard)
-            ? std::max(0.0, double(settings_.guard.radius) - nearSphereRadius_) + kKeepOutSlack
-            : 0.0;
-    if (tooNear) out = lineOfSight_.freeTowards(body_.position, out, clearance);
+    if (tooNear) {
+      const double clearance =
+          uses(Avoidance::Guard)
+              ? std::max(0.0, double(settings_.guard.radius) - nearSphereRadius_) + kKeepOutSlack
+              : 0.0;
+      out = lineOfSight_.freeTowards(body_.position, out, clearance);
+    }
     if (tooNear && (out - body_.position).norm() > kMinKeepOut) {
       search_.moveOut(body_, f, out, settings_.guard.rescueSpeed,
                       settings_.search.keepOutAcceleration);

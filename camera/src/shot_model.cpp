@@ -161,9 +161,7 @@ double framedFromRoot(const Subject& s, const Lens& lens, double nearRadius, con
 // (the depths' margin over the near plane grows with d, so their rounding cannot matter) and
 // absolute slack (the eye's coordinates) cover the rounding.
 double surelyFramedFrom(const Subject& s, const Lens& lens, double limit, double nearRadius) {
-  const BoundInputs in = boundInputs(s, lens, limit);
-  if (!in.valid) return kInfinity;
-  return framedFromRoot(s, lens, nearRadius, in, outlineRoot(in));
+  return SurelyFramed().from(s, lens, limit, nearRadius);
 }
 
 double SurelyFramed::from(const Subject& s, const Lens& lens, double limit, double nearRadius) {
