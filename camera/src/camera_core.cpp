@@ -394,6 +394,8 @@ bool CameraCore::following(const Frame& f) const {
          ((aiming(f) && search_.exiting()) || search_.entering());
 }
 
+bool CameraCore::entering() const { return uses(Avoidance::ViewpointSearch) && search_.entering(); }
+
 bool CameraCore::aiming(const Frame& f) const {
   return uses(Avoidance::ViewpointSearch) && f.mode != CamMode::FirstPerson &&
          search_.status().active;
@@ -420,6 +422,10 @@ Target CameraCore::correctedTarget(const Frame& f, const Pose& desired,
   if (f.modeChanged) t.from.yawDeg = nearestEquivalent(t.from.yawDeg, desired.yawDeg);
   // the reported ray hit corrects the previous and the new desired pose alike
   ray_.correct(f, desired.position, settings_.ray, icLookDir_, t, diagnostics_.ignoredReports);
+  // the flight into the head is followed exactly: a line of sight blocked near the player
+  // would have it jump to the limit, through what blocks it (the guard stops it at that
+  // instead, and the camera goes into the head at once)
+  if (entering()) return t;
   // the swept line of sight limits the distance at both ends of the interpolation
   LineOfSightUpdate los;
   if (uses(Avoidance::ViewpointSearch)) {  // the search steers: turns, switches, never inside
@@ -454,6 +460,10 @@ void CameraCore::limitExit(const Frame& f, const SearchContext& context) {
 
 bool CameraCore::retraced(const Frame& f, const SearchContext& context, Target& t) {
   if (!retrace_.active()) return false;
+  if (entering()) {  // the flight into the head goes its own way, from where the camera is
+    retrace_.stop();
+    return false;
+  }
   // not to a trail point nearer the player than a framed shot (the camera would dive into the
   // player): the newest one further away; none: the camera has come round, the search plans on
   const double kept = std::max(search_.keptDistance(context, body_.position),
@@ -496,6 +506,9 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
   }
   const bool aim = aiming(f);
   const bool follow = following(f);
+  // (nor does the line of sight hold the flight into the head back: the camera would jump on
+  // to the path where it came past it)
+  const bool sight = !retracing && !entering();
   // a retrace drives the camera its own way, past the line of sight: its pull-in shadows the
   // camera anew afterwards (one kept from before would pull it in from a stale distance)
   if (retracing) lineOfSight_.placed();
@@ -507,14 +520,14 @@ void CameraCore::integrate(const Frame& f, const Target& target, const Eigen::Ve
     Pose at = target.at(s);
     if (aim) aimAt(at, body_.position, f.playerAt(s), body_.yaw);
     // (a retrace leaves the line of sight: its pull-in would take the camera through the wall)
-    if (!retracing) lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
+    if (sight) lineOfSight_.beforeSubstep(f, body_, at.position, s, h, settings_.lineOfSight);
     // (out of the head faster: the view turns round to the player while the camera leaves)
     integrateSubstep(body_, aim ? (follow ? exitAimStep_ : aimStep_) : step_, at, penalty);
     if (follow) {
       body_.velocity = (target.to.position - start) / f.dt;
       body_.position = start + (target.to.position - start) * (static_cast<double>(i + 1) / n);
     }
-    if (!retracing) {
+    if (sight) {
       lineOfSight_.afterSubstep(f, body_, at.position, static_cast<double>(i + 1) / n);
     }
   }
@@ -600,12 +613,14 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
   // the guard sweeps where the spring will take the camera, kept within the line of sight's
   // limit as the pull-in will keep it
   // (a path followed exactly goes on at its own velocity)
+  // (the flight in goes with the player from its first update, when the body has not yet)
+  const Eigen::Vector3d velocity = entering() ? search_.enterVelocity() : body_.velocity;
   const Eigen::Vector3d spring =
-      following(f) ? Eigen::Vector3d(body_.position + body_.velocity * lastDt_) : ahead.position;
+      following(f) ? Eigen::Vector3d(body_.position + velocity * lastDt_) : ahead.position;
   const Eigen::Vector3d nextFocus = f.player + f.playerVelocity * lastDt_;
   // (pulled in: as far as the pull-in gets, not the limit it heads for)
   Eigen::Vector3d next =
-      retracing ? spring
+      retracing || entering() ? spring
       : lineOfSight_.pulling() && !following(f)
           ? lineOfSight_.predictedPullIn(f, body_, step_, aim, n, settings_.lineOfSight)
           : limitAlongLine(nextFocus, spring, lineOfSight_.limit());

@@ -77,6 +77,8 @@ class CameraCore {
   SearchContext searchContext(const Frame& frame, const Pose& routine) const;
   /// Whether the body follows the search's path exactly this update (out of or into the head).
   bool following(const Frame& frame) const;
+  /// Whether the search flies the camera into the head (just switched to first person).
+  bool entering() const;
   bool aiming(const Frame& frame) const;
   void placeAtDesired(const Frame& frame, const Pose& desired, const SearchContext& context);
   Target correctedTarget(const Frame& frame, const Pose& desired, const SearchContext& context);

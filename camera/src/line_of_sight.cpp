@@ -212,6 +212,12 @@ double smootherstep(double x) {
   return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
 }
 
+double smootherstepSlope(double x) {
+  if (!(x > 0.0 && x < 1.0)) return 0.0;
+  const double r = x * (1.0 - x);
+  return 30.0 * r * r;
+}
+
 double nearPlaneSphereRadius(double nearPlane, double fovYDeg, double aspect) {
   const double halfHeight = nearPlane * std::tan(0.5 * fovYDeg * kDegToRad);
   return std::sqrt(nearPlane * nearPlane + halfHeight * halfHeight * (1.0 + aspect * aspect));

@@ -164,6 +164,8 @@ double smoothstep(double x);
 /// 6x^5 - 15x^4 + 10x^3 for x clamped to [0, 1]: zero slope and curvature at both ends, so a path
 /// timed by it starts and stops without a jump in acceleration.
 double smootherstep(double x);
+/// d smootherstep / dx = 30x^2 (1 - x)^2 for x in [0, 1], 0 outside.
+double smootherstepSlope(double x);
 
 /// Radius of the sphere around the eye enclosing the near-plane rectangle, m:
 /// sqrt(n^2 + (n tan(fovY/2))^2 (1 + aspect^2)); 0.138 m for n = 0.1 m, 50 deg, 16:9.

@@ -667,8 +667,12 @@ Pose ViewpointSearch::enter(const Frame& frame, const SearchContext& ctx, const 
   if (!entering_) return routine;
   enterElapsed_ += frame.dt;
   const double k = smootherstep(enterElapsed_ / s.enterTime);
+  const Eigen::Vector3d way = routine.position - frame.player - enterFrom_;
   Pose pose = routine;
-  pose.position = frame.player + enterFrom_ + (routine.position - frame.player - enterFrom_) * k;
+  pose.position = frame.player + enterFrom_ + way * k;
+  // carried by the player, on along the way in
+  enterVelocity_ =
+      frame.playerVelocity + way * (smootherstepSlope(enterElapsed_ / s.enterTime) / s.enterTime);
   if (k >= 1.0) entering_ = false;
   return pose;
 }

@@ -93,6 +93,8 @@ class ViewpointSearch {
   /// Whether the camera is flying into the player's head (a switch to first person): it then
   /// follows the desired position exactly, on a smooth path in.
   bool entering() const { return entering_; }
+  /// The flight's velocity (m/s) where it is this update, for the sweep of its next step.
+  const Eigen::Vector3d& enterVelocity() const { return enterVelocity_; }
   /// Ends the flight into the head now (it met geometry: the camera is put in the head).
   void finishEnter() { entering_ = false; }
   /// Whether the camera is leaving the player's head (after first person): it then follows the
@@ -255,16 +257,17 @@ class ViewpointSearch {
   double clock_ = 0.0;  // s
   bool exiting_ = false;
   bool entering_ = false;
-  Eigen::Vector3d enterFrom_{0, 0, 0};  // m, the camera's offset from the focus as it began
-  double enterElapsed_ = 0.0;           // s
-  Eigen::Vector3d exitFrom_{0, 0, 0};   // m, the camera's offset from the focus as it began
-  double exitElapsed_ = 0.0;            // s
-  double exitProgress_ = 0.0;           // of the way out, smootherstep of the elapsed time
-  double exitLimit_ = 1e30;             // m, how far out the way ends at most
-  bool exitWaiting_ = false;            // the way out waits for a line free enough
-  double exitWaited_ = 0.0;             // s it has waited in all
-  bool exitTurned_ = false;             // this update it left along a new line
-  Eigen::Vector3d exitPoint_{0, 0, 0};  // m, this update's point of the way, from the focus
+  Eigen::Vector3d enterFrom_{0, 0, 0};      // m, the camera's offset from the focus as it began
+  double enterElapsed_ = 0.0;               // s
+  Eigen::Vector3d enterVelocity_{0, 0, 0};  // m/s
+  Eigen::Vector3d exitFrom_{0, 0, 0};       // m, the camera's offset from the focus as it began
+  double exitElapsed_ = 0.0;                // s
+  double exitProgress_ = 0.0;               // of the way out, smootherstep of the elapsed time
+  double exitLimit_ = 1e30;                 // m, how far out the way ends at most
+  bool exitWaiting_ = false;                // the way out waits for a line free enough
+  double exitWaited_ = 0.0;                 // s it has waited in all
+  bool exitTurned_ = false;                 // this update it left along a new line
+  Eigen::Vector3d exitPoint_{0, 0, 0};      // m, this update's point of the way, from the focus
   double blendElapsed_ = 0.0;
   double blendFrom_ = 0.0;  // m
   bool blending_ = false;

@@ -216,6 +216,20 @@ TEST(GuardedCamera, ASnapForgetsTheContactFoundFromTheOldPlace) {
 // shot however far the camera is pulled in, so under the search the line of sight pulls it in
 // no further than where the player would fill the picture (about 2.6 m at 30 deg here), not to
 // 0.5 m, and the search is left to swing. The line of sight alone pulls it in to the contact.
+// Answers the camera's queries: the desired sweep touching `at` m out, the rest clear.
+void answerWithTheDesiredLineBlocked(GameCamera& camera, float at) {
+  const SphereSweep d = camera.sphereSweep(SweepKind::Desired);
+  camera.setSweepResult(SweepKind::Desired, std::min(at, (d.to - d.from).norm()));
+  const SphereSweep c = camera.sphereSweep(SweepKind::Current);
+  camera.setSweepResult(SweepKind::Current, (c.to - c.from).norm());
+  const SphereSweep m = camera.sphereSweep(SweepKind::Motion);
+  if (m.radius > 0) camera.setSweepResult(SweepKind::Motion, (m.to - m.from).norm());
+  for (int p = 0; p < camera.viewProbeCount(); ++p) {
+    const ViewProbe& probe = camera.viewProbe(p);
+    camera.setViewProbeResult(p, (probe.to - probe.from).norm(), 0u);
+  }
+}
+
 double distanceAfterBlockedLines(Avoidance avoidance) {
   GameCamera camera;
   camera.initialize(16.0f / 9.0f, 50.0f);
@@ -225,16 +239,7 @@ double distanceAfterBlockedLines(Avoidance avoidance) {
   const Eigen::Vector3f focus(0, 1.2f, 0);
   for (int i = 0; i < 180; ++i) {
     camera.update(1.0f / 60, focus, Eigen::Vector3f(1, 0, 0), PadInput{});
-    const SphereSweep d = camera.sphereSweep(SweepKind::Desired);
-    camera.setSweepResult(SweepKind::Desired, std::min(0.5f, (d.to - d.from).norm()));
-    const SphereSweep c = camera.sphereSweep(SweepKind::Current);
-    camera.setSweepResult(SweepKind::Current, (c.to - c.from).norm());
-    const SphereSweep m = camera.sphereSweep(SweepKind::Motion);
-    if (m.radius > 0) camera.setSweepResult(SweepKind::Motion, (m.to - m.from).norm());
-    for (int p = 0; p < camera.viewProbeCount(); ++p) {
-      const ViewProbe& probe = camera.viewProbe(p);
-      camera.setViewProbeResult(p, (probe.to - probe.from).norm(), 0u);
-    }
+    answerWithTheDesiredLineBlocked(camera, 0.5f);
   }
   return (camera.pose().position - focus).norm();
 }
@@ -294,6 +299,55 @@ void answerAll(GameCamera& camera, const Contact& contact) {
 
 float clearContact(const Eigen::Vector3f& from, const Eigen::Vector3f& to, float) {
   return (to - from).norm();
+}
+
+// A camera under Smart 8 m behind the player at 30 deg, the line of sight's desired sweep
+// touching 0.5 m out (the view probes clear: the camera waits about 2.6 m out,
+// IsNotPulledInNearerThanAFramedShotUnderTheSearch), switches to first person. The flight into the
+// head is followed exactly from where the camera is: its first update moves it by the
+// smootherstep's start, k(1/48) = 9.0e-5 of the ~2.5 m way, not on to the line of sight's limit
+// (0.588 m from the focus), which would have taken it through what blocks the line in one update.
+TEST(GuardedCamera, AFlightIntoTheHeadIsNotPulledInThroughABlockedLine) {
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(Avoidance::Smart);
+  camera.setTpcAngle(30.0f);
+  camera.setTpcDistance(8.0f);
+  const Eigen::Vector3f focus(0, 1.2f, 0), look(1, 0, 0);
+  for (int i = 0; i < 180; ++i) {
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answerWithTheDesiredLineBlocked(camera, 0.5f);
+  }
+  const Eigen::Vector3f before = camera.pose().position;
+  ASSERT_GT((before - focus).norm(), 2.0f);
+  camera.setMode(CamMode::FirstPerson);
+  camera.update(1.0f / 60, focus, look, PadInput{});
+  EXPECT_LT((camera.pose().position - before).norm(), 1e-3f);
+}
+
+// The player walks along +X at 3 m/s; the camera (Smart) switches to first person. The flight
+// in goes with the player from its first update, so that update's motion sweep reaches
+// 3 m/s x 1/60 s = 0.05 m along +X, doubled by the extrapolation (1 update): 0.1 m, plus the
+// smootherstep's 2.3e-4 of the way in per update (the body itself has not moved yet: a sweep
+// by the body's velocity alone would be 0 m long).
+TEST(GuardedCamera, TheFirstUpdateOfTheFlightIntoTheHeadSweepsThePlayersMotion) {
+  GameCamera camera;
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(Avoidance::Smart);
+  camera.setTpcDistance(8.0f);
+  const Eigen::Vector3f look(1, 0, 0);
+  Eigen::Vector3f player(0, 1.2f, 0);
+  const auto walk = [&] {
+    player.x() += 3.0f / 60;
+    camera.update(1.0f / 60, player, look, PadInput{});
+    answerAll(camera, clearContact);
+  };
+  for (int i = 0; i < 60; ++i) walk();
+  camera.setMode(CamMode::FirstPerson);
+  walk();
+  const SphereSweep m = camera.sphereSweep(SweepKind::Motion);
+  ASSERT_GT(m.radius, 0.0f);
+  EXPECT_NEAR(m.to.x() - m.from.x(), 0.1f, 0.005f);
 }
 
 // A camera under Smart, 8 m at 30 deg in third person, the eye 0.45 m above the focus (the

@@ -291,5 +291,22 @@ TEST(LineOfSightStage, PredictsThePullInsDistanceNotItsLimit) {
   EXPECT_NEAR(stage.predictedPullIn(f, body, c, target.to.position, 4, s).x(), next.x(), 1e-15);
 }
 
+// smootherstep 6x^5 - 15x^4 + 10x^3 and its slope 30 x^2 (1 - x)^2: at 1/2, 1/2 and 1.875; at
+// 1/4, 0.103515625 and 30 (3/16)^2 = 1.0546875; flat at and beyond both ends.
+TEST(Smootherstep, HasTheSlopeWorkedByHand) {
+  EXPECT_DOUBLE_EQ(detail::smootherstep(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(detail::smootherstepSlope(0.5), 1.875);
+  EXPECT_DOUBLE_EQ(detail::smootherstep(0.25), 0.103515625);
+  EXPECT_DOUBLE_EQ(detail::smootherstepSlope(0.25), 1.0546875);
+  for (double x : {-1.0, 0.0, 1.0, 2.0}) EXPECT_EQ(detail::smootherstepSlope(x), 0.0) << x;
+  // the slope is the derivative: central differences agree
+  for (double x = 0.05; x < 1.0; x += 0.1) {
+    const double h = 1e-6;
+    EXPECT_NEAR(detail::smootherstepSlope(x),
+                (detail::smootherstep(x + h) - detail::smootherstep(x - h)) / (2 * h), 1e-8)
+        << x;
+  }
+}
+
 }  // namespace
 }  // namespace gamecam

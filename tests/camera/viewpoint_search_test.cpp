@@ -730,7 +730,9 @@ TEST(ViewpointSearch, AWayOutLimitedFurtherOutEndsNearerInsteadOfStopping) {
 
 // Switched to first person, the camera flies from where it is into the head (the routine's
 // position, here F + (0, 0.3, 0)) on a smootherstep path over enterTime 0.8 s; 0.5 s in, k =
-// 0.7247925: F + (-6.9282032, 4, 0)(1 - k) + (0, 0.3, 0) k. No probes meanwhile.
+// 0.7247925: F + (-6.9282032, 4, 0)(1 - k) + (0, 0.3, 0) k. No probes meanwhile. The flight's
+// velocity there (the player still): the way (6.9282032, -3.7, 0) times the slope
+// 30 x^2 (1 - x)^2 = 1.6479492 at x = 0.625 over 0.8 s: (14.271659, -7.6217651, 0) m/s.
 TEST(ViewpointSearch, EntersFirstPersonOnASmootherstepPath) {
   Scene scene;
   scene.steps(3);
@@ -749,6 +751,7 @@ TEST(ViewpointSearch, EntersFirstPersonOnASmootherstepPath) {
   const Eigen::Vector3d from(-6.9282032302755088, 4, 0);
   expectNear(scene.step().position, kFocus + from * (1 - k) + Eigen::Vector3d(0, 0.3, 0) * k,
              1e-6);  // enterTime: the float 0.8f
+  expectNear(scene.search.enterVelocity(), Eigen::Vector3d(14.271659, -7.6217651, 0), 1e-5);
   scene.steps(19);
   EXPECT_TRUE(scene.search.entering());
   expectNear(scene.step().position, scene.routine.position, 1e-12);  // 52/64 s: there
