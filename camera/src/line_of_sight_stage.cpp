@@ -323,31 +323,54 @@ bool LineOfSightStage::rescueTarget(const Eigen::Vector3d& position, const Eigen
   return (clamped - position).norm() > 0.0 && !((clamped - focus).norm() < rescueFloor_);
 }
 
+LineOfSightStage::RescueMove LineOfSightStage::rescueMove(const Eigen::Vector3d& position,
+                                                          const Eigen::Vector3d& focus, double dt,
+                                                          double maxSpeed,
+                                                          double acceleration) const {
+  RescueMove move;
+  Eigen::Vector3d clamped;
+  if (rescueTarget(position, focus, clamped)) {
+    // the speed grows at a bounded rate, and falls at it again before the end: at most what
+    // stops within the distance losing acceleration * dt an update (the speeds of the updates
+    // left, a dt n, (n - 1) a dt, ..., a dt, cover a dt^2 n (n + 1) / 2), and never below a dt
+    const double distance = (clamped - position).norm();
+    const double x = distance / (acceleration * dt * dt);
+    const double stoppable = acceleration * dt * std::max(1.0, std::sqrt(2.0 * x + 0.25) - 0.5);
+    move.speed = std::min({maxSpeed, rescueSpeed_ + acceleration * dt, stoppable});
+    move.direction = (clamped - position) / distance;
+    move.step = move.direction * std::min(distance, move.speed * dt);
+    return move;
+  }
+  // inside again (the capsules came to the camera): on to rest at that rate, while it stays in
+  move.speed = std::max(0.0, rescueSpeed_ - acceleration * dt);
+  move.direction = rescueDirection_;
+  const Eigen::Vector3d to = position + rescueDirection_ * (move.speed * dt);
+  const bool inside = capsuleCount_ > 0 && clampIntoCapsules(to, capsules_, capsuleCount_) == to;
+  if (move.speed > 0.0 && inside && !((to - focus).norm() < rescueFloor_)) {
+    move.step = to - position;
+  } else {
+    move.speed = 0.0;
+  }
+  return move;
+}
+
 void LineOfSightStage::rescue(Body& body, const Eigen::Vector3d& focus, double dt, double maxSpeed,
                               double acceleration) {
-  Eigen::Vector3d clamped;
-  if (!rescueTarget(body.position, focus, clamped)) {
-    rescueSpeed_ = 0.0;
-    return;
-  }
-  const double distance = (clamped - body.position).norm();
-  // the speed of the way back grows at a bounded rate: no jump, no jerk
-  rescueSpeed_ = std::min(maxSpeed, rescueSpeed_ + acceleration * dt);
-  const double step = std::min(distance, rescueSpeed_ * dt);
-  const Eigen::Vector3d to = body.position + (clamped - body.position) * (step / distance);
+  // no jump, no jerk: stopped dead where the capsules took the camera in at 12 m/s, it jerked
+  // the camera by 45,000-66,000 m/s^3
+  const RescueMove move = rescueMove(body.position, focus, dt, maxSpeed, acceleration);
+  rescueSpeed_ = move.speed;
+  rescueDirection_ = move.direction;
+  if (!(move.step.squaredNorm() > 0.0)) return;
+  const Eigen::Vector3d to = body.position + move.step;
   body.velocity = velocityAfterClamp(body.velocity, body.position, to);
   body.position = to;
-  if (step >= distance) rescueSpeed_ = 0.0;
 }
 
 Eigen::Vector3d LineOfSightStage::rescueStep(const Eigen::Vector3d& position,
                                              const Eigen::Vector3d& focus, double dt,
                                              double maxSpeed, double acceleration) const {
-  Eigen::Vector3d clamped;
-  if (!rescueTarget(position, focus, clamped)) return Eigen::Vector3d::Zero();
-  const double distance = (clamped - position).norm();
-  const double speed = std::min(maxSpeed, rescueSpeed_ + acceleration * dt);
-  return (clamped - position) * (std::min(distance, speed * dt) / distance);
+  return rescueMove(position, focus, dt, maxSpeed, acceleration).step;
 }
 
 Eigen::Vector3d LineOfSightStage::limitedDesired(const Eigen::Vector3d& player,

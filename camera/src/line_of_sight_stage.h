@@ -81,8 +81,10 @@ class LineOfSightStage {
   /// After the integration: the camera moved into the free capsules, counted in diagnostics.
   void clamp(Body& body, CameraDiagnostics& diagnostics);
   /// The clamp as a way back instead of a jump: towards the free capsules at a speed that grows
-  /// by `acceleration` (m/s^2) per second up to `maxSpeed` (m/s) while the camera is outside;
-  /// not when their nearest point lies nearer `focus` than the update's rescue floor.
+  /// by `acceleration` (m/s^2) per second up to `maxSpeed` (m/s) while the camera is outside,
+  /// and falls at that rate to rest again, before their nearest point or, taken in sooner (the
+  /// capsules move), on inside them; not when their nearest point lies nearer `focus` than the
+  /// update's rescue floor.
   void rescue(Body& body, const Eigen::Vector3d& focus, double dt, double maxSpeed,
               double acceleration);
   /// The displacement (m) the next rescue() would make from `position`, its speed grown once
@@ -135,6 +137,14 @@ class LineOfSightStage {
                     const LineOfSightSettings& settings, double nearRadius,
                     const LineOfSightUpdate& update, Target& target, std::uint64_t& ignored);
   double effectiveLimit() const;
+  /// One update of the rescue from `position`: its speed (m/s), direction and displacement (m).
+  struct RescueMove {
+    double speed = 0.0;
+    Eigen::Vector3d direction{0, 0, 0};
+    Eigen::Vector3d step{0, 0, 0};
+  };
+  RescueMove rescueMove(const Eigen::Vector3d& position, const Eigen::Vector3d& focus, double dt,
+                        double maxSpeed, double acceleration) const;
   /// The nearest point of the free capsules to `position`, and whether a rescue goes there.
   bool rescueTarget(const Eigen::Vector3d& position, const Eigen::Vector3d& focus,
                     Eigen::Vector3d& clamped) const;
@@ -144,9 +154,10 @@ class LineOfSightStage {
 
   Sweeps sweeps_;
   DistanceLimit limit_;
-  double floor_ = 0.0;        // m, of this update
-  double rescueFloor_ = 0.0;  // m, of this update
-  double rescueSpeed_ = 0.0;  // m/s of the way back into the free capsules
+  double floor_ = 0.0;                        // m, of this update
+  double rescueFloor_ = 0.0;                  // m, of this update
+  double rescueSpeed_ = 0.0;                  // m/s of the way back into the free capsules
+  Eigen::Vector3d rescueDirection_{0, 0, 0};  // unit, of that way
   PullIn pullIn_;
   bool pulling_ = false;
   bool pinned_ = false;  // held at the pull-in distance (a spring arm) while the limit holds it

@@ -5,6 +5,7 @@
 #include "line_of_sight.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -289,6 +290,52 @@ TEST(LineOfSightStage, PredictsThePullInsDistanceNotItsLimit) {
   expectNear(next, {4.93146, 0, 0}, 1e-5);
   // (the stage itself is not moved by the trial)
   EXPECT_NEAR(stage.predictedPullIn(f, body, c, target.to.position, 4, s).x(), next.x(), 1e-15);
+}
+
+// The rescue brings a camera 1 m off its tested line back at rescueAcceleration 200 m/s^2 (1/60 s
+// updates: a dt = 3.3333 m/s), up to rescueSpeed 12 m/s: 3.3333, 6.6667, 10, 12 m/s, then it slows
+// at that rate again, 9.4978 and 6.1644 m/s, to arrive at rest on the free capsules (the desired
+// sweep's, 0.3 - 0.138 = 0.162 m round the line) with a last step of 0.0436 m, the distance left
+// (2.6178 m/s). No update changes its speed by more than 1.1 a dt: stopped dead where it reached
+// them, from up to 12 m/s (3.6 a dt), it had jerked the camera by 45,000-66,000 m/s^3 on the tour.
+TEST(LineOfSightStage, TheRescueSpeedsUpAndSlowsDownAtItsAcceleration) {
+  detail::LineOfSightStage stage;
+  const LineOfSightSettings s;
+  detail::Frame f;
+  f.dt = 1.0 / 60.0;
+  stage.publish(true, false, f, {5, 0, 0}, {5, 0, 0}, s);
+  stage.report(SweepKind::Desired, 5.0);
+  stage.report(SweepKind::Current, 5.0);
+  detail::Target target;
+  target.from.position = target.to.position = {5, 0, 0};
+  std::uint64_t ignored = 0;
+  stage.limitTarget(f, {5, 0, 0}, s, 0.138, detail::LineOfSightUpdate{}, target, ignored);
+  detail::Body body;
+  body.position = {3, 1, 0};
+  ASSERT_FALSE(stage.free(body.position));
+  const double ramp = 200.0 / 60.0;
+  std::vector<double> speeds;
+  for (int i = 0; i < 40; ++i) {
+    const Eigen::Vector3d before = body.position;
+    stage.rescue(body, Eigen::Vector3d::Zero(), f.dt, 12.0, 200.0);
+    speeds.push_back((body.position - before).norm() / f.dt);
+  }
+  EXPECT_NEAR(speeds[0], ramp, 1e-9);
+  EXPECT_NEAR(speeds[1], 2 * ramp, 1e-9);
+  EXPECT_NEAR(speeds[2], 3 * ramp, 1e-9);
+  EXPECT_NEAR(speeds[3], 12.0, 1e-9);
+  EXPECT_NEAR(speeds[4], 9.497761, 1e-6);
+  EXPECT_NEAR(speeds[5], 6.164427, 1e-6);
+  double previous = 0.0;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    EXPECT_LE(speeds[i], 12.0 + 1e-9) << i;
+    EXPECT_LE(std::abs(speeds[i] - previous), 1.1 * ramp) << i;
+    previous = speeds[i];
+  }
+  EXPECT_EQ(speeds.back(), 0.0);  // at rest
+  EXPECT_TRUE(stage.free(body.position));
+  EXPECT_NEAR(body.position.x(), 3.0, 1e-9);    // straight towards the line
+  EXPECT_NEAR(body.position.y(), 0.162, 1e-7);  // (0.3f: 1.2e-8 off)
 }
 
 // smootherstep 6x^5 - 15x^4 + 10x^3 and its slope 30 x^2 (1 - x)^2: at 1/2, 1/2 and 1.875; at
