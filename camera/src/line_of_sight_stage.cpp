@@ -343,14 +343,13 @@ LineOfSightStage::RescueMove LineOfSightStage::rescueMove(const Eigen::Vector3d&
   }
   // inside again (the capsules came to the camera): on to rest at that rate, while it stays in
   move.speed = std::max(0.0, rescueSpeed_ - acceleration * dt);
+  if (!(move.speed > 0.0) || capsuleCount_ == 0) return RescueMove{};
   move.direction = rescueDirection_;
   const Eigen::Vector3d to = position + rescueDirection_ * (move.speed * dt);
-  const bool inside = capsuleCount_ > 0 && clampIntoCapsules(to, capsules_, capsuleCount_) == to;
-  if (move.speed > 0.0 && inside && !((to - focus).norm() < rescueFloor_)) {
-    move.step = to - position;
-  } else {
-    move.speed = 0.0;
+  if (clampIntoCapsules(to, capsules_, capsuleCount_) != to || (to - focus).norm() < rescueFloor_) {
+    return RescueMove{};
   }
+  move.step = to - position;
   return move;
 }
 
