@@ -218,6 +218,12 @@ double smootherstepSlope(double x) {
   return 30.0 * r * r;
 }
 
+double arrivingSpeed(double distance, double dt, double acceleration) {
+  const double step = acceleration * dt;
+  const double x = std::max(0.0, distance) / (step * dt);
+  return step * std::max(1.0, std::sqrt(2.0 * x + 0.25) - 0.5);
+}
+
 double nearPlaneSphereRadius(double nearPlane, double fovYDeg, double aspect) {
   const double halfHeight = nearPlane * std::tan(0.5 * fovYDeg * kDegToRad);
   return std::sqrt(nearPlane * nearPlane + halfHeight * halfHeight * (1.0 + aspect * aspect));

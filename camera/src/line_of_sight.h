@@ -166,6 +166,11 @@ double smoothstep(double x);
 double smootherstep(double x);
 /// d smootherstep / dx = 30x^2 (1 - x)^2 for x in [0, 1], 0 outside.
 double smootherstepSlope(double x);
+/// The highest speed (m/s) that still comes to rest within `distance` (m) losing
+/// `acceleration` * dt (m/s^2, s) an update: with x = distance / (acceleration dt^2), the speeds
+/// n, n - 1, ..., 1 times acceleration dt cover acceleration dt^2 n (n + 1) / 2, so
+/// acceleration dt (sqrt(2x + 1/4) - 1/2); never below acceleration dt (it arrives).
+double arrivingSpeed(double distance, double dt, double acceleration);
 
 /// Radius of the sphere around the eye enclosing the near-plane rectangle, m:
 /// sqrt(n^2 + (n tan(fovY/2))^2 (1 + aspect^2)); 0.138 m for n = 0.1 m, 50 deg, 16:9.

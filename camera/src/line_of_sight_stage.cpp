@@ -330,13 +330,10 @@ LineOfSightStage::RescueMove LineOfSightStage::rescueMove(const Eigen::Vector3d&
   RescueMove move;
   Eigen::Vector3d clamped;
   if (rescueTarget(position, focus, clamped)) {
-    // the speed grows at a bounded rate, and falls at it again before the end: at most what
-    // stops within the distance losing acceleration * dt an update (the speeds of the updates
-    // left, a dt n, (n - 1) a dt, ..., a dt, cover a dt^2 n (n + 1) / 2), and never below a dt
+    // the speed grows at a bounded rate, and falls at it again before the end
     const double distance = (clamped - position).norm();
-    const double x = distance / (acceleration * dt * dt);
-    const double stoppable = acceleration * dt * std::max(1.0, std::sqrt(2.0 * x + 0.25) - 0.5);
-    move.speed = std::min({maxSpeed, rescueSpeed_ + acceleration * dt, stoppable});
+    move.speed = std::min(
+        {maxSpeed, rescueSpeed_ + acceleration * dt, arrivingSpeed(distance, dt, acceleration)});
     move.direction = (clamped - position) / distance;
     move.step = move.direction * std::min(distance, move.speed * dt);
     return move;

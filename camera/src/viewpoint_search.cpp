@@ -646,9 +646,11 @@ void ViewpointSearch::moveOut(Body& body, const Frame& frame, const Eigen::Vecto
   const double gap = (out - body.position).norm();
   const double inward = (body.velocity - frame.playerVelocity).dot(u);
   // what came in this update is taken back at once (a player walking into the camera carries
-  // it); more at a speed that grows at a bounded rate (no jump when the limit itself moves)
+  // it); more at a speed that grows at a bounded rate (no jump when the limit itself moves) and
+  // falls at it again before the end (stopped dead there from 12 m/s, it jerked the camera)
   const double carried = std::max(0.0, -inward) * frame.dt;
-  outSpeed_ = std::min(maxSpeed, outSpeed_ + acceleration * frame.dt);
+  outSpeed_ = std::min({maxSpeed, outSpeed_ + acceleration * frame.dt,
+                        arrivingSpeed(gap - carried, frame.dt, acceleration)});
   const double step = std::min(gap, carried + outSpeed_ * frame.dt);
   if (step >= gap) outSpeed_ = 0.0;
   body.position += u * step;

@@ -338,6 +338,18 @@ TEST(LineOfSightStage, TheRescueSpeedsUpAndSlowsDownAtItsAcceleration) {
   EXPECT_NEAR(body.position.y(), 0.162, 1e-7);  // (0.3f: 1.2e-8 off)
 }
 
+// arrivingSpeed at 100 m/s^2 in 0.1 s updates (10 m/s an update, x = distance / 1 m): 6 m, x = 6,
+// 10 (sqrt(12.25) - 1/2) = 30 m/s (30, 20, 10 m/s cover 6 m); 3 m: 20 m/s; 1 m: 10 m/s; less
+// than 1 m still 10 m/s (it arrives); nothing left: 10 m/s.
+TEST(ArrivingSpeed, IsTheFastestThatStopsInTimeWorkedByHand) {
+  EXPECT_NEAR(detail::arrivingSpeed(6.0, 0.1, 100.0), 30.0, 1e-9);
+  EXPECT_NEAR(detail::arrivingSpeed(3.0, 0.1, 100.0), 20.0, 1e-9);
+  EXPECT_NEAR(detail::arrivingSpeed(1.0, 0.1, 100.0), 10.0, 1e-9);
+  EXPECT_NEAR(detail::arrivingSpeed(0.2, 0.1, 100.0), 10.0, 1e-9);
+  EXPECT_NEAR(detail::arrivingSpeed(0.0, 0.1, 100.0), 10.0, 1e-9);
+  EXPECT_NEAR(detail::arrivingSpeed(-1.0, 0.1, 100.0), 10.0, 1e-9);
+}
+
 // smootherstep 6x^5 - 15x^4 + 10x^3 and its slope 30 x^2 (1 - x)^2: at 1/2, 1/2 and 1.875; at
 // 1/4, 0.103515625 and 30 (3/16)^2 = 1.0546875; flat at and beyond both ends.
 TEST(Smootherstep, HasTheSlopeWorkedByHand) {

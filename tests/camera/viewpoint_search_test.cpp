@@ -798,11 +798,13 @@ TEST(ViewpointSearchKeepOut, DoesNothingBeforeTheSearchRuns) {
   EXPECT_FALSE(scene.search.keepOut(body, scene.frame, scene.context, 8.0, out));
 }
 
-// From 1 m out to 2.896243 m, with rescueSpeed 12 m/s and rescueAcceleration 200 m/s^2 at 64 Hz.
-// The camera comes in at 6 m/s: that update's 6/64 = 0.09375 m go back at once, plus the ramp's
-// 3.125 m/s x 1/64 = 0.048828125 m: x = -1.142578125, the inward velocity gone. Then 6.25, 9.375
-// and 12 m/s: 0.09765625, 0.146484375, 0.1875 m; then 0.1875 a update, the last step short: on
-// the 12th it is there.
+// From 1 m out to 2.896243 m, with rescueSpeed 12 m/s and keepOutAcceleration 200 m/s^2 at 64
+// Hz. The camera comes in at 6 m/s: that update's 6/64 = 0.09375 m go back at once, plus the
+// ramp's 3.125 m/s x 1/64 = 0.048828125 m: x = -1.142578125, the inward velocity gone. Then 6.25,
+// 9.375 and 12 m/s: 0.09765625, 0.146484375, 0.1875 m; then 0.1875 a update to -2.51171875 after
+// the 9th. From there, 0.38452425 m short (x = 0.38452425 / (3.125 / 64) = 7.875057), it slows
+// to arrivingSpeed() = 3.125 (sqrt(2 x + 1/4) - 1/2) = 10.937544 m/s, then 7.812544 and
+// 4.687544 m/s (3.125 less each), and the 13th update's step is the 0.018311 m left: there.
 TEST(ViewpointSearchKeepOut, MovesOutAtARampedSpeedTakingBackWhatCameInAtOnce) {
   Scene scene;
   scene.step();
@@ -816,9 +818,13 @@ TEST(ViewpointSearchKeepOut, MovesOutAtARampedSpeedTakingBackWhatCameInAtOnce) {
     EXPECT_NEAR(body.position.x(), x, 1e-12);
     EXPECT_NEAR(body.velocity.norm(), 0.0, 1e-12);
   }
-  for (int i = 0; i < 6; ++i) scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
-  EXPECT_LT(body.position.x(), -2.88);
-  EXPECT_GT(body.position.x(), out.x());
+  for (int i = 0; i < 4; ++i) scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
+  EXPECT_NEAR(body.position.x(), -2.51171875, 1e-12);
+  const double slowing[] = {-2.682617878905, -2.80468888281, -2.877931761715};
+  for (const double x : slowing) {
+    scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
+    EXPECT_NEAR(body.position.x(), x, 1e-9);
+  }
   scene.search.moveOut(body, scene.frame, out, 12.0, 200.0);
   expectNear(body.position, out, 1e-12);
 }

@@ -134,9 +134,10 @@ struct ViewpointSearchSettings {
   float exitAimStiffness = 1600.0f;  ///< 1/s^2: the same aim on the way out of first person
                                      ///< (the view turns round to the player within ~0.1 s
                                      ///< while the camera leaves the head); typical 400 .. 3600
-  float keepOutAcceleration = 800.0f;  ///< m/s^2: a camera nearer the player than a framed shot
+  float keepOutAcceleration = 500.0f;  ///< m/s^2: a camera nearer the player than a framed shot
                                        ///< moves out at a speed growing at this rate up to the
-                                       ///< guard's rescueSpeed; typical 200 .. 2000
+                                       ///< guard's rescueSpeed, falling at it again before the
+                                       ///< end; typical 200 .. 2000
   float modeBlendTime = 0.8f;          ///< s: after a mode switch (and from where the search
                                        ///< starts) the planned distance blends to the new mode's
                                        ///< over this time (smootherstep); typical 0.3 .. 2
