@@ -262,6 +262,23 @@ TEST(LimitedDisplacement, ShortensOnlyLongerDisplacements) {
 namespace gamecam {
 namespace {
 
+// One update's sweeps of the line from the origin to `end` (desired and current position at
+// `end`) answered: the desired one touching `desired` m out, the current one `current` m out
+// (negative: unanswered); the stage limits the target (held at `end`) with them, near-plane
+// sphere 0.138 m. Returns the target.
+detail::Target proveLine(detail::LineOfSightStage& stage, const detail::Frame& f,
+                         const LineOfSightSettings& s, const Eigen::Vector3d& end, double desired,
+                         double current = -1.0) {
+  stage.publish(true, false, f, end, end, s);
+  stage.report(SweepKind::Desired, desired);
+  if (current >= 0.0) stage.report(SweepKind::Current, current);
+  detail::Target target;
+  target.from.position = target.to.position = end;
+  std::uint64_t ignored = 0;
+  stage.limitTarget(f, end, s, 0.138, detail::LineOfSightUpdate{}, target, ignored);
+  return target;
+}
+
 // The guard sweeps where the next update takes the camera. Focus at rest at the origin, the
 // camera at rest 5 m out on +X, its desired line blocked 3 m out: the limit is 3 m, but the
 // pull-in gets there at up to 600 m/s^2 from the camera's own distance, over the next update's
@@ -275,12 +292,7 @@ TEST(LineOfSightStage, PredictsThePullInsDistanceNotItsLimit) {
   const LineOfSightSettings s;
   detail::Frame f;
   f.dt = 1.0 / 60.0;
-  stage.publish(true, false, f, {5, 0, 0}, {5, 0, 0}, s);
-  stage.report(SweepKind::Desired, 3.0);
-  detail::Target target;
-  target.from.position = target.to.position = {5, 0, 0};
-  std::uint64_t ignored = 0;
-  stage.limitTarget(f, {5, 0, 0}, s, 0.138, detail::LineOfSightUpdate{}, target, ignored);
+  const detail::Target target = proveLine(stage, f, s, {5, 0, 0}, 3.0);
   ASSERT_TRUE(stage.pulling());
   EXPECT_NEAR(stage.limit(), 3.0, 1e-12);
   const detail::StepCoefficients c = detail::stepCoefficients(CameraSettings{}, 1.0 / 240.0);
@@ -303,13 +315,7 @@ TEST(LineOfSightStage, TheRescueSpeedsUpAndSlowsDownAtItsAcceleration) {
   const LineOfSightSettings s;
   detail::Frame f;
   f.dt = 1.0 / 60.0;
-  stage.publish(true, false, f, {5, 0, 0}, {5, 0, 0}, s);
-  stage.report(SweepKind::Desired, 5.0);
-  stage.report(SweepKind::Current, 5.0);
-  detail::Target target;
-  target.from.position = target.to.position = {5, 0, 0};
-  std::uint64_t ignored = 0;
-  stage.limitTarget(f, {5, 0, 0}, s, 0.138, detail::LineOfSightUpdate{}, target, ignored);
+  proveLine(stage, f, s, {5, 0, 0}, 5.0, 5.0);
   detail::Body body;
   body.position = {3, 1, 0};
   ASSERT_FALSE(stage.free(body.position));
