@@ -257,6 +257,22 @@ TEST(SphereSweepHit, GivesTheNormalFacingTheSphere) {
   EXPECT_FALSE(sphereSweepHit(w.world, {0, 0, 0}, {3, 0, 0}, 0.16f));
 }
 
+// A block (top y = 0) beside a wall (its face x = -5): a sphere of 0.16 at (-4.85, 0.005, 0) is
+// 0.01 m into the wall's face and 0.155 m into the block's top, both from the front. Its way out
+// is along the ways out of each weighted by the depth: (0.01, 0.155, 0) normalized =
+// (0.064398, 0.997924, 0), up out of the block; the mean point of the two contacts,
+// (-4.925, 0.0025, 0), gave (0.998891, 0.033296, 0), along the top, and the camera sank on into
+// the block (66 frames up to 0.31 m deep on a generated level).
+TEST(SphereSweepHit, LeavesAlongTheContactItIsDeepestIn) {
+  BulletWorld w;
+  w.addBox({-6, -5, -5}, {-5, 5, 5});
+  w.addBox({-5, -5, -5}, {5, 0, 5});
+  const auto start = sphereSweepHit(w.world, {-4.85f, 0.005f, 0}, {-4.85f, -3, 0}, 0.16f);
+  ASSERT_TRUE(start);
+  EXPECT_EQ(start->distance, 0.0f);
+  EXPECT_NEAR((start->normal - V(0.064398f, 0.997924f, 0)).norm(), 0.0f, 1e-4f);
+}
+
 // A wall 1 m thick as a closed mesh, its faces z = 0 (facing +z) and z = -1 (facing -z), one
 // triangle each. A sphere of 0.16 whose centre came inside, 0.1 m from the back face, touches
 // only that face, from behind: the way out is through it, -z (it was turned into the wall, +z,

@@ -452,15 +452,24 @@ std::optional<SweepHit> sphereSweepHit(const btCollisionWorld& world, const Eige
   if (!validSweep(from, to, radius)) return std::nullopt;
   SphereContacts contacts;
   sphereContacts(world, from, radius, contacts, filter);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), deep = Eigen::Vector3d::Zero();
   int front = 0;
   for (const Contact& contact : contacts.contacts) {
     if (contact.behind) continue;
     sum += contact.point.cast<double>();
     ++front;
+    // each contact's way out, weighted by how deep the sphere is into it
+    const Eigen::Vector3d away = (from - contact.point).cast<double>();
+    const double length = away.norm();
+    if (length > 1e-9) deep += away * (std::max(0.0, double(radius) - length) / length);
   }
-  if (front > 0) {  // away from the touching contacts' mean point
-    const Eigen::Vector3f away = from - (sum / front).cast<float>();
+  if (front > 0) {
+    // out along the depth-weighted ways out: a face only touched does not turn it from the one
+    // the sphere is deep in (the mean point of the two sent a camera sunk 0.155 m into a block's
+    // top, beside a wall it touched, along the wall: it sank on, 0.3 m into the block); equally
+    // deep or only touching, away from the contacts' mean point
+    Eigen::Vector3f away = deep.norm() > 1e-6 ? Eigen::Vector3f(deep.cast<float>())
+                                              : Eigen::Vector3f(from - (sum / front).cast<float>());
     return SweepHit{
         0.0f, away.norm() > 1e-6f ? Eigen::Vector3f(away.normalized()) : Eigen::Vector3f::Zero()};
   }

@@ -106,8 +106,10 @@ std::optional<float> sphereSweep(const btCollisionWorld& world, const Eigen::Vec
 /// sphereSweep() with the contact's normal, for a body that keeps out of closed meshes (the
 /// camera's motion sweep); a triangle mesh's triangles count from the front only
 /// (counter-clockwise seen from outside; a mirroring scale or placement turns that round). A sphere
-/// touching at `from` gives distance 0 and the direction from the mean point of the touching
-/// triangles whose face the centre lies in front of to `from`; touching only triangles it lies
+/// touching at `from` gives distance 0 and, of the touching triangles whose face the centre lies
+/// in front of, the sum of the directions from each one's nearest point to `from` weighted by the
+/// depth (radius - distance), normalized (none deeper than touching: the direction from their
+/// mean point to `from`); touching only triangles it lies
 /// behind (its centre inside a closed mesh), the direction from `from` to the nearest of them: out
 /// through it. Along the way a triangle met from behind does not count, so a centre inside a closed
 /// mesh is not held in there by its far side.
