@@ -241,7 +241,7 @@ void CameraCore::update(float elapsedSeconds, const Eigen::Vector3f& playerPosit
   const bool guarded = constrain(f, context, target, retracing);           // 6
   // a flight into the head that meets geometry ends in the head at once (first person is not
   // judged for cuts; followed on, the path would go through)
-  if (guarded && searching && search_.entering()) {
+  if (guarded && entering()) {
     search_.finishEnter();
     putAt(routine);
   }
@@ -390,8 +390,7 @@ SearchContext CameraCore::searchContext(const Frame& f, const Pose& routine) con
 
 bool CameraCore::following(const Frame& f) const {
   // out of and into the head: the path followed exactly
-  return uses(Avoidance::ViewpointSearch) &&
-         ((aiming(f) && search_.exiting()) || search_.entering());
+  return (aiming(f) && search_.exiting()) || entering();
 }
 
 bool CameraCore::entering() const { return uses(Avoidance::ViewpointSearch) && search_.entering(); }
@@ -573,7 +572,7 @@ bool CameraCore::constrain(const Frame& f, const SearchContext& context, const T
   }
   bool guarded = guard_.constrain(body_, f.dt, settings_.guard);
   // no correction shows as a cut (first person and the way into it follow their own paths)
-  if (f.mode == CamMode::FirstPerson || search_.entering()) {
+  if (f.mode == CamMode::FirstPerson || entering()) {
     motionLimit_.track(body_, f.dt);
   } else if (motionLimit_.limit(body_, f.dt, settings_.guard.maxAcceleration)) {
     guarded = guard_.keepPlane(body_) || guarded;
