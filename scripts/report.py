@@ -57,6 +57,7 @@ OSCILLATES_PER_S = 1.0   # more distance reversals per second than this "oscilla
 PENETRATING_DEPTH_M = 0.01
 STUCK_DISTANCE_M = 0.5
 STUCK_SPEED_M_S = 0.1
+STUCK_STRETCH_S = 0.1
 REVERSAL_AMPLITUDE_M = 0.05
 
 BASE_STRATEGIES = ["none", "ray", "sphere", "ray+sphere"]
@@ -203,14 +204,22 @@ def distance(r):
 
 
 def stuck_flags(rows, dt):
-    """Per frame: counted as stuck by gamecam's rule (telemetry.cpp summarize())."""
-    flags = [False]
+    """Per frame: counted as stuck by gamecam's rule (telemetry.cpp summarize()): held (far
+    from the desired position and slow) in a stretch of at least STUCK_STRETCH_S."""
+    held = [False]
     for prev, r in zip(rows, rows[1:]):
         speed = ((r["cam_x"] - prev["cam_x"]) ** 2 + (r["cam_y"] - prev["cam_y"]) ** 2
                  + (r["cam_z"] - prev["cam_z"]) ** 2) ** 0.5 / dt
         off = ((r["cam_x"] - r["des_x"]) ** 2 + (r["cam_y"] - r["des_y"]) ** 2
                + (r["cam_z"] - r["des_z"]) ** 2) ** 0.5
-        flags.append(off > STUCK_DISTANCE_M and speed < STUCK_SPEED_M_S)
+        held.append(off > STUCK_DISTANCE_M and speed < STUCK_SPEED_M_S)
+    flags, start = list(held), 0
+    for i in range(len(held) + 1):
+        if i < len(held) and held[i]:
+            continue
+        if (i - start) * dt < STUCK_STRETCH_S - 1e-6:
+            flags[start:i] = [False] * (i - start)
+        start = i + 1
     return flags
 
 
@@ -858,7 +867,8 @@ def goal_text():
     return (f"Goal (issue 6): longest occluded stretch <= {GOAL_LONGEST_OCCLUDED_S:g} s, no "
             "frame penetrating more than 1 cm, never stuck (stuck: more than "
             f"{STUCK_DISTANCE_M:g} m from the desired position while slower than "
-            f"{STUCK_SPEED_M_S:g} m/s), at most {GOAL_REVERSALS_PER_S:g} camera–player "
+            f"{STUCK_SPEED_M_S:g} m/s for at least {STUCK_STRETCH_S:g} s), at most "
+            f"{GOAL_REVERSALS_PER_S:g} camera–player "
             f"distance reversal per second (swings of at least {REVERSAL_AMPLITUDE_M * 100:g} "
             "cm), and the tour's metrics no worse than ray.")
 

@@ -91,17 +91,28 @@ bool rowFinite(const TelemetryRow& r) {
          std::isfinite(r.tpcAngle) && std::isfinite(r.tpcDistance);
 }
 
-// Occlusion, penetration, distance, stuck time and the camera's motion derivatives.
+// Whether row i is held: far from its desired position and (nearly) still since row i - 1.
+bool heldFrame(const std::vector<TelemetryRow>& rows, std::size_t i, double dt,
+               const MetricThresholds& th) {
+  if (i == 0) return false;
+  const TelemetryRow& r = rows[i];
+  const double speed = (r.camera - rows[i - 1].camera).cast<double>().norm() / dt;
+  const double off = (r.camera - r.desired).cast<double>().norm();
+  return off > th.stuckDistance && speed < th.stuckSpeed;
+}
+
+// Ends a stretch of `heldRun` held frames: it counts as stuck when it lasted th.stuckStretch.
+void endHeldStretch(Summary& s, int& heldRun, double dt, const MetricThresholds& th) {
+  if (heldRun * dt >= th.stuckStretch - 1e-6) s.stuckTime += heldRun * dt;
+  heldRun = 0;
+}
+
+// Occlusion, penetration, distance and the camera's motion derivatives.
 void addMotion(Summary& s, const std::vector<TelemetryRow>& rows, std::size_t i, double dt,
                const MetricThresholds& th) {
   const TelemetryRow& r = rows[i];
   if (r.penetration > th.penetratingDepth) ++s.penetratingFrames;
   s.maxPenetration = std::max(s.maxPenetration, double(r.penetration));
-  if (i > 0) {
-    const double speed = (r.camera - rows[i - 1].camera).cast<double>().norm() / dt;
-    const double off = (r.camera - r.desired).cast<double>().norm();
-    if (off > th.stuckDistance && speed < th.stuckSpeed) s.stuckTime += dt;
-  }
   if (i >= 2) {
     const Eigen::Vector3d a =
         (rows[i].camera.cast<double>() - 2.0 * rows[i - 1].camera.cast<double>() +
@@ -148,7 +159,7 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
   s.frames = static_cast<int>(rows.size());
   s.duration = s.frames * dt;
   s.stateHash = kStateHashStart;
-  int run = 0, longestRun = 0, badRun = 0, longestBadRun = 0;
+  int run = 0, longestRun = 0, badRun = 0, longestBadRun = 0, heldRun = 0;
   double seenSum = 0.0;
   std::vector<double> distances;
   distances.reserve(rows.size());
@@ -171,8 +182,14 @@ Summary summarize(const std::vector<TelemetryRow>& rows, double dt, const Metric
       judgedFrom = i + 1;
     }
     addMotion(s, rows, i, dt, th);
+    if (heldFrame(rows, i, dt, th)) {
+      ++heldRun;
+    } else {
+      endHeldStretch(s, heldRun, dt, th);
+    }
     addShot(s, r, badRun, longestBadRun, seenSum);
   }
+  endHeldStretch(s, heldRun, dt, th);
   if (s.frames > 0) {
     s.occludedFraction = double(s.occludedFrames) / s.frames;
     s.penetratingFraction = double(s.penetratingFrames) / s.frames;

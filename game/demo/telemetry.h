@@ -54,7 +54,10 @@ std::string telemetryLine(const TelemetryRow& row, bool pixelCheck = false);
 struct MetricThresholds {
   float penetratingDepth = 0.01f;   ///< m: deeper counts as a penetrating frame (1 cm)
   float stuckDistance = 0.5f;       ///< m: farther than this from the desired position...
-  float stuckSpeed = 0.1f;          ///< m/s: ...while slower than this counts as stuck
+  float stuckSpeed = 0.1f;          ///< m/s: ...while slower than this counts as stuck...
+  float stuckStretch = 0.1f;        ///< s: ...for at least this long (6 frames at 60 Hz): a
+                                    ///< spring's speed crosses zero for a frame where it turns
+                                    ///< round or starts after a step, which no viewer sees held
   float reversalAmplitude = 0.05f;  ///< m: camera-player distance swings smaller than this
                                     ///< are noise, not a reversal
   float cutAcceleration = 5000.0f;  ///< m/s^2: a frame outside first person whose camera

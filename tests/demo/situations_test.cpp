@@ -366,9 +366,7 @@ TEST(TourOutcome, SmartMeetsTheShotGoalsAndBeatsRayOnBadShots) {
   EXPECT_EQ(smart.cuts, 0);
   EXPECT_LE(smart.maxJerk, ray.maxJerk);  // ray's own maximum is a mode switch's
   EXPECT_EQ(smart.penetratingFrames, 0);
-  // never stuck: one frame counts where the camera turns round far from its desired point (its
-  // speed crosses zero), as under ray; a hold would count for many
-  EXPECT_LE(smart.stuckTime, 1.5 / 60.0);
+  EXPECT_EQ(smart.stuckTime, 0.0);
   EXPECT_LE(smart.distanceReversalsPerSecond, 1.0);
   EXPECT_EQ(smart.nonFiniteValues, 0);
 }

@@ -60,6 +60,26 @@ TEST(Summary, MeasuresStuckTimeWhenFarFromDesiredAndNotMoving) {
   EXPECT_NEAR(s.stuckTime, 0.5, 1e-9);
 }
 
+// At 60 Hz a camera moving at 1.2 m/s toward a desired point 2 m away, except for stretches of
+// held frames (moving 0.05 m/s): one frame (where a spring's speed crosses zero) and five frames
+// (0.083 s) are shorter than the 0.1 s a viewer could see held and count nothing; six (0.1 s) and
+// seven at the very end count in full: 0.1 + 0.11667 s.
+TEST(Summary, CountsOnlyStretchesHeldForATenthOfASecondAsStuck) {
+  const double dt = 1.0 / 60.0;
+  std::vector<TelemetryRow> rows = still(60);
+  const auto held = [](int i) {
+    return i == 10 || (i >= 20 && i < 25) || (i >= 35 && i < 41) || i >= 53;
+  };
+  float x = -5.0f;
+  for (int i = 0; i < 60; ++i) {
+    x += static_cast<float>((held(i) ? 0.05 : 1.2) * dt);
+    rows[i].camera.x() = x;
+    rows[i].desired.x() = x + 2.0f;
+  }
+  const Summary s = summarize(rows, dt);
+  EXPECT_NEAR(s.stuckTime, 13 * dt, 1e-9);
+}
+
 TEST(Summary, CountsDistanceReversalsWithHysteresis) {
   std::vector<TelemetryRow> rows = still(40);
   // camera-player distance 5.385 m; bump the camera out and back 3 times by 0.5 m,
