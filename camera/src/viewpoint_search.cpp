@@ -42,6 +42,9 @@ constexpr double kExitReach = 4.0;        // m: how far its path out goes before
 constexpr double kExitShortening = 0.05;  // m the path's point may move when its end comes in
 constexpr double kNotWorse = 0.05;        // m of free distance a way on may lose
 constexpr double kKeepOutMargin = 0.98;   // of the framing limit the keep-out aims at
+constexpr int kReachSteps = 4;            // estimates of where a shot stands back to
+constexpr double kReachOvershoot = 1.01;  // each a little beyond where 1 / distance says
+constexpr double kReachTolerance = 1e-3;  // m a probe's answer may fall short of its reach
 
 int bitCount(std::uint32_t v) {
   int n = 0;
@@ -216,7 +219,31 @@ inline bool ViewpointSearch::goodView(const Eigen::Vector3d& u, double free, int
   if (targets <= 0 || double(seen) / targets < s.minSeenFraction) return false;
   const double distance = std::min(ctx.userDistance, free);
   if (distance >= framedFrom_) return true;  // proven framed and outside, whatever the bearing
-  return framedFromOutside(u, distance, ctx);
+  if (framedFromOutside(u, distance, ctx)) return true;
+  // too big from the user's distance: the viewpoint stands back to its reach, if free that far
+  if (!(free > ctx.userDistance)) return false;
+  const Reach reach = reachAlong(u, ctx);
+  return reach.framed && free >= reach.distance - kReachTolerance;
+}
+
+ViewpointSearch::Reach ViewpointSearch::reachAlong(const Eigen::Vector3d& u,
+                                                   const SearchContext& ctx) const {
+  double r = ctx.userDistance;
+  if (!(r < framedFrom_)) return {r, true};
+  const double grown = ctx.nearRadius + kInsideMargin;
+  for (int k = 0; k <= kReachSteps; ++k) {
+    const Eigen::Vector3d eye = ctx.subject.focus + u * r;
+    if (insideSubject(ctx.subject, eye, grown)) {
+      r *= 2.0;
+    } else {
+      // the subject's height falls about as 1 / distance: where that says it fits, a little on
+      const double h = screenHeightFrom(ctx.subject, eye, ctx.lens);
+      if (h <= ctx.framingLimit) return {r, true};
+      r *= kReachOvershoot * h / ctx.framingLimit;
+    }
+    if (r >= framedFrom_) return {framedFrom_, true};
+  }
+  return {r, false};
 }
 
 bool ViewpointSearch::framedFromOutside(const Eigen::Vector3d& u, double distance,
@@ -547,14 +574,15 @@ void ViewpointSearch::swing(const ViewpointSearchSettings& s, double dt) {
 void ViewpointSearch::blendDistance(const SearchContext& ctx, const ViewpointSearchSettings& s,
                                     double dt) {
   if (exiting_) return;  // the exit path sets the distance
+  const double reach = reachAlong(unitOf(planned_.bearing), ctx).distance;
   if (!blending_ || !(s.modeBlendTime > 0.0f)) {
     blending_ = false;
-    planned_.distance = ctx.userDistance;
+    planned_.distance = reach;
     return;
   }
   blendElapsed_ += dt;
   const double k = smootherstep(blendElapsed_ / s.modeBlendTime);
-  planned_.distance = blendFrom_ + (ctx.userDistance - blendFrom_) * k;
+  planned_.distance = blendFrom_ + (reach - blendFrom_) * k;
   if (k >= 1.0) blending_ = false;
 }
 
@@ -709,8 +737,9 @@ void ViewpointSearch::publish(bool enabled, const Frame& frame, const SearchCont
   }
   if (swinging_) {  // the way just ahead, from the focus now
     lead_ = towards(waypoint(s), kLeadAngle);
-    addProbe(frame.player, frame.player + unitOf(lead_) * ctx.userDistance, &ctx.subject,
-             kLeadProbe, s);
+    const Eigen::Vector3d u = unitOf(lead_);
+    addProbe(frame.player, frame.player + u * reachAlong(u, ctx).distance, &ctx.subject, kLeadProbe,
+             s);
   }
   // the candidates from where the focus will be
   const Eigen::Vector3d focus = predictedFocus(frame, s);
@@ -731,7 +760,7 @@ void ViewpointSearch::publish(bool enabled, const Frame& frame, const SearchCont
   for (int k = 0; k < n; ++k) {  // the target at the bearing it keeps
     const Eigen::Vector3d u =
         chosen[k] == target_ ? unitOf(targetBearing_) : directions_[chosen[k]];
-    addProbe(focus, focus + u * ctx.userDistance, &subject, chosen[k], s);
+    addProbe(focus, focus + u * reachAlong(u, ctx).distance, &subject, chosen[k], s);
   }
 }
 

@@ -155,6 +155,14 @@ class ViewpointSearch {
   Eigen::Vector3d unitOf(const Bearing& b);
   bool goodView(const Eigen::Vector3d& u, double free, int seen, int targets,
                 const SearchContext& context, const ViewpointSearchSettings& s) const;
+  /// How far from the focus a viewpoint along unit `u` stands (m): the user's distance, or, where
+  /// the subject would show too big from there, as far as it is framed (`framed` false when a
+  /// few estimates did not get there); at most framedFrom_, where every bearing is framed.
+  struct Reach {
+    double distance;
+    bool framed;
+  };
+  Reach reachAlong(const Eigen::Vector3d& u, const SearchContext& context) const;
   /// goodView()'s shot-model part: from `distance` (m) along unit `u` the subject is framed
   /// and the eye outside it.
   bool framedFromOutside(const Eigen::Vector3d& u, double distance,

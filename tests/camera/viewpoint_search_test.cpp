@@ -426,6 +426,61 @@ TEST(ViewpointSearch, FollowsTheUsersOwnViewpointExactly) {
   EXPECT_NEAR(scene.search.status().distance, 8.0f, 1e-5f);
 }
 
+// The user's 1.75 m from 85 deg, the framing limit 1.02 times that shot (0.514302 picture
+// heights: 0.68 stays the limit). From 55 deg the subject covers 0.731650 picture heights at
+// 1.75 m (shot model): too big. The lowered candidate (0, -30) stands back to its reach, the
+// first estimate 1.75 x 0.731650 / 0.68 x 1.01 = 1.901751 m, where it covers 0.674792: framed.
+Scene closeUserScene() {
+  Scene scene(1.75);
+  scene.context.baseElevationDeg = 85.0;
+  scene.context.camera = kFocus + along(180, 85) * 1.75;
+  scene.routine = Pose{scene.context.camera, 0.0, -85.0};
+  const double open = openShotHeight(scene.context.subject, 1.75, 85.0, scene.context.lens);
+  EXPECT_NEAR(open, 0.514302, 1e-6);
+  scene.context.framingLimit = std::max(0.68, 1.02 * open);
+  return scene;
+}
+
+// Nothing in the way: the user's own close shot is kept, at the user's distance.
+TEST(ViewpointSearch, KeepsTheUsersCloseShotWhereItIsFree) {
+  Scene scene = closeUserScene();
+  Pose pose;
+  for (int i = 0; i < 100; ++i) pose = scene.step();
+  EXPECT_TRUE(scene.search.status().userViewpoint);
+  expectNear(pose.position, kFocus + along(180, 85) * 1.75, 1e-5);
+}
+
+// The player under a table: every line above 60 deg blocked 0.86 m out (the line of sight's
+// desired sweep says so of the planned line too), the lower ones clear. The search swings to
+// 55 deg and stands back to 1.901751 m there (above). Before, a candidate's probe reached only
+// the user's 1.75 m, from where no clear one framed the subject: the camera stayed under the
+// table, 0.86 m from the focus.
+TEST(ViewpointSearch, ACloseUserDistanceTooBigFromAnotherBearingStandsBackToItsReach) {
+  Scene scene = closeUserScene();
+  EXPECT_NEAR(
+      screenHeightFrom(scene.context.subject, kFocus + along(180, 55) * 1.75, scene.context.lens),
+      0.731650, 1e-6);
+  scene.world = [](const ViewProbe& p) {
+    const Eigen::Vector3d d = (p.to - p.from).cast<double>().normalized();
+    return std::asin(d.y()) > 60.0 * kDeg ? Answer{0.86, 0u} : clear(p);
+  };
+  Pose pose = scene.routine;
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d u = (pose.position.cast<double>() - kFocus).normalized();
+    scene.context.plannedFree = std::asin(u.y()) > 60.0 * kDeg ? 0.86 : 1e30;
+    pose = scene.step();
+  }
+  const ViewpointStatus s = scene.search.status();
+  EXPECT_FALSE(s.userViewpoint);
+  EXPECT_TRUE(s.goodShot);
+  EXPECT_NEAR(s.elevationDeg, 55.0f, 1e-4f);
+  EXPECT_NEAR(s.distance, 1.901751f, 1e-5f);
+  expectNear(pose.position, kFocus + along(180, 55) * 1.901751, 1e-5);
+  EXPECT_NEAR(
+      screenHeightFrom(scene.context.subject, pose.position.cast<double>(), scene.context.lens),
+      0.674792, 1e-5);
+}
+
 // In open space, 30 updates settled, then the base heading jumps 12 deg in one update: the user's
 // new direction (10.4 deg from its last answer, so without one) is kept, as it is after smaller
 // turns, not left for an answered candidate (it was, for 19 updates).
