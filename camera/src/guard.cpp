@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "line_of_sight.h"
 
 namespace gamecam::detail {
@@ -11,6 +13,19 @@ namespace gamecam::detail {
 namespace {
 constexpr double kSameNormal = 0.999;  // cosine: a start contact's normal is the last plane's
 constexpr double kOnPlane = 1e-3;      // m: the sweep starts on the last plane
+constexpr double kFacing = -0.5;       // cosine: two planes facing each other more are a slot
+constexpr double kNearPlane = 0.01;    // m: a sweep starting this near a plane (or behind) is on it
+
+// Puts `body` back on the free side of the plane through `point` with unit normal `n`, the
+// velocity into it removed. Returns whether it was behind.
+bool pushOut(Body& body, const Eigen::Vector3d& point, const Eigen::Vector3d& n) {
+  const double depth = n.dot(body.position - point);
+  if (depth >= 0.0) return false;
+  body.position -= n * depth;
+  const double into = n.dot(body.velocity);
+  if (into < 0.0) body.velocity -= n * into;
+  return true;
+}
 }  // namespace
 
 SphereSweep Guard::sweep() const {
@@ -40,7 +55,8 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
   const Eigen::Vector3d along = (to_ - from_) / length;
   const Eigen::Vector3d n =
       normal_.norm() > 1e-9 ? Eigen::Vector3d(normal_.normalized()) : Eigen::Vector3d(-along);
-  Eigen::Vector3d contact = from_ + along * std::max(0.0, contact_);
+  const Eigen::Vector3d met = from_ + along * std::max(0.0, contact_);  // the sphere's centre
+  Eigen::Vector3d contact = met;
   bool moved = false;
   if (contact_ <= 0.0 && normal_.norm() > 1e-9) {  // too near already: out, gradually
     outSpeed_ = std::min(double(s.rescueSpeed), outSpeed_ + double(s.rescueAcceleration) * dt);
@@ -57,8 +73,20 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
     outSpeed_ = 0.0;
     touching_ = true;  // the sphere's centre where it touches the face
   }
+  // an inside corner: a plane of the last update met at another face holds too while the
+  // sweep starts on it (one plane at a time, the camera slid along the new face into the old
+  // one: 0.2 m deep at a wall's corner, every other update)
+  const bool hadSecond = secondActive_;
+  secondActive_ = false;
+  if (hadPlane && holdsBeside(planePoint_, planeMet_, planeNormal_, met, n)) {
+    keepSecond(planePoint_, planeMet_, planeNormal_);
+  } else if (hadPlane && hadSecond &&
+             holdsBeside(secondPoint_, secondMet_, secondNormal_, met, n)) {
+    keepSecond(secondPoint_, secondMet_, secondNormal_);
+  }
   planeActive_ = true;
   planePoint_ = contact;
+  planeMet_ = met;
   planeNormal_ = n;
   if (keepPlane(body)) return true;
   const double into = n.dot(body.velocity);
@@ -66,13 +94,42 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
   return moved;
 }
 
+bool Guard::holdsBeside(const Eigen::Vector3d& point, const Eigen::Vector3d& pointMet,
+                        const Eigen::Vector3d& normal, const Eigen::Vector3d& met,
+                        const Eigen::Vector3d& n) const {
+  const double turn = normal.dot(n);
+  if (!(turn < kSameNormal) || !(turn > kFacing)) return false;  // the same face, or a slot
+  if (!(normal.dot(from_ - point) < kNearPlane)) return false;   // left it
+  // an inside corner: where the sphere met each face lies on the free side of the other (at an
+  // outside one the old face ends where the camera goes round)
+  return normal.dot(met - pointMet) > -kNearPlane && n.dot(pointMet - met) > -kNearPlane;
+}
+
+void Guard::keepSecond(const Eigen::Vector3d& point, const Eigen::Vector3d& met,
+                       const Eigen::Vector3d& normal) {
+  secondActive_ = true;
+  secondPoint_ = point;
+  secondMet_ = met;
+  secondNormal_ = normal;
+}
+
 bool Guard::keepPlane(Body& body) const {
   if (!planeActive_) return false;
-  const double depth = planeNormal_.dot(body.position - planePoint_);
-  if (depth >= 0.0) return false;
-  body.position -= planeNormal_ * depth;
-  const double into = planeNormal_.dot(body.velocity);
-  if (into < 0.0) body.velocity -= planeNormal_ * into;
+  const bool first = pushOut(body, planePoint_, planeNormal_);
+  if (!secondActive_ || !pushOut(body, secondPoint_, secondNormal_)) return first;
+  // the second plane took it back across the first (a wedge sharper than a right angle): onto
+  // the line the two share, the nearest point of it; the velocity along that line
+  if (planeNormal_.dot(body.position - planePoint_) < 0.0) {
+    const double c = planeNormal_.dot(secondNormal_);
+    const double d1 = planeNormal_.dot(planePoint_ - body.position);
+    const double d2 = secondNormal_.dot(secondPoint_ - body.position);
+    const double det = 1.0 - c * c;
+    body.position += planeNormal_ * ((d1 - c * d2) / det) + secondNormal_ * ((d2 - c * d1) / det);
+  }
+  if (planeNormal_.dot(body.velocity) < 0.0) {
+    const Eigen::Vector3d line = planeNormal_.cross(secondNormal_).normalized();
+    body.velocity = line * line.dot(body.velocity);
+  }
   return true;
 }
 

@@ -1,7 +1,8 @@
 // The guard as a stage of the camera (beyond the thesis): the camera's own motion over the next
 // update is published as a sphere sweep; the reported first contact and its normal become a
 // plane the camera does not cross after its next integration (it slides along it, the velocity
-// into the plane removed), so it neither enters geometry nor is teleported out of it.
+// into the plane removed), so it neither enters geometry nor is teleported out of it; at an
+// inside corner the last update's plane holds too.
 #pragma once
 
 #include <cstdint>
@@ -26,8 +27,9 @@ class Guard {
   /// also moves it out along the normal at a speed that grows by settings.rescueAcceleration up
   /// to settings.rescueSpeed (no jump). Returns whether it moved the body.
   bool constrain(Body& body, double dt, const GuardSettings& settings);
-  /// Keeps the body on the free side of the contact plane constrain() last used (whatever
-  /// moved it since), without a push out. Returns whether it moved the body.
+  /// Keeps the body on the free side of the contact plane constrain() last used, and of the one
+  /// before it at a corner (whatever moved it since), without a push out. Returns whether it
+  /// moved the body.
   bool keepPlane(Body& body) const;
   /// Publishes the sweep from `position` towards `predicted` (where the camera will be after
   /// the next update), extended by settings.extrapolate times that motion.
@@ -37,22 +39,37 @@ class Guard {
   void reset() {
     pending_ = false;
     planeActive_ = false;
+    secondActive_ = false;
     touching_ = false;
     outSpeed_ = 0.0;
   }
 
  private:
+  /// Whether the plane through `point` (met at `pointMet`) with unit `normal` holds beside a new
+  /// contact's plane (the sphere's centre `met` where it met it, `n`): another face of an inside
+  /// corner that the sweep starts on.
+  bool holdsBeside(const Eigen::Vector3d& point, const Eigen::Vector3d& pointMet,
+                   const Eigen::Vector3d& normal, const Eigen::Vector3d& met,
+                   const Eigen::Vector3d& n) const;
+  void keepSecond(const Eigen::Vector3d& point, const Eigen::Vector3d& met,
+                  const Eigen::Vector3d& normal);
+
   Eigen::Vector3d from_{0, 0, 0};
   Eigen::Vector3d to_{0, 0, 0};
   double radius_ = 0.0;
   bool pending_ = false;
   double contact_ = 0.0;
   Eigen::Vector3d normal_{0, 0, 0};
-  double outSpeed_ = 0.0;     // m/s of a push out of a start contact
-  bool planeActive_ = false;  // constrain() found a contact: the plane below holds
-  Eigen::Vector3d planePoint_{0, 0, 0};
+  double outSpeed_ = 0.0;                 // m/s of a push out of a start contact
+  bool planeActive_ = false;              // constrain() found a contact: the plane below holds
+  Eigen::Vector3d planePoint_{0, 0, 0};   // m, the plane (moved out with a push out)
+  Eigen::Vector3d planeMet_{0, 0, 0};     // m, the sphere's centre where the sweep met its face
   Eigen::Vector3d planeNormal_{0, 0, 0};  // unit, towards the free side
-  bool touching_ = false;  // the plane holds the sphere touching a face (not pushed out of one)
+  bool touching_ = false;      // the plane holds the sphere touching a face (not pushed out of one)
+  bool secondActive_ = false;  // the last update's plane holds too (a corner)
+  Eigen::Vector3d secondPoint_{0, 0, 0};
+  Eigen::Vector3d secondMet_{0, 0, 0};
+  Eigen::Vector3d secondNormal_{0, 0, 0};  // unit, towards the free side
 };
 
 }  // namespace gamecam::detail

@@ -17,6 +17,12 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
+void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol) {
+  EXPECT_NEAR(actual.x(), expected.x(), tol);
+  EXPECT_NEAR(actual.y(), expected.y(), tol);
+  EXPECT_NEAR(actual.z(), expected.z(), tol);
+}
+
 GuardSettings settings() {
   GuardSettings s;
   s.radius = 0.16f;
@@ -119,7 +125,9 @@ TEST(Guard, AWayOutIsNotUndoneByAnotherStagesMoveIn) {
 // normal: that is the touch, not a camera inside, so the plane stays at y = 0 (pushed to 0.0556
 // it would come back the update after: a camera on a roof over the player jittered 5.6 cm at
 // 30 Hz). A start contact with another normal (a second face, a corner) is a camera inside:
-// out by 0.1111 m (the ramp's second update) past where it started.
+// out by 0.1111 m (the ramp's second update) past where it started, the floor's plane held too
+// (an inside corner): from (0, -0.3, 0) out of the new plane to (0.210667, -0.019111, 0), then
+// onto the floor, (0.210667, 0, 0).
 TEST(Guard, ASphereHeldTouchingAFaceIsNotPushedOffIt) {
   Guard guard;
   Body body;
@@ -138,8 +146,94 @@ TEST(Guard, ASphereHeldTouchingAFaceIsNotPushedOffIt) {
   guard.report(0.0, {0.6, 0.8, 0});
   body.position = {0, -0.3, 0};
   EXPECT_TRUE(guard.constrain(body, kDt, settings()));
-  // on the plane through (0.6, 0.8, 0) x 0.1111 m with normal (0.6, 0.8, 0)
-  EXPECT_NEAR(Eigen::Vector3d(0.6, 0.8, 0).dot(body.position), 0.11111, 1e-5);
+  expectNear(body.position, {0.210667, 0, 0}, 1e-6);
+}
+
+// An inside corner: a wall whose sphere-centre plane is x = 0 (normal +X) and a floor-like face
+// with z = 0 (normal +Z). The first sweep meets the wall at (0, 0, 0.5): the camera is held on
+// x = 0 at (0, 0, 0.4). The next, from there down -Z, meets the second face at (0, 0, 0): both
+// planes hold, so a body integrated to (-0.2, 0, -0.3) at (-5, 1, -5) m/s ends at (0, 0, 0)
+// with (0, 1, 0) m/s. One plane at a time, it stayed 0.2 m into the wall (x = -0.2) moving on
+// into it at 5 m/s.
+TEST(Guard, KeepsBothFacesOfAnInsideCorner) {
+  Guard guard;
+  Body body;
+  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
+  guard.report(0.5, {1, 0, 0});
+  body.position = {-0.3, 0, 0.4};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  EXPECT_NEAR(body.position.x(), 0.0, 1e-12);
+  guard.publish(true, body.position, {0, 0, -0.1}, settings());  // extrapolated to z = -0.6
+  guard.report(0.4, {0, 0, 1});
+  body.position = {-0.2, 0, -0.3};
+  body.velocity = {-5, 1, -5};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  expectNear(body.position, {0, 0, 0}, 1e-12);
+  expectNear(body.velocity, {0, 1, 0}, 1e-12);
+  // a later stage carries it into the corner again: both still hold
+  body.position = {-0.1, 0.2, -0.1};
+  EXPECT_TRUE(guard.keepPlane(body));
+  expectNear(body.position, {0, 0.2, 0}, 1e-12);
+}
+
+// A wedge of 70 deg: the wall x = 0 (normal +X) and a face through the origin with normal
+// n = (cos 110, 0, sin 110) = (-0.3420, 0, 0.9397). From (0, 0, 0.5) along -n the sphere meets
+// it 0.5 sin 110 = 0.4698 m on. A body at (-0.1, 0.3, -0.2) pushed out of that face, to
+// (-0.1526, 0.3, -0.0555), lies behind the wall; pushed out of the wall, to (0, 0.3, -0.0555),
+// behind the face again: it goes to the nearest point of the line the two share, the Y axis,
+// (0, 0.3, 0), and its velocity (-1, 2, -1) m/s along that line, (0, 2, 0).
+TEST(Guard, PutsACameraInASharpWedgeOnItsCrease) {
+  Guard guard;
+  Body body;
+  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
+  guard.report(0.5, {1, 0, 0});
+  body.position = {-0.3, 0, 0.5};
+  guard.constrain(body, kDt, settings());
+  const double a = 110.0 * 3.14159265358979323846 / 180.0;
+  const Eigen::Vector3d n(std::cos(a), 0, std::sin(a));
+  guard.publish(true, body.position, Eigen::Vector3d(0, 0, 0.5) - n * 0.25, settings());
+  guard.report(0.5 * std::sin(a), n);
+  body.position = {-0.1, 0.3, -0.2};
+  body.velocity = {-1, 2, -1};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  expectNear(body.position, {0, 0.3, 0}, 1e-9);
+  expectNear(body.velocity, {0, 2, 0}, 1e-9);
+}
+
+// An outside corner: a block with x < 0, z > 0, its faces' sphere-centre planes x = 0 (normal
+// +X, for z > 0) and z = -0.16 (normal -Z, for x < 0). Held on x = 0 at (0, 0, 0.5), then come
+// down to (0, 0, -0.3), the camera sweeps round towards (-0.6, 0, 0.1) and meets the second face
+// at (-0.21, 0, -0.16): behind the wall's plane, so the wall's face ends there and its plane is
+// let go: a body integrated to (-0.5, 0, 0) is put only on z = -0.16, at (-0.5, 0, -0.16).
+TEST(Guard, LetsACameraGoRoundAnOutsideCorner) {
+  Guard guard;
+  Body body;
+  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
+  guard.report(0.5, {1, 0, 0});
+  body.position = {-0.3, 0, 0.5};
+  guard.constrain(body, kDt, settings());
+  guard.publish(true, {0, 0, -0.3}, {-0.3, 0, -0.1}, settings());  // extrapolated: (-0.6, 0, 0.1)
+  guard.report(0.35 * std::sqrt(0.52), {0, 0, -1});
+  body.position = {-0.5, 0, 0};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  expectNear(body.position, {-0.5, 0, -0.16}, 1e-9);
+}
+
+// A slot: after the wall x = 0 (normal +X) the sweep meets the facing wall x = 0.3 (normal -X):
+// the old plane is let go (held between both, a slot narrower than the sphere would shake it):
+// a body integrated to (-0.1, 0, 0.5), on the free side of the new plane, stays there.
+TEST(Guard, LetsGoOfAFacingWallInASlot) {
+  Guard guard;
+  Body body;
+  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
+  guard.report(0.5, {1, 0, 0});
+  body.position = {-0.3, 0, 0.5};
+  guard.constrain(body, kDt, settings());
+  guard.publish(true, {0, 0, 0.5}, {0.25, 0, 0.5}, settings());  // extrapolated to x = 0.5
+  guard.report(0.3, {-1, 0, 0});
+  body.position = {-0.1, 0, 0.5};
+  EXPECT_FALSE(guard.constrain(body, kDt, settings()));
+  expectNear(body.position, {-0.1, 0, 0.5}, 1e-12);
 }
 
 // dt 0.01 s, at most 3000 m/s^2: the velocity changes by at most 30 m/s an update.
