@@ -38,6 +38,7 @@ constexpr double kComfortable = 10.0;     // m: pulling in from further costs li
 constexpr double kShortenedShare = 0.2;   // of the pull-in cost for any shortening of the user's
 constexpr double kArrived = 0.5;          // deg: a swing this close to its waypoint is there
 constexpr double kExitDistance = 1.0;     // m: a camera starting this close leaves the head
+constexpr double kExitElevation = 70.0;   // deg: a way out of the head starts at least this high
 constexpr double kExitReach = 4.0;        // m: how far its path out goes before the blend
 constexpr double kExitShortening = 0.05;  // m the path's point may move when its end comes in
 constexpr double kNotWorse = 0.05;        // m of free distance a way on may lose
@@ -418,6 +419,7 @@ void ViewpointSearch::start(const SearchContext& ctx, const ViewpointSearchSetti
     exitWaiting_ = false;
     exitWaited_ = 0.0;
     exitPoint_ = offset;
+    planned_.bearing.elevation = std::max(planned_.bearing.elevation, kExitElevation);
     planned_.distance = std::min(ctx.userDistance, kExitReach);
     blendFrom_ = planned_.distance;
     blending_ = ctx.userDistance > kExitReach;

@@ -483,8 +483,9 @@ struct LeavingTheHeadBeforeAWall {
 // there the head fills the picture. The swung ones are clear; after 5 updates the way out leaves
 // along the one swung 90 deg, and 0.5 s after the switch the camera is 4.41 m from the focus
 // beside the player, 29 deg up, in front of the wall. Given up at once instead (exitPatience 0:
-// the spring takes the camera on from the head) it is held near the floor, 0.57-0.72 m from the
-// focus, the player filling the picture.
+// the spring takes the camera on from the head) it is held 1.34 m from the focus, short of a
+// framed shot (0.57-0.72 m near the floor while the way out left at the user's 30 deg; it
+// rises to 70 deg now).
 Eigen::Vector3f offsetAfterLeavingTheHeadBeforeAWall(float exitPatience) {
   CameraSettings s;
   s.search.exitPatience = exitPatience;
@@ -500,7 +501,7 @@ TEST(GuardedCamera, AWayOutOfTheHeadBlockedByAWallLeavesAlongAnotherLine) {
   const Eigen::Vector3f waited = offsetAfterLeavingTheHeadBeforeAWall(0.2f);
   EXPECT_NEAR(waited.norm(), 4.41, 0.05);
   EXPECT_LT(waited.z(), -0.8f * waited.norm());  // beside the player (the user's line: -X)
-  EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 0.75);
+  EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 1.4);
 }
 
 // The keep-out moves a camera that came in nearer than a framed shot out along its own line,
@@ -540,12 +541,13 @@ TEST(GuardedCamera, UnderTheSearchTheCurrentSweepReachesOutToTheDesiredDistance)
   EXPECT_LT(alone, 3.5f);
 }
 
-// On the way out of the head the aim turns with exitAimStiffness (1600/s^2) instead of the
+// On the way out of the head the aim turns with exitAimStiffness (6400/s^2) instead of the
 // search's aimStiffness (400). Before the wall (LeavingTheHeadBeforeAWall) the view turns from
 // level down to the player while the way out waits in the head, then follows the camera out
-// along the line swung 90 deg. The angle between the view and the focus 6 updates (0.1 s) after
-// the switch: 5.3 deg (72.5 at the first update), and 28.4 deg with 400; 17 updates (0.28 s)
-// after it, the camera on its way out sideways, 2.8 against 14.8.
+// along the line swung 90 deg. The angle between the view and the focus 2 updates after the
+// switch: 16.3 deg (71.0 with 400); 6 updates (0.1 s) after it 0.57 deg, and 33.0 with 400 (6.9
+// with 1600, the default before 25 Dec 2026); 17 updates (0.28 s) after it, the camera on its
+// way out sideways, 0.43 against 15.1 (2.9).
 std::vector<double> aimErrorsLeavingTheHeadBeforeAWall(float exitAimStiffness) {
   CameraSettings s;
   s.search.exitAimStiffness = exitAimStiffness;
@@ -567,11 +569,13 @@ std::vector<double> aimErrorsLeavingTheHeadBeforeAWall(float exitAimStiffness) {
 }
 
 TEST(GuardedCamera, TheAimTurnsRoundFastOnTheWayOutOfTheHead) {
-  const std::vector<double> fast = aimErrorsLeavingTheHeadBeforeAWall(1600.0f);
+  const std::vector<double> fast =
+      aimErrorsLeavingTheHeadBeforeAWall(CameraSettings{}.search.exitAimStiffness);
   const std::vector<double> slow = aimErrorsLeavingTheHeadBeforeAWall(400.0f);
-  EXPECT_LT(fast[5], 10.0);
+  EXPECT_LT(fast[1], 20.0);
+  EXPECT_LT(fast[5], 2.0);
   EXPECT_GT(slow[5], 20.0);
-  EXPECT_LT(fast[16], 4.0);
+  EXPECT_LT(fast[16], 1.0);
   EXPECT_GT(slow[16], 10.0);
 }
 

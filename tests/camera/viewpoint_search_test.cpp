@@ -593,19 +593,23 @@ TEST(ViewpointSearch, WaitsAtABlockedWayThenGoesOverTheTop) {
 // ---- out of and into first person ----
 
 // The camera starts 0.3 m above the focus (in the head): it leaves on a smootherstep path over
-// exitTime 0.2 s, straight to the user's direction at min(8, kExitReach 4) m, followed exactly.
+// exitTime 0.2 s towards the user's heading at min(8, kExitReach 4) m, followed exactly, raised to
+// kExitElevation 70 deg (seen from above the subject is framed nearer), the planned viewpoint
+// swinging down to the user's 30 deg meanwhile: 1000 deg/s^2 x 1/64 s more rate each update,
+// 0.244140625 k deg in the k-th (at most 150 deg/s: 2.34375 deg from the 10th).
 // After 1/64 s: x = 0.078125 (exitTime is the float 0.2f: to 1e-9), 10x^3 - 15x^4 + 6x^5 =
-// 0.0042270; the offset (0, 0.3, 0) + ((-3.4641016, 2, 0) - (0, 0.3, 0)) k =
-// (-0.0146429, 0.3071860, 0). The 13th update (0.203 s) ends it at F + 4 along(180, 30); then the
-// distance blends from 4 to 8 by smootherstep over modeBlendTime 0.8 s: 0.5 s on, x = 0.625,
-// 10x^3 - 15x^4 + 6x^5 = 0.7247925: 6.899170 m.
+// 0.0042270, the bearing 69.755859375 deg; the offset (0, 0.3, 0) + (4 along(180, 69.755859) -
+// (0, 0.3, 0)) k = (-0.0058506, 0.3145956, 0). The 13th update (0.203 s) ends it at
+// F + 4 along(180, 49.638671875) = F + (-2.5904230, 3.0479023, 0) (70 - 0.244140625 x 45 -
+// 2.34375 x 4); then the distance blends from 4 to 8 by smootherstep over modeBlendTime 0.8 s:
+// 0.5 s on, x = 0.625, 10x^3 - 15x^4 + 6x^5 = 0.7247925: 6.899170 m.
 TEST(ViewpointSearch, LeavesFirstPersonOnASmootherstepPathThenBlendsTheDistance) {
   Scene scene;
   scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
   const Pose first = scene.step();
   EXPECT_TRUE(scene.search.exiting());
-  expectNear(first.position, kFocus + Eigen::Vector3d(-0.0146429, 0.3071860, 0), 1e-7);
-  expectNear(scene.search.exitEnd(), kFocus + 4.0 * along(180, 30), 1e-9);
+  expectNear(first.position, kFocus + Eigen::Vector3d(-0.0058506, 0.3145956, 0), 1e-7);
+  expectNear(scene.search.exitEnd(), kFocus + 4.0 * along(180, 69.755859375), 1e-9);
   Body body;  // the keep-out leaves the way out alone
   body.position = first.position;
   Eigen::Vector3d out;
@@ -614,7 +618,7 @@ TEST(ViewpointSearch, LeavesFirstPersonOnASmootherstepPathThenBlendsTheDistance)
   EXPECT_TRUE(scene.search.exiting());
   const Pose end = scene.step();
   EXPECT_FALSE(scene.search.exiting());
-  expectNear(end.position, kFocus + 4.0 * along(180, 30), 1e-9);
+  expectNear(end.position, kFocus + Eigen::Vector3d(-2.5904230, 3.0479023, 0), 1e-7);
   scene.steps(31);
   const Pose blending = scene.step();
   // (modeBlendTime is the float 0.8f: x is 0.625 to 1e-8)
@@ -759,8 +763,10 @@ TEST(ViewpointSearch, AfterItsPatienceAWayOutLeavesAlongTheFreestLine) {
 
 // Something limits the way out's line further out than the camera: early on (2 updates: x =
 // 2/64 / 0.2 = 0.15625, k = 0.029765) its end comes in from 4 to 2.5 m, the path's point moving
-// by 1.5 k = 0.045 m (< 0.05): the way goes on and ends at F + 2.5 along(180, 30) on the 13th
-// update. Late (10 updates: k = 0.926675) a 2 m end would move it by 1.85 m: refused.
+// by 1.5 k = 0.045 m (< 0.05): the way goes on and ends at F + 2.5 along(180, 49.638671875) on
+// the 13th update (the planned viewpoint swinging down from 70 deg as in the test above: 51.98 deg
+// after 12 updates, 56.67 after 10). Late (10 updates: k = 0.926675) a 2 m end would move it
+// by 1.85 m: refused.
 TEST(ViewpointSearch, AWayOutLimitedFurtherOutEndsNearerInsteadOfStopping) {
   Scene scene;
   scene.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
@@ -769,10 +775,10 @@ TEST(ViewpointSearch, AWayOutLimitedFurtherOutEndsNearerInsteadOfStopping) {
   EXPECT_TRUE(scene.search.shortenExit(scene.context, 2.5));
   scene.steps(10);
   EXPECT_TRUE(scene.search.exiting());
-  expectNear(scene.search.exitEnd(), kFocus + 2.5 * along(180, 30), 1e-9);
+  expectNear(scene.search.exitEnd(), kFocus + 2.5 * along(180, 51.982421875), 1e-9);
   const Pose end = scene.step();
   EXPECT_FALSE(scene.search.exiting());
-  expectNear(end.position, kFocus + 2.5 * along(180, 30), 1e-9);
+  expectNear(end.position, kFocus + 2.5 * along(180, 49.638671875), 1e-9);
 
   Scene late;
   late.context.camera = kFocus + Eigen::Vector3d(0, 0.3, 0);
@@ -780,7 +786,7 @@ TEST(ViewpointSearch, AWayOutLimitedFurtherOutEndsNearerInsteadOfStopping) {
   ASSERT_TRUE(late.search.exiting());
   EXPECT_FALSE(late.search.shortenExit(late.context, 2.0));
   EXPECT_TRUE(late.search.shortenExit(late.context, 4.5));  // not nearer: nothing to do
-  expectNear(late.search.exitEnd(), kFocus + 4.0 * along(180, 30), 1e-9);
+  expectNear(late.search.exitEnd(), kFocus + 4.0 * along(180, 56.669921875), 1e-9);
 }
 
 // Switched to first person, the camera flies from where it is into the head (the routine's

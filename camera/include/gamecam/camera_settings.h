@@ -131,9 +131,9 @@ struct ViewpointSearchSettings {
   float aimStiffness = 400.0f;       ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
                                      ///< from where the camera is, with this stiffness (omega^2);
                                      ///< typical 36 .. 400
-  float exitAimStiffness = 1600.0f;  ///< 1/s^2: the same aim on the way out of first person
-                                     ///< (the view turns round to the player within ~0.1 s
-                                     ///< while the camera leaves the head); typical 400 .. 3600
+  float exitAimStiffness = 6400.0f;  ///< 1/s^2: the same aim on the way out of first person
+                                     ///< (the view turns round to the player within ~0.05 s
+                                     ///< while the camera leaves the head); typical 400 .. 12800
   float keepOutAcceleration = 500.0f;  ///< m/s^2: a camera nearer the player than a framed shot
                                        ///< moves out at a speed growing at this rate up to the
                                        ///< guard's rescueSpeed, falling at it again before the
@@ -143,7 +143,8 @@ struct ViewpointSearchSettings {
                                        ///< over this time (smootherstep); typical 0.3 .. 2
   float exitTime = 0.2f;               ///< s: leaving first person, the camera moves out of the
                           ///< player's head (from wherever first person's spring left it)
-                          ///< to the planned viewpoint on a smootherstep path
+                          ///< to the planned viewpoint (starting at least 70 deg up, where
+                          ///< the head is framed first) on a smootherstep path
                           ///< this long, followed exactly (not by the spring); 0: the
                           ///< spring takes it; typical 0.2 .. 1
   float exitPatience = 0.2f;  ///< s: a way out whose line is blocked too near for a framed shot
