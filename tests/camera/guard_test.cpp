@@ -149,6 +149,16 @@ TEST(Guard, ASphereHeldTouchingAFaceIsNotPushedOffIt) {
   expectNear(body.position, {0.210667, 0, 0}, 1e-6);
 }
 
+// The first sweep, from (0.5, 0, 0.5) towards -X, meets the wall whose sphere-centre plane is
+// x = 0 (normal +X) 0.5 m on: a body integrated to (-0.3, 0, z) is held on it at (0, 0, z).
+void holdOnTheWall(Guard& guard, Body& body, double z) {
+  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
+  guard.report(0.5, {1, 0, 0});
+  body.position = {-0.3, 0, z};
+  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
+  EXPECT_NEAR(body.position.x(), 0.0, 1e-12);
+}
+
 // An inside corner: a wall whose sphere-centre plane is x = 0 (normal +X) and a floor-like face
 // with z = 0 (normal +Z). The first sweep meets the wall at (0, 0, 0.5): the camera is held on
 // x = 0 at (0, 0, 0.4). The next, from there down -Z, meets the second face at (0, 0, 0): both
@@ -158,11 +168,7 @@ TEST(Guard, ASphereHeldTouchingAFaceIsNotPushedOffIt) {
 TEST(Guard, KeepsBothFacesOfAnInsideCorner) {
   Guard guard;
   Body body;
-  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
-  guard.report(0.5, {1, 0, 0});
-  body.position = {-0.3, 0, 0.4};
-  EXPECT_TRUE(guard.constrain(body, kDt, settings()));
-  EXPECT_NEAR(body.position.x(), 0.0, 1e-12);
+  holdOnTheWall(guard, body, 0.4);
   guard.publish(true, body.position, {0, 0, -0.1}, settings());  // extrapolated to z = -0.6
   guard.report(0.4, {0, 0, 1});
   body.position = {-0.2, 0, -0.3};
@@ -185,10 +191,7 @@ TEST(Guard, KeepsBothFacesOfAnInsideCorner) {
 TEST(Guard, PutsACameraInASharpWedgeOnItsCrease) {
   Guard guard;
   Body body;
-  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
-  guard.report(0.5, {1, 0, 0});
-  body.position = {-0.3, 0, 0.5};
-  guard.constrain(body, kDt, settings());
+  holdOnTheWall(guard, body, 0.5);
   const double a = 110.0 * 3.14159265358979323846 / 180.0;
   const Eigen::Vector3d n(std::cos(a), 0, std::sin(a));
   guard.publish(true, body.position, Eigen::Vector3d(0, 0, 0.5) - n * 0.25, settings());
@@ -208,10 +211,7 @@ TEST(Guard, PutsACameraInASharpWedgeOnItsCrease) {
 TEST(Guard, LetsACameraGoRoundAnOutsideCorner) {
   Guard guard;
   Body body;
-  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
-  guard.report(0.5, {1, 0, 0});
-  body.position = {-0.3, 0, 0.5};
-  guard.constrain(body, kDt, settings());
+  holdOnTheWall(guard, body, 0.5);
   guard.publish(true, {0, 0, -0.3}, {-0.3, 0, -0.1}, settings());  // extrapolated: (-0.6, 0, 0.1)
   guard.report(0.35 * std::sqrt(0.52), {0, 0, -1});
   body.position = {-0.5, 0, 0};
@@ -225,10 +225,7 @@ TEST(Guard, LetsACameraGoRoundAnOutsideCorner) {
 TEST(Guard, LetsGoOfAFacingWallInASlot) {
   Guard guard;
   Body body;
-  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
-  guard.report(0.5, {1, 0, 0});
-  body.position = {-0.3, 0, 0.5};
-  guard.constrain(body, kDt, settings());
+  holdOnTheWall(guard, body, 0.5);
   guard.publish(true, {0, 0, 0.5}, {0.25, 0, 0.5}, settings());  // extrapolated to x = 0.5
   guard.report(0.3, {-1, 0, 0});
   body.position = {-0.1, 0, 0.5};
