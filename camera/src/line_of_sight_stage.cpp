@@ -343,7 +343,7 @@ LineOfSightStage::RescueMove LineOfSightStage::rescueMove(const Eigen::Vector3d&
   if (!(move.speed > 0.0) || capsuleCount_ == 0) return RescueMove{};
   move.direction = rescueDirection_;
   const Eigen::Vector3d to = position + rescueDirection_ * (move.speed * dt);
-  if (clampIntoCapsules(to, capsules_, capsuleCount_) != to || (to - focus).norm() < rescueFloor_) {
+  if (!free(to) || (to - focus).norm() < rescueFloor_) {
     return RescueMove{};
   }
   move.step = to - position;

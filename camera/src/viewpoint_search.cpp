@@ -220,9 +220,8 @@ inline bool ViewpointSearch::goodView(const Eigen::Vector3d& u, double free, int
   if (targets <= 0 || double(seen) / targets < s.minSeenFraction) return false;
   const double distance = std::min(ctx.userDistance, free);
   if (distance >= framedFrom_) return true;  // proven framed and outside, whatever the bearing
-  if (framedFromOutside(u, distance, ctx)) return true;
-  // too big from the user's distance: the viewpoint stands back to its reach, if free that far
-  if (!(free > ctx.userDistance)) return false;
+  if (!(free > ctx.userDistance)) return framedFromOutside(u, distance, ctx);
+  // free beyond the user's distance: framed there, or as far as the viewpoint stands back to
   const Reach reach = reachAlong(u, ctx);
   return reach.framed && free >= reach.distance - kReachTolerance;
 }
@@ -574,9 +573,9 @@ void ViewpointSearch::swing(const ViewpointSearchSettings& s, double dt) {
 }
 
 void ViewpointSearch::blendDistance(const SearchContext& ctx, const ViewpointSearchSettings& s,
-                                    double dt) {
+                                    double dt, const Eigen::Vector3d& u) {
   if (exiting_) return;  // the exit path sets the distance
-  const double reach = reachAlong(unitOf(planned_.bearing), ctx).distance;
+  const double reach = reachAlong(u, ctx).distance;
   if (!blending_ || !(s.modeBlendTime > 0.0f)) {
     blending_ = false;
     planned_.distance = reach;
@@ -613,9 +612,9 @@ Pose ViewpointSearch::steer(const Frame& frame, const SearchContext& ctx, const 
   } else {
     swing(s, frame.dt);
   }
-  blendDistance(ctx, s, frame.dt);
-
   const Eigen::Vector3d u = unitOf(planned_.bearing);
+  blendDistance(ctx, s, frame.dt, u);
+
   Pose pose;
   pose.position = ctx.subject.focus + u * planned_.distance;
   if (exiting_ && exitWaiting_) {  // riding with the focus where the way has come to

@@ -204,7 +204,9 @@ class ViewpointSearch {
   /// While the way out waits: leaves along the target's line once it gives a good shot, or
   /// gives up the way out after `exitPatience`.
   void leaveWhenGood(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
-  void blendDistance(const SearchContext& context, const ViewpointSearchSettings& s, double dt);
+  /// The planned distance of this update, towards the reach along the planned unit `u`.
+  void blendDistance(const SearchContext& context, const ViewpointSearchSettings& s, double dt,
+                     const Eigen::Vector3d& u);
   /// First person: the routine's pose, reached on a smootherstep path after a switch.
   Pose enter(const Frame& frame, const SearchContext& context, const Pose& routine,
              const ViewpointSearchSettings& s);
