@@ -161,9 +161,9 @@ TEST(CameraGlue, AnswersTheSmartCamerasViewProbesWithTheirFreeDistanceAndHiddenT
   for (int k = 0; k < toward.targetCount; ++k) {
     EXPECT_FALSE(world.segmentBlocked(eye, toward.targets[k])) << "target " << k;
   }
-  // and its own motion, swept with a sphere just over the near-plane sphere's
+  // and its own motion, swept with a sphere 6 cm over the near-plane sphere's
   const SphereSweep motion = camera.sphereSweep(SweepKind::Motion);
-  EXPECT_FLOAT_EQ(motion.radius, 0.16f);
+  EXPECT_FLOAT_EQ(motion.radius, 0.2f);
 }
 
 TEST(SphereSweepHit, GivesTheContactNormalFacingTheSphere) {

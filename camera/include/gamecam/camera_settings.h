@@ -66,8 +66,9 @@ struct LineOfSightSettings {
 /// reported contact becomes a plane the camera does not cross (it slides along it), so it never
 /// enters geometry and never jumps out of it.
 struct GuardSettings {
-  float radius = 0.16f;       ///< m, radius of the motion sweep: it must exceed the near-plane
-                              ///< sphere (~0.14 m here); typical 0.15 .. 0.4
+  float radius = 0.2f;        ///< m, radius of the motion sweep: it must exceed the near-plane
+                              ///< sphere (~0.14 m here) by more than the camera strays from the
+                              ///< line it predicted (the margin); typical 0.15 .. 0.4
   float extrapolate = 1.0f;   ///< the sweep goes this many predicted updates' motions further than
                               ///< the next update (the update's motion is not known exactly);
                               ///< typical 0.5 .. 3

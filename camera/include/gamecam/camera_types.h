@@ -75,7 +75,7 @@ enum class SweepKind {
             ///< lookAheadTime; where it is blocked the player will stop, so the look-ahead
             ///< starts no further
   Motion,   ///< the camera's own motion (Avoidance::Guard): from where it is past where it
-            ///< will be after the next update, radius guard.radius (0.16 m); report the contact
+            ///< will be after the next update, radius guard.radius (0.2 m); report the contact
             ///< normal too (out of the surface, towards the side the sphere came from; at a start
             ///< contact away from the geometry touched): the camera does not cross that plane
 };
