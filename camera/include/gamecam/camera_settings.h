@@ -75,7 +75,7 @@ struct GuardSettings {
   float rescueSpeed = 20.0f;  ///< m/s: a camera found nearer geometry than the radius is moved
                               ///< out along the contact's normal at most this fast (no jump);
                               ///< typical 5 .. 30
-  float rescueAcceleration = 100.0f;  ///< m/s^2: the speed of that way out grows at this rate;
+  float rescueAcceleration = 150.0f;  ///< m/s^2: the speed of that way out grows at this rate;
                                       ///< typical 50 .. 1000
   float maxAcceleration = 3000.0f;    ///< m/s^2: the camera's velocity changes by at most this
                                       ///< much per second between updates outside first person,
