@@ -64,8 +64,8 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
     // the plane goes out with it: whatever moved the camera in this update, it ends out there;
     // not from a plane that held the sphere touching a face, met again with its normal (not
     // inside: pushed off it, the camera would come back onto it the next update)
-    const bool touching = hadPlane && touching_ && n.dot(planeNormal_) > kSameNormal &&
-                          std::abs(planeNormal_.dot(from_ - planePoint_)) < kOnPlane;
+    const bool touching = hadPlane && touching_ && n.dot(plane_.normal) > kSameNormal &&
+                          std::abs(plane_.normal.dot(from_ - plane_.point)) < kOnPlane;
     if (!touching) contact += n * (outSpeed_ * dt);
     touching_ = touching;
     moved = true;
@@ -78,56 +78,47 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
   // one: 0.2 m deep at a wall's corner, every other update)
   const bool hadSecond = secondActive_;
   secondActive_ = false;
-  if (hadPlane && holdsBeside(planePoint_, planeMet_, planeNormal_, met, n)) {
-    keepSecond(planePoint_, planeMet_, planeNormal_);
-  } else if (hadPlane && hadSecond &&
-             holdsBeside(secondPoint_, secondMet_, secondNormal_, met, n)) {
-    keepSecond(secondPoint_, secondMet_, secondNormal_);
+  if (hadPlane && holdsBeside(plane_, met, n)) {
+    secondActive_ = true;
+    second_ = plane_;
+  } else if (hadPlane && hadSecond && holdsBeside(second_, met, n)) {
+    secondActive_ = true;  // second_ stays
   }
   planeActive_ = true;
-  planePoint_ = contact;
-  planeMet_ = met;
-  planeNormal_ = n;
+  plane_ = Plane{contact, met, n};
   if (keepPlane(body)) return true;
   const double into = n.dot(body.velocity);
   if (moved && into < 0.0) body.velocity -= n * into;
   return moved;
 }
 
-bool Guard::holdsBeside(const Eigen::Vector3d& point, const Eigen::Vector3d& pointMet,
-                        const Eigen::Vector3d& normal, const Eigen::Vector3d& met,
+bool Guard::holdsBeside(const Plane& old, const Eigen::Vector3d& met,
                         const Eigen::Vector3d& n) const {
-  const double turn = normal.dot(n);
-  if (!(turn < kSameNormal) || !(turn > kFacing)) return false;  // the same face, or a slot
-  if (!(normal.dot(from_ - point) < kNearPlane)) return false;   // left it
+  const double turn = old.normal.dot(n);
+  if (!(turn < kSameNormal) || !(turn > kFacing)) return false;         // the same face, or a slot
+  if (!(old.normal.dot(from_ - old.point) < kNearPlane)) return false;  // left it
   // an inside corner: where the sphere met each face lies on the free side of the other (at an
   // outside one the old face ends where the camera goes round)
-  return normal.dot(met - pointMet) > -kNearPlane && n.dot(pointMet - met) > -kNearPlane;
-}
-
-void Guard::keepSecond(const Eigen::Vector3d& point, const Eigen::Vector3d& met,
-                       const Eigen::Vector3d& normal) {
-  secondActive_ = true;
-  secondPoint_ = point;
-  secondMet_ = met;
-  secondNormal_ = normal;
+  return old.normal.dot(met - old.met) > -kNearPlane && n.dot(old.met - met) > -kNearPlane;
 }
 
 bool Guard::keepPlane(Body& body) const {
   if (!planeActive_) return false;
-  const bool first = pushOut(body, planePoint_, planeNormal_);
-  if (!secondActive_ || !pushOut(body, secondPoint_, secondNormal_)) return first;
+  const Eigen::Vector3d& n1 = plane_.normal;
+  const Eigen::Vector3d& n2 = second_.normal;
+  const bool first = pushOut(body, plane_.point, n1);
+  if (!secondActive_ || !pushOut(body, second_.point, n2)) return first;
   // the second plane took it back across the first (a wedge sharper than a right angle): onto
   // the line the two share, the nearest point of it; the velocity along that line
-  if (planeNormal_.dot(body.position - planePoint_) < 0.0) {
-    const double c = planeNormal_.dot(secondNormal_);
-    const double d1 = planeNormal_.dot(planePoint_ - body.position);
-    const double d2 = secondNormal_.dot(secondPoint_ - body.position);
+  const double d1 = n1.dot(plane_.point - body.position);
+  if (d1 > 0.0) {
+    const double c = n1.dot(n2);
+    const double d2 = n2.dot(second_.point - body.position);
     const double det = 1.0 - c * c;
-    body.position += planeNormal_ * ((d1 - c * d2) / det) + secondNormal_ * ((d2 - c * d1) / det);
+    body.position += n1 * ((d1 - c * d2) / det) + n2 * ((d2 - c * d1) / det);
   }
-  if (planeNormal_.dot(body.velocity) < 0.0) {
-    const Eigen::Vector3d line = planeNormal_.cross(secondNormal_).normalized();
+  if (n1.dot(body.velocity) < 0.0) {
+    const Eigen::Vector3d line = n1.cross(n2).normalized();
     body.velocity = line * line.dot(body.velocity);
   }
   return true;

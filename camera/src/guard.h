@@ -45,14 +45,16 @@ class Guard {
   }
 
  private:
-  /// Whether the plane through `point` (met at `pointMet`) with unit `normal` holds beside a new
-  /// contact's plane (the sphere's centre `met` where it met it, `n`): another face of an inside
-  /// corner that the sweep starts on.
-  bool holdsBeside(const Eigen::Vector3d& point, const Eigen::Vector3d& pointMet,
-                   const Eigen::Vector3d& normal, const Eigen::Vector3d& met,
-                   const Eigen::Vector3d& n) const;
-  void keepSecond(const Eigen::Vector3d& point, const Eigen::Vector3d& met,
-                  const Eigen::Vector3d& normal);
+  /// A contact's plane: through `point` (moved out with a push out), unit `normal` towards the
+  /// free side, `met` the sphere's centre where the sweep met its face.
+  struct Plane {
+    Eigen::Vector3d point{0, 0, 0};   // m
+    Eigen::Vector3d met{0, 0, 0};     // m
+    Eigen::Vector3d normal{0, 0, 0};  // unit
+  };
+  /// Whether `old` holds beside a new contact's plane (the sphere's centre `met` where it met
+  /// it, normal `n`): another face of an inside corner that the sweep starts on.
+  bool holdsBeside(const Plane& old, const Eigen::Vector3d& met, const Eigen::Vector3d& n) const;
 
   Eigen::Vector3d from_{0, 0, 0};
   Eigen::Vector3d to_{0, 0, 0};
@@ -60,16 +62,12 @@ class Guard {
   bool pending_ = false;
   double contact_ = 0.0;
   Eigen::Vector3d normal_{0, 0, 0};
-  double outSpeed_ = 0.0;                 // m/s of a push out of a start contact
-  bool planeActive_ = false;              // constrain() found a contact: the plane below holds
-  Eigen::Vector3d planePoint_{0, 0, 0};   // m, the plane (moved out with a push out)
-  Eigen::Vector3d planeMet_{0, 0, 0};     // m, the sphere's centre where the sweep met its face
-  Eigen::Vector3d planeNormal_{0, 0, 0};  // unit, towards the free side
+  double outSpeed_ = 0.0;     // m/s of a push out of a start contact
+  bool planeActive_ = false;  // constrain() found a contact: plane_ holds
+  Plane plane_;
   bool touching_ = false;      // the plane holds the sphere touching a face (not pushed out of one)
-  bool secondActive_ = false;  // the last update's plane holds too (a corner)
-  Eigen::Vector3d secondPoint_{0, 0, 0};
-  Eigen::Vector3d secondMet_{0, 0, 0};
-  Eigen::Vector3d secondNormal_{0, 0, 0};  // unit, towards the free side
+  bool secondActive_ = false;  // the last update's plane holds too (a corner): second_
+  Plane second_;
 };
 
 }  // namespace gamecam::detail

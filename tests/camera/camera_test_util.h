@@ -26,6 +26,13 @@ inline void expectNear(const Eigen::Vector3f& actual, const Eigen::Vector3f& exp
   EXPECT_NEAR(actual.z(), expected.z(), tolerance);
 }
 
+inline void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected,
+                       double tolerance) {
+  EXPECT_NEAR(actual.x(), expected.x(), tolerance);
+  EXPECT_NEAR(actual.y(), expected.y(), tolerance);
+  EXPECT_NEAR(actual.z(), expected.z(), tolerance);
+}
+
 /// Updates the camera `frames` times with a still player.
 inline void hold(GameCamera& camera, int frames, float dt, const Eigen::Vector3f& player,
                  const Eigen::Vector3f& orientation, const PadInput& pad = PadInput{}) {

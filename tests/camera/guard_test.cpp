@@ -17,11 +17,7 @@ namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol) {
-  EXPECT_NEAR(actual.x(), expected.x(), tol);
-  EXPECT_NEAR(actual.y(), expected.y(), tol);
-  EXPECT_NEAR(actual.z(), expected.z(), tol);
-}
+using test::expectNear;
 
 GuardSettings settings() {
   GuardSettings s;
