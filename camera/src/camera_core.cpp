@@ -628,7 +628,7 @@ void CameraCore::publish(const Frame& f, const Pose& uncorrected, const SearchCo
     next += lineOfSight_.rescueStep(next, nextFocus, lastDt_, settings_.guard.rescueSpeed,
                                     settings_.guard.rescueAcceleration);
   }
-  guard_.publish(uses(Avoidance::Guard), body_.position, next, settings_.guard);
+  guard_.publish(uses(Avoidance::Guard), body_.position, next, lastDt_, settings_.guard);
   retrace_.publish(body_.position);
   rebuildView();
 }

@@ -34,9 +34,10 @@ bool LineOfSightSettings::valid() const {
 }
 
 bool GuardSettings::valid() const {
-  return allFinite({radius, extrapolate, rescueSpeed, rescueAcceleration, maxAcceleration}) &&
+  return allFinite({radius, extrapolate, rescueSpeed, rescueAcceleration, brakeAcceleration,
+                    maxAcceleration}) &&
          radius > 0 && extrapolate >= 0 && rescueSpeed > 0 && rescueAcceleration > 0 &&
-         maxAcceleration > 0;
+         brakeAcceleration > 0 && maxAcceleration > 0;
 }
 
 bool SubjectSettings::valid() const {

@@ -89,7 +89,20 @@ bool Guard::constrain(Body& body, double dt, const GuardSettings& s) {
   if (keepPlane(body)) return true;
   const double into = n.dot(body.velocity);
   if (moved && into < 0.0) body.velocity -= n * into;
-  return moved;
+  return brake(body, dt, s) || moved;
+}
+
+bool Guard::brake(Body& body, double dt, const GuardSettings& s) const {
+  // the most speed into the plane from which, slowing by a*dt an update and moving on at the
+  // slower speed, the camera stops on it: v^2/(2a) + v*dt/2 = gap
+  const double a = s.brakeAcceleration;
+  const double gap = std::max(0.0, plane_.normal.dot(body.position - plane_.point));
+  const double half = 0.5 * a * dt;
+  const double most = std::sqrt(half * half + 2.0 * a * gap) - half;
+  const double into = -plane_.normal.dot(body.velocity);
+  if (!(into > most)) return false;
+  body.velocity += plane_.normal * (into - most);
+  return true;
 }
 
 bool Guard::holdsBeside(const Plane& old, const Eigen::Vector3d& met,
@@ -125,10 +138,18 @@ bool Guard::keepPlane(Body& body) const {
 }
 
 void Guard::publish(bool enabled, const Eigen::Vector3d& position, const Eigen::Vector3d& predicted,
-                    const GuardSettings& s) {
+                    double dt, const GuardSettings& s) {
   pending_ = false;
   from_ = position;
-  to_ = predicted + (predicted - position) * double(s.extrapolate);
+  const Eigen::Vector3d motion = predicted - position;
+  to_ = predicted + motion * double(s.extrapolate);
+  // a fast camera's sweep goes on as far as it needs to stop (v^2 / 2a), so brake() has room
+  const double step = motion.norm();
+  if (dt > 0.0 && step > 0.0) {
+    const double v = step / dt;
+    const double stopping = v * v / (2.0 * double(s.brakeAcceleration));
+    if (stopping > step * double(s.extrapolate)) to_ = predicted + motion * (stopping / step);
+  }
   radius_ = enabled ? double(s.radius) : 0.0;
 }
 

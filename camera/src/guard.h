@@ -32,9 +32,10 @@ class Guard {
   /// moved the body.
   bool keepPlane(Body& body) const;
   /// Publishes the sweep from `position` towards `predicted` (where the camera will be after
-  /// the next update), extended by settings.extrapolate times that motion.
+  /// the next update, `dt` s on), extended by settings.extrapolate times that motion, or as far
+  /// as the camera at that speed needs to stop at settings.brakeAcceleration when that is further.
   void publish(bool enabled, const Eigen::Vector3d& position, const Eigen::Vector3d& predicted,
-               const GuardSettings& settings);
+               double dt, const GuardSettings& settings);
   /// Forgets the pending contact and the plane (the camera was placed elsewhere).
   void reset() {
     pending_ = false;
@@ -55,6 +56,9 @@ class Guard {
   /// Whether `old` holds beside a new contact's plane (the sphere's centre `met` where it met
   /// it, normal `n`): another face of an inside corner that the sweep starts on.
   bool holdsBeside(const Plane& old, const Eigen::Vector3d& met, const Eigen::Vector3d& n) const;
+  /// Slows the body's velocity into plane_ so that it can stop on it at brakeAcceleration.
+  /// Returns whether it did.
+  bool brake(Body& body, double dt, const GuardSettings& settings) const;
 
   Eigen::Vector3d from_{0, 0, 0};
   Eigen::Vector3d to_{0, 0, 0};

@@ -190,7 +190,10 @@ TEST(BadInput, ABadValueInAnySettingsGroupIsRejected) {
   s = CameraSettings{};
   s.search.keepOutAcceleration = 0.0f;  // a keep-out that never moves
   camera.setSettings(s);
-  EXPECT_EQ(camera.diagnostics().rejectedInputs, 4u);
+  s = CameraSettings{};
+  s.guard.brakeAcceleration = 0.0f;  // a brake that never slows
+  camera.setSettings(s);
+  EXPECT_EQ(camera.diagnostics().rejectedInputs, 5u);
   EXPECT_FLOAT_EQ(camera.settings().guard.maxAcceleration, CameraSettings{}.guard.maxAcceleration);
   EXPECT_TRUE(CameraSettings{}.valid());
 }

@@ -25,25 +25,61 @@ GuardSettings settings() {
   s.extrapolate = 1.0f;
   s.rescueSpeed = 12.0f;
   s.rescueAcceleration = 200.0f;
+  s.brakeAcceleration = 3600.0f;  // a camera at 60 m/s stops within 0.5 m: the sweep is the
+                                  // extrapolation's, the plane stops it unbraked
   return s;
 }
 
 // From the origin towards (1, 0, 0): extrapolated once, the sweep ends at (2, 0, 0).
 TEST(Guard, PublishesTheNextMotionExtendedByTheExtrapolation) {
   Guard guard;
-  guard.publish(true, {0, 0, 0}, {1, 0, 0}, settings());
+  guard.publish(true, {0, 0, 0}, {1, 0, 0}, kDt, settings());
   const SphereSweep s = guard.sweep();
   EXPECT_FLOAT_EQ(s.to.x(), 2.0f);
   EXPECT_FLOAT_EQ(s.radius, 0.16f);
-  guard.publish(false, {0, 0, 0}, {1, 0, 0}, settings());
+  guard.publish(false, {0, 0, 0}, {1, 0, 0}, kDt, settings());
   EXPECT_FLOAT_EQ(guard.sweep().radius, 0.0f) << "disabled: nothing to test";
+}
+
+// 1 m in an update of 0.02 s is 50 m/s; braking at 1000 m/s^2 it needs 50^2 / 2000 = 1.25 m to
+// stop: the sweep goes that far beyond the next position, to x = 2.25 (not the extrapolation's 2);
+// at 0.02 m an update (1 m/s) the extrapolation's is further.
+TEST(Guard, AFastCamerasSweepReachesAsFarAsItNeedsToStop) {
+  GuardSettings s = settings();
+  s.brakeAcceleration = 1000.0f;
+  Guard guard;
+  guard.publish(true, {0, 0, 0}, {1, 0, 0}, 0.02, s);
+  EXPECT_NEAR(guard.sweep().to.x(), 2.25f, 1e-6f);
+  guard.publish(true, {0, 0, 0}, {0.02, 0, 0}, 0.02, s);
+  EXPECT_NEAR(guard.sweep().to.x(), 0.04f, 1e-6f);
+}
+
+// That sweep meets a wall 2 m on (normal -X): the plane x = 2. The camera integrated to x = 0.8
+// at 50 m/s is 1.2 m from it; slowing by a*dt = 20 m/s an update and moving on at the slower
+// speed it stops there from v with v^2 / 2000 + v * 0.01 = 1.2, v = sqrt(10^2 + 2400) - 10 = 40
+// m/s: braked to 40 m/s, its 5 m/s along the wall kept. At 30 m/s it is left alone.
+TEST(Guard, SlowsACameraFlyingAtAContactSoItCanStopOnItsPlane) {
+  GuardSettings s = settings();
+  s.brakeAcceleration = 1000.0f;
+  for (const double speed : {50.0, 30.0}) {
+    Guard guard;
+    guard.publish(true, {0, 0, 0}, {1, 0, 0}, 0.02, s);
+    guard.report(2.0, {-1, 0, 0});
+    Body body;
+    body.position = {0.8, 0, 0};
+    body.velocity = {speed, 0, 5};
+    EXPECT_EQ(guard.constrain(body, 0.02, s), speed > 40.0);
+    EXPECT_NEAR(body.velocity.x(), std::min(speed, 40.0), 1e-9);
+    EXPECT_NEAR(body.velocity.z(), 5.0, 1e-12);
+    EXPECT_NEAR(body.position.x(), 0.8, 1e-12) << "only its velocity changes";
+  }
 }
 
 // A wall met 0.5 m along the sweep, normal -X: the camera integrated to x = 1 at 60 m/s is put
 // back on the plane x = 0.5 and loses the 60 m/s into it, not its 5 m/s along it.
 TEST(Guard, StopsTheCameraAtTheContactsPlaneAndKeepsItsSlide) {
   Guard guard;
-  guard.publish(true, {0, 0, 0}, {1, 0, 0}, settings());
+  guard.publish(true, {0, 0, 0}, {1, 0, 0}, kDt, settings());
   guard.report(0.5, {-1, 0, 0});
   Body body;
   body.position = {1, 0, 0};
@@ -68,7 +104,7 @@ TEST(Guard, StopsTheCameraAtTheContactsPlaneAndKeepsItsSlide) {
 
 TEST(Guard, LeavesAClearMotionAlone) {
   Guard guard;
-  guard.publish(true, {0, 0, 0}, {1, 0, 0}, settings());
+  guard.publish(true, {0, 0, 0}, {1, 0, 0}, kDt, settings());
   guard.report(2.0, {0, 0, 0});  // the sweep's whole length: clear
   Body body;
   body.position = {1, 0, 0};
@@ -85,16 +121,16 @@ TEST(Guard, MovesACameraTouchingGeometryOutAtARampedSpeed) {
   Body body;
   const double expected[] = {0.05556, 0.16667, 0.33333, 0.53333};
   for (double y : expected) {
-    guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), settings());
+    guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), kDt, settings());
     guard.report(0.0, {0, 1, 0});
     EXPECT_TRUE(guard.constrain(body, kDt, settings()));
     EXPECT_NEAR(body.position.y(), y, 1e-5);
   }
   // clear again: the ramp starts from zero next time
-  guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), settings());
+  guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), kDt, settings());
   guard.report(2.0, {0, 0, 0});
   EXPECT_FALSE(guard.constrain(body, kDt, settings()));
-  guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), settings());
+  guard.publish(true, body.position, body.position + Eigen::Vector3d(1, 0, 0), kDt, settings());
   guard.report(0.0, {0, 1, 0});
   guard.constrain(body, kDt, settings());
   EXPECT_NEAR(body.position.y(), 0.53333 + 0.05556, 1e-5);
@@ -107,7 +143,7 @@ TEST(Guard, MovesACameraTouchingGeometryOutAtARampedSpeed) {
 TEST(Guard, AWayOutIsNotUndoneByAnotherStagesMoveIn) {
   Guard guard;
   Body body;
-  guard.publish(true, body.position, body.position + Eigen::Vector3d(0, -1, 0), settings());
+  guard.publish(true, body.position, body.position + Eigen::Vector3d(0, -1, 0), kDt, settings());
   guard.report(0.0, {0, 1, 0});
   body.position.y() = -0.3;
   body.velocity = {0, -12, 0};
@@ -128,17 +164,17 @@ TEST(Guard, ASphereHeldTouchingAFaceIsNotPushedOffIt) {
   Guard guard;
   Body body;
   body.position = {0, 0.5, 0};
-  guard.publish(true, body.position, {0, -0.5, 0}, settings());
+  guard.publish(true, body.position, {0, -0.5, 0}, kDt, settings());
   guard.report(0.5, {0, 1, 0});
   body.position.y() = -0.2;
   EXPECT_TRUE(guard.constrain(body, kDt, settings()));
   EXPECT_NEAR(body.position.y(), 0.0, 1e-12);
-  guard.publish(true, body.position, {0, -1, 0}, settings());
+  guard.publish(true, body.position, {0, -1, 0}, kDt, settings());
   guard.report(0.0, {0, 1, 0});
   body.position.y() = -0.3;
   EXPECT_TRUE(guard.constrain(body, kDt, settings()));
   EXPECT_NEAR(body.position.y(), 0.0, 1e-12);
-  guard.publish(true, body.position, {0, -1, 0}, settings());
+  guard.publish(true, body.position, {0, -1, 0}, kDt, settings());
   guard.report(0.0, {0.6, 0.8, 0});
   body.position = {0, -0.3, 0};
   EXPECT_TRUE(guard.constrain(body, kDt, settings()));
@@ -148,7 +184,7 @@ TEST(Guard, ASphereHeldTouchingAFaceIsNotPushedOffIt) {
 // The first sweep, from (0.5, 0, 0.5) towards -X, meets the wall whose sphere-centre plane is
 // x = 0 (normal +X) 0.5 m on: a body integrated to (-0.3, 0, z) is held on it at (0, 0, z).
 void holdOnTheWall(Guard& guard, Body& body, double z) {
-  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, settings());
+  guard.publish(true, {0.5, 0, 0.5}, {-0.5, 0, 0.5}, kDt, settings());
   guard.report(0.5, {1, 0, 0});
   body.position = {-0.3, 0, z};
   EXPECT_TRUE(guard.constrain(body, kDt, settings()));
@@ -165,7 +201,7 @@ TEST(Guard, KeepsBothFacesOfAnInsideCorner) {
   Guard guard;
   Body body;
   holdOnTheWall(guard, body, 0.4);
-  guard.publish(true, body.position, {0, 0, -0.1}, settings());  // extrapolated to z = -0.6
+  guard.publish(true, body.position, {0, 0, -0.1}, kDt, settings());  // extrapolated to z = -0.6
   guard.report(0.4, {0, 0, 1});
   body.position = {-0.2, 0, -0.3};
   body.velocity = {-5, 1, -5};
@@ -190,7 +226,7 @@ TEST(Guard, PutsACameraInASharpWedgeOnItsCrease) {
   holdOnTheWall(guard, body, 0.5);
   const double a = 110.0 * 3.14159265358979323846 / 180.0;
   const Eigen::Vector3d n(std::cos(a), 0, std::sin(a));
-  guard.publish(true, body.position, Eigen::Vector3d(0, 0, 0.5) - n * 0.25, settings());
+  guard.publish(true, body.position, Eigen::Vector3d(0, 0, 0.5) - n * 0.25, kDt, settings());
   guard.report(0.5 * std::sin(a), n);
   body.position = {-0.1, 0.3, -0.2};
   body.velocity = {-1, 2, -1};
@@ -208,7 +244,8 @@ TEST(Guard, LetsACameraGoRoundAnOutsideCorner) {
   Guard guard;
   Body body;
   holdOnTheWall(guard, body, 0.5);
-  guard.publish(true, {0, 0, -0.3}, {-0.3, 0, -0.1}, settings());  // extrapolated: (-0.6, 0, 0.1)
+  guard.publish(true, {0, 0, -0.3}, {-0.3, 0, -0.1}, kDt,
+                settings());  // extrapolated: (-0.6, 0, 0.1)
   guard.report(0.35 * std::sqrt(0.52), {0, 0, -1});
   body.position = {-0.5, 0, 0};
   EXPECT_TRUE(guard.constrain(body, kDt, settings()));
@@ -222,7 +259,7 @@ TEST(Guard, LetsGoOfAFacingWallInASlot) {
   Guard guard;
   Body body;
   holdOnTheWall(guard, body, 0.5);
-  guard.publish(true, {0, 0, 0.5}, {0.25, 0, 0.5}, settings());  // extrapolated to x = 0.5
+  guard.publish(true, {0, 0, 0.5}, {0.25, 0, 0.5}, kDt, settings());  // extrapolated to x = 0.5
   guard.report(0.3, {-1, 0, 0});
   body.position = {-0.1, 0, 0.5};
   EXPECT_FALSE(guard.constrain(body, kDt, settings()));

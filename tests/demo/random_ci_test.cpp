@@ -130,5 +130,17 @@ TEST(RandomTuningLevel, ACameraOnARoofGoesDownAndARetraceEndsWithoutADive) {
   expectWithin(s, TuningBounds{2.0, 0.03, 20, 5});
 }
 
+// Level 2059 of the tuning set: at 104.3 s the isometric camera, its line to the player blocked
+// 2.4 m from the player, is pulled in from 55 m at up to 168 m/s; near the player the guard's
+// plane stopped it from 86 m/s in one frame (a cut of 5,184 m/s^2). Now the guard's sweep
+// reaches as far as the camera needs to stop and it slows at 1,500 m/s^2 towards the plane: the
+// largest acceleration is the motion limit's 3,000 m/s^2, 1.25 % bad shots.
+TEST(RandomTuningLevel, AnIsometricDiveAtAWallSlowsWithoutACut) {
+  Summary s;
+  ASSERT_NO_FATAL_FAILURE(s = playTuningLevel(2059, "random_dive"));
+  expectWithin(s, TuningBounds{2.0, 0.03, 20, 0});
+  EXPECT_LT(s.maxAcceleration, 5000.0);
+}
+
 }  // namespace
 }  // namespace gamecam::game

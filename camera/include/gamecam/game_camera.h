@@ -165,7 +165,8 @@ class GameCamera {
   /// SweepKind::Ahead from there (as far as the last Path report was free) to where the desired
   /// position will be (Avoidance::LineOfSight; Path and Ahead not with the viewpoint search).
   /// SweepKind::Motion (Avoidance::Guard) runs from the camera's position past where it will be
-  /// after the next update (guard.extrapolate times that motion further). Radii: sweepRadius
+  /// after the next update (guard.extrapolate times that motion further, or as far as a fast camera
+  /// needs to stop at guard.brakeAcceleration). Radii: sweepRadius
   /// (clampRadius for Current, guard.radius for Motion). A sweep whose from == to or radius == 0
   /// has nothing to test: skip it.
   SphereSweep sphereSweep(SweepKind which) const;
