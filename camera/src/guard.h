@@ -56,8 +56,8 @@ class Guard {
   /// Whether `old` holds beside a new contact's plane (the sphere's centre `met` where it met
   /// it, normal `n`): another face of an inside corner that the sweep starts on.
   bool holdsBeside(const Plane& old, const Eigen::Vector3d& met, const Eigen::Vector3d& n) const;
-  /// Slows the body's velocity into plane_ so that it can stop on it at brakeAcceleration.
-  /// Returns whether it did.
+  /// Slows the body's velocity into plane_ so that it can stop on it at brakeAcceleration, when
+  /// stopping there in one update would exceed maxAcceleration. Returns whether it did.
   bool brake(Body& body, double dt, const GuardSettings& settings) const;
 
   Eigen::Vector3d from_{0, 0, 0};

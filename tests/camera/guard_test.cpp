@@ -57,19 +57,21 @@ TEST(Guard, AFastCamerasSweepReachesAsFarAsItNeedsToStop) {
 // That sweep meets a wall 2 m on (normal -X): the plane x = 2. The camera integrated to x = 0.8
 // at 50 m/s is 1.2 m from it; slowing by a*dt = 20 m/s an update and moving on at the slower
 // speed it stops there from v with v^2 / 2000 + v * 0.01 = 1.2, v = sqrt(10^2 + 2400) - 10 = 40
-// m/s: braked to 40 m/s, its 5 m/s along the wall kept. At 30 m/s it is left alone.
+// m/s: braked to 40 m/s, its 5 m/s along the wall kept. At 44 m/s it is left alone: the plane
+// stops that within the motion limit (2,250 m/s^2 * 0.02 s = 45 m/s); at 30 m/s too.
 TEST(Guard, SlowsACameraFlyingAtAContactSoItCanStopOnItsPlane) {
   GuardSettings s = settings();
   s.brakeAcceleration = 1000.0f;
-  for (const double speed : {50.0, 30.0}) {
+  s.maxAcceleration = 2250.0f;
+  for (const double speed : {50.0, 44.0, 30.0}) {
     Guard guard;
     guard.publish(true, {0, 0, 0}, {1, 0, 0}, 0.02, s);
     guard.report(2.0, {-1, 0, 0});
     Body body;
     body.position = {0.8, 0, 0};
     body.velocity = {speed, 0, 5};
-    EXPECT_EQ(guard.constrain(body, 0.02, s), speed > 40.0);
-    EXPECT_NEAR(body.velocity.x(), std::min(speed, 40.0), 1e-9);
+    EXPECT_EQ(guard.constrain(body, 0.02, s), speed > 45.0) << speed;
+    EXPECT_NEAR(body.velocity.x(), speed > 45.0 ? 40.0 : speed, 1e-9);
     EXPECT_NEAR(body.velocity.z(), 5.0, 1e-12);
     EXPECT_NEAR(body.position.x(), 0.8, 1e-12) << "only its velocity changes";
   }

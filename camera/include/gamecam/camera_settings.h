@@ -78,9 +78,10 @@ struct GuardSettings {
   float rescueAcceleration = 150.0f;  ///< m/s^2: the speed of that way out grows at this rate;
                                       ///< typical 50 .. 1000
   float brakeAcceleration = 1500.0f;  ///< m/s^2: a camera flying at a contact the sweep found
-                                      ///< slows towards its plane at most this hard, so it
-                                      ///< stops there without a cut (the sweep reaches as far as
-                                      ///< it needs to stop); typical 500 .. maxAcceleration
+                                      ///< faster than the plane could stop within
+                                      ///< maxAcceleration slows towards it at most this hard, so
+                                      ///< it stops there without a cut (the sweep reaches as far
+                                      ///< as it needs to stop); typical 500 .. maxAcceleration
   float maxAcceleration = 3000.0f;    ///< m/s^2: the camera's velocity changes by at most this
                                       ///< much per second between updates outside first person,
                                       ///< whatever corrected it (a cut is over 5,000); typical
