@@ -653,7 +653,14 @@ double ViewpointSearch::keptDistance(const SearchContext& ctx, const Eigen::Vect
   // the subject's height in the picture falls about as 1 / distance: where it fits (the outline
   // falls a little faster near, so from close this errs outwards)
   const double height = r > 1e-3 ? screenHeightFrom(ctx.subject, eye, ctx.lens) : 9.0;
-  const double framed = height < 9.0 ? r * height / (kKeepOutMargin * ctx.framingLimit) : 0.0;
+  double framed = height < 9.0 ? r * height / (kKeepOutMargin * ctx.framingLimit) : 0.0;
+  // from further out the estimate errs inwards (from above, the head nears the eye faster than
+  // the focus does): once more from where it points, never nearer
+  if (framed > 1e-3 && framed < r) {
+    const Eigen::Vector3d at = ctx.subject.focus + (eye - ctx.subject.focus) * (framed / r);
+    const double there = screenHeightFrom(ctx.subject, at, ctx.lens);
+    if (there < 9.0) framed = std::max(framed, framed * there / ctx.framingLimit);
+  }
   return std::max(framed, ctx.subject.radius + ctx.nearRadius + kInsideMargin);
 }
 

@@ -79,7 +79,9 @@ class ViewpointSearch {
   /// should move out along its line to the focus, and to where (`out`): the camera never comes
   /// into the player, whatever lags.
   /// The distance (m) from the focus nearer than which a camera at `eye`'s bearing frames the
-  /// subject too big (or is inside it): the keep-out's, and the line of sight's floor.
+  /// subject too big (or is inside it): the keep-out's, and the line of sight's floor. The
+  /// height taken as falling as 1 / distance from `eye`, and from an `eye` further out once
+  /// more from where that points.
   double keptDistance(const SearchContext& context, const Eigen::Vector3d& eye) const;
   bool keepOut(const Body& body, const Frame& frame, const SearchContext& context,
                double desiredDistance, Eigen::Vector3d& out) const;

@@ -515,9 +515,9 @@ struct LeavingTheHeadBeforeAWall {
 // there the head fills the picture. The swung ones are clear; after 5 updates the way out leaves
 // along the one swung 90 deg, and 0.5 s after the switch the camera is 4.41 m from the focus
 // beside the player, 29 deg up, in front of the wall. Given up at once instead (exitPatience 0:
-// the spring takes the camera on from the head) it is held 1.34 m from the focus, short of a
-// framed shot (0.57-0.72 m near the floor while the way out left at the user's 30 deg; it
-// rises to 70 deg now).
+// the spring takes the camera on from the head) it is held 1.43 m from the focus, short of a
+// framed shot (0.57-0.72 m near the floor while the way out left at the user's 30 deg; 1.34 m
+// before the framed distance from further out was estimated twice; it rises to 70 deg now).
 Eigen::Vector3f offsetAfterLeavingTheHeadBeforeAWall(float exitPatience) {
   CameraSettings s;
   s.search.exitPatience = exitPatience;
@@ -533,7 +533,7 @@ TEST(GuardedCamera, AWayOutOfTheHeadBlockedByAWallLeavesAlongAnotherLine) {
   const Eigen::Vector3f waited = offsetAfterLeavingTheHeadBeforeAWall(0.2f);
   EXPECT_NEAR(waited.norm(), 4.41, 0.05);
   EXPECT_LT(waited.z(), -0.8f * waited.norm());  // beside the player (the user's line: -X)
-  EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 1.4);
+  EXPECT_LT(offsetAfterLeavingTheHeadBeforeAWall(0.0f).norm(), 2.0);  // a framed shot: ~2.5 m
 }
 
 // The keep-out moves a camera that came in nearer than a framed shot out along its own line,

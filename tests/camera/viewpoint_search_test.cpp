@@ -851,6 +851,27 @@ TEST(ViewpointSearchKeepOut, MovesACameraNearerThanAFramedShotOutAlongItsLine) {
   EXPECT_FALSE(scene.search.keepOut(body, scene.frame, scene.context, 8.0, out));
 }
 
+// From 16 m straight above the focus the outline covers 0.047667 picture heights: as 1 / r it
+// is framed from 16 * 0.047667 / (0.98 * 0.68) = 1.144477 m on, but there, the crown 0.54 m
+// below the eye, it covers 0.911826 picture heights, over framingLimit 0.68 (from above the head
+// nears the eye faster than the focus does). Once more from there: 1.144477 * 0.911826 / 0.68 =
+// 1.534653 m,
+// where the outline covers 0.607236: framed. From the side, level, the first estimate (2.898223
+// m, 0.679943 there) is kept: the second (2.898223 * 0.679943 / 0.68) is nearer.
+TEST(ViewpointSearchKeepOut, FromFurtherOutTheFramedDistanceIsEstimatedOnceMoreFromNearer) {
+  Scene scene;
+  scene.step();
+  const Subject& subject = scene.context.subject;
+  const Lens& lens = scene.context.lens;
+  const Eigen::Vector3d up(0, 1, 0), side(-1, 0, 0);
+  EXPECT_NEAR(screenHeightFrom(subject, kFocus + up * 16.0, lens), 0.047667, 1e-6);
+  EXPECT_NEAR(screenHeightFrom(subject, kFocus + up * 1.144477, lens), 0.911826, 1e-6);
+  EXPECT_NEAR(scene.search.keptDistance(scene.context, kFocus + up * 16.0), 1.534653, 1e-5);
+  EXPECT_LT(screenHeightFrom(subject, kFocus + up * 1.534653, lens), scene.context.framingLimit);
+  EXPECT_NEAR(scene.search.keptDistance(scene.context, kFocus + side * 16.0), 2.898223, 1e-5);
+  EXPECT_NEAR(screenHeightFrom(subject, kFocus + side * 2.898223, lens), 0.679943, 1e-6);
+}
+
 TEST(ViewpointSearchKeepOut, DoesNothingBeforeTheSearchRuns) {
   Scene scene;
   Body body;
