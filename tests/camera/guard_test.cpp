@@ -574,7 +574,7 @@ TEST(GuardedCamera, UnderTheSearchTheCurrentSweepReachesOutToTheDesiredDistance)
 }
 
 // On the way out of the head the aim turns with exitAimStiffness (6400/s^2) instead of the
-// search's aimStiffness (400). Before the wall (LeavingTheHeadBeforeAWall) the view turns from
+// search's aimStiffness (1600). Before the wall (LeavingTheHeadBeforeAWall) the view turns from
 // level down to the player while the way out waits in the head, then follows the camera out
 // along the line swung 90 deg. The angle between the view and the focus 2 updates after the
 // switch: 16.3 deg (71.0 with 400); 6 updates (0.1 s) after it 0.57 deg, and 33.0 with 400 (6.9
@@ -609,6 +609,42 @@ TEST(GuardedCamera, TheAimTurnsRoundFastOnTheWayOutOfTheHead) {
   EXPECT_GT(slow[5], 20.0);
   EXPECT_LT(fast[16], 1.0);
   EXPECT_GT(slow[16], 10.0);
+}
+
+// A camera under Smart 3 m behind the player at 30 deg in open space (every query clear), the
+// player looking along +X: after 1 s at rest the player strafes across the view at 5 m/s for
+// 0.5 s and stops. The largest angle between the view and the focus from the start: 4.2 deg
+// with the default aim (1600/s^2), 7.2 deg with the 400/s^2 it had before (the lag that put
+// close shots' players too big or at the picture's edge).
+double largestAimErrorWhileStrafing(float aimStiffness) {
+  CameraSettings s;
+  s.search.aimStiffness = aimStiffness;
+  GameCamera camera(s);
+  camera.initialize(16.0f / 9.0f, 50.0f);
+  camera.setAvoidance(Avoidance::Smart);
+  camera.setTpcAngle(30.0f);
+  camera.setTpcDistance(3.0f);
+  const Eigen::Vector3f look(1, 0, 0);
+  double largest = 0.0;
+  Eigen::Vector3f focus(0, 1.2f, 0);
+  for (int i = 0; i < 120; ++i) {
+    if (i >= 60 && i < 90) focus.z() += 5.0f / 60.0f;  // 0.5 s at 5 m/s from rest, then still
+    camera.update(1.0f / 60, focus, look, PadInput{});
+    answerAll(camera, clearContact);
+    if (i < 60) continue;
+    const CameraPose p = camera.pose();
+    const double yaw = p.yawDeg * kDeg, pitch = p.pitchDeg * kDeg;
+    const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw), std::sin(pitch),
+                                  std::cos(pitch) * std::sin(yaw));
+    const Eigen::Vector3d toFocus = (focus - p.position).cast<double>().normalized();
+    largest = std::max(largest, std::acos(std::clamp(forward.dot(toFocus), -1.0, 1.0)) / kDeg);
+  }
+  return largest;
+}
+
+TEST(GuardedCamera, TheAimKeepsAStrafingPlayerNearTheCentre) {
+  EXPECT_LT(largestAimErrorWhileStrafing(CameraSettings{}.search.aimStiffness), 5.0);
+  EXPECT_GT(largestAimErrorWhileStrafing(400.0f), 6.5);
 }
 
 }  // namespace

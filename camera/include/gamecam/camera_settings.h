@@ -134,9 +134,9 @@ struct ViewpointSearchSettings {
   float swingAcceleration = 1000.0f;  ///< deg/s^2, its angular acceleration; typical 200 .. 2000
   float minElevation = -20.0f;        ///< deg, lowest candidate elevation above the focus
   float maxElevation = 85.0f;         ///< deg, highest candidate elevation (89.9 at most)
-  float aimStiffness = 400.0f;       ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
+  float aimStiffness = 1600.0f;      ///< 1/s^2: the camera's yaw and pitch springs aim at the focus
                                      ///< from where the camera is, with this stiffness (omega^2);
-                                     ///< typical 36 .. 400
+                                     ///< typical 36 .. 6400
   float exitAimStiffness = 6400.0f;  ///< 1/s^2: the same aim on the way out of first person
                                      ///< (the view turns round to the player within ~0.05 s
                                      ///< while the camera leaves the head); typical 400 .. 12800
