@@ -101,8 +101,8 @@ bool Guard::brake(Body& body, double dt, const GuardSettings& s) const {
   const double most = std::sqrt(half * half + 2.0 * a * gap) - half;
   const double into = -plane_.normal.dot(body.velocity);
   // only a camera the plane would stop harder than the motion limit allows: a slower one is
-  // stopped there as before (braked, one sliding off a roof's edge hovered on the plane of
-  // its sweep's graze)
+  // stopped there as before (braked too, one sliding off a roof's edge hovered on the plane its
+  // sweep grazed)
   if (!(into > most) || !(into > double(s.maxAcceleration) * dt)) return false;
   body.velocity += plane_.normal * (into - most);
   return true;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "camera_test_util.h"
+#include "control_routines.h"
 #include "motion_limit.h"
 
 namespace gamecam::detail {
@@ -580,6 +581,13 @@ TEST(GuardedCamera, UnderTheSearchTheCurrentSweepReachesOutToTheDesiredDistance)
 // switch: 16.3 deg (71.0 with 400); 6 updates (0.1 s) after it 0.57 deg, and 33.0 with 400 (6.9
 // with 1600, the default before 25 Dec 2026); 17 updates (0.28 s) after it, the camera on its
 // way out sideways, 0.43 against 15.1 (2.9).
+// The angle (deg) between the view of `pose` and the line from it to `focus`.
+double aimOffDeg(const CameraPose& pose, const Eigen::Vector3f& focus) {
+  const Eigen::Vector3d forward = detail::lookDirection(pose.yawDeg, pose.pitchDeg);
+  const Eigen::Vector3d toFocus = (focus - pose.position).cast<double>().normalized();
+  return std::acos(std::clamp(forward.dot(toFocus), -1.0, 1.0)) / kDeg;
+}
+
 std::vector<double> aimErrorsLeavingTheHeadBeforeAWall(float exitAimStiffness) {
   CameraSettings s;
   s.search.exitAimStiffness = exitAimStiffness;
@@ -588,14 +596,7 @@ std::vector<double> aimErrorsLeavingTheHeadBeforeAWall(float exitAimStiffness) {
   for (int i = 0; i < 20; ++i) {
     scene.step();
     const CameraPose p = scene.camera.pose();
-    const double yaw = p.yawDeg * kDeg, pitch = p.pitchDeg * kDeg;
-    const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw), std::sin(pitch),
-                                  std::cos(pitch) * std::sin(yaw));
-    const Eigen::Vector3d toFocus = (scene.focus - p.position).cast<double>();
-    errors.push_back(toFocus.norm() < 0.3
-                         ? 0.0
-                         : std::acos(std::clamp(forward.dot(toFocus.normalized()), -1.0, 1.0)) /
-                               kDeg);
+    errors.push_back((scene.focus - p.position).norm() < 0.3 ? 0.0 : aimOffDeg(p, scene.focus));
   }
   return errors;
 }
@@ -632,12 +633,7 @@ double largestAimErrorWhileStrafing(float aimStiffness) {
     camera.update(1.0f / 60, focus, look, PadInput{});
     answerAll(camera, clearContact);
     if (i < 60) continue;
-    const CameraPose p = camera.pose();
-    const double yaw = p.yawDeg * kDeg, pitch = p.pitchDeg * kDeg;
-    const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw), std::sin(pitch),
-                                  std::cos(pitch) * std::sin(yaw));
-    const Eigen::Vector3d toFocus = (focus - p.position).cast<double>().normalized();
-    largest = std::max(largest, std::acos(std::clamp(forward.dot(toFocus), -1.0, 1.0)) / kDeg);
+    largest = std::max(largest, aimOffDeg(camera.pose(), focus));
   }
   return largest;
 }

@@ -855,9 +855,9 @@ TEST(ViewpointSearchKeepOut, MovesACameraNearerThanAFramedShotOutAlongItsLine) {
 // is framed from 16 * 0.047667 / (0.98 * 0.68) = 1.144477 m on, but there, the crown 0.54 m
 // below the eye, it covers 0.911826 picture heights, over framingLimit 0.68 (from above the head
 // nears the eye faster than the focus does). Once more from there: 1.144477 * 0.911826 / 0.68 =
-// 1.534653 m,
-// where the outline covers 0.607236: framed. From the side, level, the first estimate (2.898223
-// m, 0.679943 there) is kept: the second (2.898223 * 0.679943 / 0.68) is nearer.
+// 1.534653 m, where the outline covers 0.607236: framed. From the side, level, the first
+// estimate (2.898223 m, 0.679943 there) is kept: the second (2.898223 * 0.679943 / 0.68) is
+// nearer.
 TEST(ViewpointSearchKeepOut, FromFurtherOutTheFramedDistanceIsEstimatedOnceMoreFromNearer) {
   Scene scene;
   scene.step();
